@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.22)
+project(saccade VERSION 0.1.0 DESCRIPTION "Visual attention for robots: Itti–Koch saliency and local surprise" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SACCADE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SACCADE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+set(SACCADE_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Sample data fetched by scripts/setup")
+
+include(GNUInstallDirs)
+
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(host)
+
+if(SACCADE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SACCADE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# find_package(saccade) after `cmake --install`: the target saccade::saccade.
+include(CMakePackageConfigHelpers)
+install(EXPORT saccadeTargets NAMESPACE saccade:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/saccade)
+configure_package_config_file(cmake/saccadeConfig.cmake.in ${PROJECT_BINARY_DIR}/saccadeConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/saccade)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/saccadeConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/saccadeConfig.cmake ${PROJECT_BINARY_DIR}/saccadeConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/saccade)
+install(DIRECTORY include/saccade DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

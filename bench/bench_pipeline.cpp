@@ -1,0 +1,56 @@
+// A 640×480 frame through the whole pipeline (saliency and surprise), CPU backend, with 1 and 2
+// threads. Reports page faults per frame: the per-frame path must not allocate.
+#include <sys/resource.h>
+
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "saccade/saccade.hpp"
+
+namespace {
+
+// Real frames: the first frames of vtest.avi scaled to 640×480.
+std::vector<cv::Mat> sample_frames(int count) {
+    const char* env = std::getenv("SACCADE_DATA");
+    const std::filesystem::path video_path = std::filesystem::path(env ? env : SACCADE_DATA_DIR) / "vtest.avi";
+    cv::VideoCapture video(video_path.string());
+    if (!video.isOpened()) throw std::runtime_error("cannot open " + video_path.string() + ": run scripts/setup");
+    std::vector<cv::Mat> frames;
+    cv::Mat frame;
+    while (static_cast<int>(frames.size()) < count && video.read(frame)) {
+        cv::Mat scaled;
+        cv::resize(frame, scaled, {640, 480});
+        frames.push_back(scaled);
+    }
+    return frames;
+}
+
+long minor_page_faults() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
+}
+
+void BM_CpuFrame640x480(benchmark::State& state) {
+    cv::setNumThreads(static_cast<int>(state.range(0)));
+    static const std::vector<cv::Mat> frames = sample_frames(16);
+    saccade::Pipeline pipeline(saccade::Config{}, saccade::Backend::cpu);
+    for (const cv::Mat& frame : frames) pipeline.process(frame);  // warm-up: buffers allocated once
+    const long faults_before = minor_page_faults();
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const saccade::Maps& maps = pipeline.process(frames[i++ % frames.size()]);
+        benchmark::DoNotOptimize(maps.surprise.data);
+    }
+    state.counters["page_faults_per_frame"] =
+        benchmark::Counter(static_cast<double>(minor_page_faults() - faults_before) / state.iterations());
+}
+BENCHMARK(BM_CpuFrame640x480)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

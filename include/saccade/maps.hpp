@@ -1,0 +1,40 @@
+#pragma once
+#include <array>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace saccade {
+
+// The three conspicuity maps of Itti et al.: Ī, C̄, Ō.
+enum class Feature { intensity = 0, color = 1, orientation = 2 };
+inline constexpr int feature_count = 3;
+std::string to_string(Feature feature);
+
+// One center–surround feature map |F(c) ⊖ F(s)| before N(·), at level c.
+struct FeatureMap {
+    std::string name;  // "I", "RG", "BY" or "O0", "O45", "O90", "O135"
+    int center = 0;    // c
+    int surround = 0;  // s = c + δ
+    cv::Mat map;       // CV_32F
+};
+
+// What one frame produces. All maps are CV_32F at the map level (default 4: 1/16 of the input
+// side). The buffers are owned by the pipeline and overwritten by the next frame: clone what
+// you keep.
+struct Maps {
+    std::array<cv::Mat, feature_count> conspicuity;  // Ī, C̄, Ō (⊕ of the normalised feature maps)
+    cv::Mat saliency;                                // S, in [0, M]
+    cv::Mat surprise;                                // LS in bits; zero on the first frame
+    std::vector<FeatureMap> features;                // the 42 feature maps, when asked for
+    cv::Size input_size;                             // the frame these maps come from
+    int map_level = 0;
+    long frame_index = 0;                            // counts from 0 since construction or reset()
+
+    const cv::Mat& operator[](Feature f) const { return conspicuity[static_cast<int>(f)]; }
+    // Where a map pixel lies in input pixel coordinates: pixel i of level l is the frame's i·2^l.
+    cv::Point2f to_input(cv::Point map_pixel) const;
+};
+
+}  // namespace saccade

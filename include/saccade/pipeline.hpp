@@ -1,0 +1,43 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "saccade/config.hpp"
+#include "saccade/maps.hpp"
+
+namespace saccade {
+
+enum class Backend { cpu, vulkan, automatic };
+std::string to_string(Backend backend);
+Backend parse_backend(const std::string& name);  // "cpu", "vulkan", "auto"
+
+struct PipelineOptions {
+    bool keep_features = false;  // also return the 42 feature maps
+};
+
+// The bottom-up part for one camera stream: passes 1–8 of the pass table on each frame, with the
+// surprise beliefs kept from frame to frame.
+class Pipeline {
+public:
+    explicit Pipeline(const Config& config, Backend backend = Backend::cpu, PipelineOptions options = {});
+    ~Pipeline();
+    Pipeline(Pipeline&&) noexcept;
+    Pipeline& operator=(Pipeline&&) noexcept;
+
+    // frame: 8-bit BGR (also accepted: 8-bit grey, BGRA, and 16-bit versions of these, converted).
+    // Throws saccade::Error for an empty frame, an unsupported type or a frame smaller than
+    // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
+    const Maps& process(const cv::Mat& frame);
+    void reset();  // forget the surprise beliefs: the next frame is a first frame
+    Backend backend() const;
+    const Config& config() const;
+
+    class Implementation;
+
+private:
+    std::unique_ptr<Implementation> impl_;
+};
+
+}  // namespace saccade

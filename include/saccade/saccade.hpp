@@ -1,0 +1,7 @@
+#pragma once
+// The public API of saccade: include this one header.
+#include "saccade/attend.hpp"
+#include "saccade/config.hpp"
+#include "saccade/error.hpp"
+#include "saccade/maps.hpp"
+#include "saccade/pipeline.hpp"

@@ -1,0 +1,23 @@
+#pragma once
+// What a backend implements behind saccade::Pipeline: passes 1–8 on one 8-bit BGR frame.
+#include <memory>
+
+#include <opencv2/core.hpp>
+
+#include "saccade/config.hpp"
+#include "saccade/maps.hpp"
+#include "saccade/pipeline.hpp"
+
+namespace saccade {
+
+class Engine {
+public:
+    virtual ~Engine() = default;
+    // bgr: CV_8UC3 of at least config.min_frame_side() on each side (checked by the Pipeline).
+    virtual const Maps& process(const cv::Mat& bgr) = 0;
+    virtual void reset() = 0;
+};
+
+std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options);
+
+}  // namespace saccade

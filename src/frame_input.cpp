@@ -1,0 +1,52 @@
+#include "frame_input.hpp"
+
+#include <string>
+
+#include <opencv2/imgproc.hpp>
+
+#include "saccade/error.hpp"
+
+namespace saccade {
+
+namespace {
+
+std::string describe(const cv::Mat& frame) {
+    return std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + " " + cv::typeToString(frame.type());
+}
+
+void check_size(const cv::Mat& frame, const Config& config) {
+    if (frame.empty()) throw Error("frame is empty");
+    const int side = config.min_frame_side();
+    if (frame.cols < side || frame.rows < side)
+        throw Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) +
+                    " is smaller than the " + std::to_string(side) + "×" + std::to_string(side) +
+                    " minimum that a pyramid of levels 0…" + std::to_string(config.levels() - 1) + " needs");
+}
+
+}  // namespace
+
+const cv::Mat& as_bgr8(const cv::Mat& frame, const Config& config, cv::Mat& converted) {
+    check_size(frame, config);
+    const int depth = frame.depth(), channels = frame.channels();
+    if (depth != CV_8U && depth != CV_16U)
+        throw Error("frame " + describe(frame) + " has an unsupported depth: 8- or 16-bit unsigned expected");
+    if (channels != 1 && channels != 3 && channels != 4)
+        throw Error("frame " + describe(frame) + " has " + std::to_string(channels) +
+                    " channels: grey, BGR or BGRA expected");
+    if (depth == CV_8U && channels == 3) return frame;
+    const cv::Mat* source = &frame;
+    cv::Mat eight_bit;
+    if (depth == CV_16U) {
+        frame.convertTo(eight_bit, CV_8U, 255.0 / 65535.0);
+        source = &eight_bit;
+    }
+    if (channels == 1)
+        cv::cvtColor(*source, converted, cv::COLOR_GRAY2BGR);
+    else if (channels == 4)
+        cv::cvtColor(*source, converted, cv::COLOR_BGRA2BGR);
+    else
+        source->copyTo(converted);
+    return converted;
+}
+
+}  // namespace saccade

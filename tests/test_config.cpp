@@ -1,0 +1,361 @@
+// The configuration loader: defaults, every key, derived B, range checks and error messages.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "saccade/config.hpp"
+#include "saccade/error.hpp"
+
+namespace saccade {
+namespace {
+
+// A gtest predicate (tests link GoogleTest without GoogleMock): the message shows both strings.
+::testing::AssertionResult Contains(const std::string& text, const std::string& part) {
+    if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
+}
+
+// The message of the saccade::Error that `action` throws; a test failure if it throws none.
+template <class Action>
+std::string error_of(Action action) {
+    try {
+        action();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no saccade::Error was thrown";
+    return {};
+}
+
+std::string parse_error(const std::string& yaml) {
+    return error_of([&] { parse_config(yaml, "test.yaml"); });
+}
+
+// Config has no operator==: compare field by field, so that a failure names the field.
+void expect_same(const Config& a, const Config& b) {
+    EXPECT_EQ(a.channels.intensity_threshold, b.channels.intensity_threshold);
+    EXPECT_EQ(a.feature_maps.centers, b.feature_maps.centers);
+    EXPECT_EQ(a.feature_maps.deltas, b.feature_maps.deltas);
+    EXPECT_EQ(a.feature_maps.map_level, b.feature_maps.map_level);
+    EXPECT_EQ(a.gabor.orientations, b.gabor.orientations);
+    EXPECT_EQ(a.gabor.size, b.gabor.size);
+    EXPECT_EQ(a.gabor.sigma, b.gabor.sigma);
+    EXPECT_EQ(a.gabor.wavelength, b.gabor.wavelength);
+    EXPECT_EQ(a.normalize.M, b.normalize.M);
+    EXPECT_EQ(a.normalize.local_max_threshold, b.normalize.local_max_threshold);
+    EXPECT_EQ(a.normalize.flat_range, b.normalize.flat_range);
+    EXPECT_EQ(a.weights.intensity, b.weights.intensity);
+    EXPECT_EQ(a.weights.color, b.weights.color);
+    EXPECT_EQ(a.weights.orientation, b.weights.orientation);
+    EXPECT_EQ(a.surprise.A, b.surprise.A);
+    EXPECT_EQ(a.surprise.B, b.surprise.B);
+    EXPECT_EQ(a.surprise.xi, b.surprise.xi);
+    EXPECT_EQ(a.surprise.formula, b.surprise.formula);
+    EXPECT_EQ(a.surprise.memory, b.surprise.memory);
+    EXPECT_EQ(a.fixations.ior_radius, b.fixations.ior_radius);
+}
+
+// A file in the test's temporary folder, removed at the end of the test.
+class TempFile {
+public:
+    TempFile(const std::string& name, const std::string& text)
+        : path_(std::filesystem::path(::testing::TempDir()) / (std::to_string(::getpid()) + "_" + name)) {
+        std::ofstream(path_) << text;
+    }
+    ~TempFile() { std::filesystem::remove(path_); }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    std::filesystem::path path_;
+};
+
+TEST(Config, DefaultsAreThePaperValuesAndValid) {
+    const Config config;
+    EXPECT_NO_THROW(validate(config));
+    EXPECT_FLOAT_EQ(config.channels.intensity_threshold, 0.1f);
+    EXPECT_EQ(config.feature_maps.centers, (std::vector<int>{2, 3, 4}));
+    EXPECT_EQ(config.feature_maps.deltas, (std::vector<int>{3, 4}));
+    EXPECT_EQ(config.feature_maps.map_level, 4);
+    EXPECT_EQ(config.gabor.orientations, 4);
+    EXPECT_EQ(config.gabor.size, 9);
+    EXPECT_FLOAT_EQ(config.gabor.sigma, 2.0f);
+    EXPECT_FLOAT_EQ(config.gabor.wavelength, 6.0f);
+    EXPECT_FLOAT_EQ(config.normalize.M, 1.0f);
+    EXPECT_FLOAT_EQ(config.normalize.local_max_threshold, 0.1f);
+    EXPECT_FLOAT_EQ(config.weights.intensity, 1.0f);
+    EXPECT_FLOAT_EQ(config.weights.color, 1.0f);
+    EXPECT_FLOAT_EQ(config.weights.orientation, 1.0f);
+    EXPECT_FLOAT_EQ(config.surprise.A, 1.0f);
+    EXPECT_FLOAT_EQ(config.surprise.xi, 0.7f);
+    // B is the fixed point of β ← ξβ + 1.
+    EXPECT_FLOAT_EQ(config.surprise.xi * config.surprise.B + 1.0f, config.surprise.B);
+    EXPECT_EQ(config.surprise.formula, SurpriseFormula::exact);
+    EXPECT_EQ(config.surprise.memory, SurpriseMemory::paper);
+    EXPECT_FLOAT_EQ(config.fixations.ior_radius, 1.0f / 6.0f);
+}
+
+TEST(Config, LevelsAndMinFrameSideFollowTheScales) {
+    Config config;
+    EXPECT_EQ(config.levels(), 9);  // levels 0 … 8: s = 4 + 4
+    EXPECT_EQ(config.min_frame_side(), 256);
+    config.feature_maps.centers = {1, 2};
+    config.feature_maps.deltas = {2};
+    EXPECT_EQ(config.levels(), 5);
+    EXPECT_EQ(config.min_frame_side(), 16);
+}
+
+TEST(Config, EveryKeyParsesIntoItsField) {
+    const Config config = parse_config(R"(
+channels:
+  intensity_threshold: 0.2
+feature_maps:
+  centers: [1, 2]
+  deltas: [2, 3, 5]
+  map_level: 3
+gabor:
+  orientations: 8
+  size: 11
+  sigma: 3.5
+  wavelength: 8
+normalize:
+  M: 2.5
+  local_max_threshold: 0.25
+weights:
+  intensity: 0.5
+  color: 2
+  orientation: 0
+surprise:
+  A: 2
+  B: 4
+  xi: 0.5
+  formula: as_printed
+  memory: accumulate
+fixations:
+  ior_radius: 0.25
+)");
+    EXPECT_FLOAT_EQ(config.channels.intensity_threshold, 0.2f);
+    EXPECT_EQ(config.feature_maps.centers, (std::vector<int>{1, 2}));
+    EXPECT_EQ(config.feature_maps.deltas, (std::vector<int>{2, 3, 5}));
+    EXPECT_EQ(config.feature_maps.map_level, 3);
+    EXPECT_EQ(config.gabor.orientations, 8);
+    EXPECT_EQ(config.gabor.size, 11);
+    EXPECT_FLOAT_EQ(config.gabor.sigma, 3.5f);
+    EXPECT_FLOAT_EQ(config.gabor.wavelength, 8.0f);
+    EXPECT_FLOAT_EQ(config.normalize.M, 2.5f);
+    EXPECT_FLOAT_EQ(config.normalize.local_max_threshold, 0.25f);
+    EXPECT_FLOAT_EQ(config.weights.intensity, 0.5f);
+    EXPECT_FLOAT_EQ(config.weights.color, 2.0f);
+    EXPECT_FLOAT_EQ(config.weights.orientation, 0.0f);
+    EXPECT_FLOAT_EQ(config.surprise.A, 2.0f);
+    EXPECT_FLOAT_EQ(config.surprise.B, 4.0f);  // given: not derived from xi
+    EXPECT_FLOAT_EQ(config.surprise.xi, 0.5f);
+    EXPECT_EQ(config.surprise.formula, SurpriseFormula::as_printed);
+    EXPECT_EQ(config.surprise.memory, SurpriseMemory::accumulate);
+    EXPECT_FLOAT_EQ(config.fixations.ior_radius, 0.25f);
+    EXPECT_EQ(config.levels(), 8);
+}
+
+TEST(Config, AbsentKeysKeepTheirDefaults) {
+    expect_same(parse_config(""), Config{});
+    expect_same(parse_config("# only a comment\n"), Config{});
+    expect_same(parse_config("surprise:\n  # all commented out\n"), Config{});
+
+    const Config config = parse_config("gabor:\n  size: 7\n");
+    Config expected;
+    expected.gabor.size = 7;
+    expect_same(config, expected);
+}
+
+TEST(Config, BIsDerivedFromXiWhenAbsent) {
+    EXPECT_FLOAT_EQ(parse_config("surprise:\n  xi: 0.5\n").surprise.B, 2.0f);
+    EXPECT_FLOAT_EQ(parse_config("surprise:\n  xi: 0.9\n").surprise.B, 10.0f);
+    EXPECT_FLOAT_EQ(parse_config("surprise:\n  xi: 0.5\n  B: 7\n").surprise.B, 7.0f);
+    const Config only_B = parse_config("surprise:\n  B: 7\n");
+    EXPECT_FLOAT_EQ(only_B.surprise.B, 7.0f);
+    EXPECT_FLOAT_EQ(only_B.surprise.xi, 0.7f);
+}
+
+TEST(Config, RangeErrorMessageNamesSourceKeyValueAndRange) {
+    EXPECT_EQ(error_of([] { parse_config("surprise:\n  xi: 1.5\n", "config.yaml"); }),
+              "config.yaml: surprise.xi = 1.5 is out of range: allowed 0 < xi < 1");
+}
+
+struct RangeCase {
+    std::string yaml;
+    std::string key;    // the full key the message must name
+    std::string value;  // the value as the message prints it
+};
+
+TEST(Config, EveryOutOfRangeValueIsRejectedNamingItsKey) {
+    const std::vector<RangeCase> cases{
+        {"channels: {intensity_threshold: -0.1}", "channels.intensity_threshold", "-0.1"},
+        {"channels: {intensity_threshold: 1}", "channels.intensity_threshold", "1"},
+        {"channels: {intensity_threshold: .nan}", "channels.intensity_threshold", "nan"},
+        {"feature_maps: {centers: []}", "feature_maps.centers", "[]"},
+        {"feature_maps: {centers: [-1, 2]}", "feature_maps.centers", "[-1, 2]"},
+        {"feature_maps: {centers: [3, 2]}", "feature_maps.centers", "[3, 2]"},
+        {"feature_maps: {centers: [2, 2, 3]}", "feature_maps.centers", "[2, 2, 3]"},
+        {"feature_maps: {centers: [2, 2000000000]}", "feature_maps.centers", "[2, 2000000000]"},
+        {"feature_maps: {deltas: []}", "feature_maps.deltas", "[]"},
+        {"feature_maps: {deltas: [0, 3]}", "feature_maps.deltas", "[0, 3]"},
+        {"feature_maps: {deltas: [4, 3, 4]}", "feature_maps.deltas", "[4, 3, 4]"},
+        {"feature_maps: {centers: [2, 3, 8], deltas: [3, 4]}", "feature_maps.deltas", "13"},
+        {"feature_maps: {map_level: -1}", "feature_maps.map_level", "-1"},
+        {"feature_maps: {map_level: 9}", "feature_maps.map_level", "9"},
+        {"gabor: {orientations: 0}", "gabor.orientations", "0"},
+        {"gabor: {orientations: 17}", "gabor.orientations", "17"},
+        {"gabor: {size: 8}", "gabor.size", "8"},
+        {"gabor: {size: 1}", "gabor.size", "1"},
+        {"gabor: {size: 33}", "gabor.size", "33"},
+        {"gabor: {sigma: 0}", "gabor.sigma", "0"},
+        {"gabor: {sigma: 9.5}", "gabor.sigma", "9.5"},
+        {"gabor: {sigma: .inf}", "gabor.sigma", "inf"},
+        {"gabor: {wavelength: 1.5}", "gabor.wavelength", "1.5"},
+        {"gabor: {wavelength: .inf}", "gabor.wavelength", "inf"},
+        {"normalize: {M: 0}", "normalize.M", "0"},
+        {"normalize: {M: -1}", "normalize.M", "-1"},
+        {"normalize: {local_max_threshold: 1}", "normalize.local_max_threshold", "1"},
+        {"normalize: {local_max_threshold: -0.5}", "normalize.local_max_threshold", "-0.5"},
+        {"normalize: {flat_range: -1}", "normalize.flat_range", "-1"},
+        {"weights: {intensity: -1}", "weights.intensity", "-1"},
+        {"weights: {color: -0.5}", "weights.color", "-0.5"},
+        {"weights: {orientation: .nan}", "weights.orientation", "nan"},
+        {"weights: {intensity: 0, color: 0, orientation: 0}", "weights.orientation", "0"},
+        {"surprise: {A: 0}", "surprise.A", "0"},
+        {"surprise: {A: -.inf}", "surprise.A", "-inf"},
+        {"surprise: {B: 0}", "surprise.B", "0"},
+        {"surprise: {B: -3}", "surprise.B", "-3"},
+        {"surprise: {xi: 0}", "surprise.xi", "0"},
+        {"surprise: {xi: 1}", "surprise.xi", "1"},
+        {"surprise: {xi: .nan}", "surprise.xi", "nan"},
+        {"fixations: {ior_radius: 0}", "fixations.ior_radius", "0"},
+        {"fixations: {ior_radius: 1.5}", "fixations.ior_radius", "1.5"},
+    };
+    for (const RangeCase& c : cases) {
+        SCOPED_TRACE(c.yaml);
+        const std::string message = parse_error(c.yaml);
+        EXPECT_TRUE(Contains(message, "test.yaml: "));
+        EXPECT_TRUE(Contains(message, c.key));
+        EXPECT_TRUE(Contains(message, " = " + c.value + " is out of range: allowed "));
+    }
+}
+
+TEST(Config, ValidateChecksAStructBuiltInCode) {
+    Config config;
+    config.fixations.ior_radius = -0.1f;
+    EXPECT_EQ(error_of([&] { validate(config); }),
+              "config: fixations.ior_radius = -0.1 is out of range: allowed 0 < ior_radius <= 1");
+    config = Config{};
+    config.feature_maps.map_level = 8;  // the deepest of levels 0 … 8 is allowed
+    EXPECT_NO_THROW(validate(config));
+    config.gabor.size = 31;
+    config.gabor.sigma = 31.0f;
+    EXPECT_NO_THROW(validate(config));
+}
+
+TEST(Config, ANumberBeyondFloatIsRejected) {
+    EXPECT_TRUE(Contains(parse_error("normalize:\n  M: 1e40\n"), "normalize.M: expected a number within the range"));
+}
+
+TEST(Config, UnknownKeysAreErrorsNamingTheKey) {
+    const std::string typo = parse_error("surprise:\n  ksi: 0.5\n");
+    EXPECT_TRUE(Contains(typo, "test.yaml:2:3: unknown key surprise.ksi"));
+    EXPECT_TRUE(Contains(typo, "A, B, xi, formula, memory"));  // what the section does have
+    EXPECT_TRUE(Contains(parse_error("suprise:\n  xi: 0.5\n"), "unknown key suprise"));
+    EXPECT_TRUE(Contains(parse_error("surprise:\n  Xi: 0.5\n"), "unknown key surprise.Xi"));  // case matters
+}
+
+TEST(Config, AKeyGivenTwiceIsAnError) {
+    EXPECT_TRUE(Contains(parse_error("surprise:\n  xi: 0.5\n  xi: 0.6\n"), "surprise.xi is given twice"));
+    EXPECT_TRUE(Contains(parse_error("gabor: {size: 7}\ngabor: {size: 9}\n"), "gabor is given twice"));
+}
+
+struct TypeCase {
+    std::string yaml;
+    std::string expected;  // a part of the message
+};
+
+TEST(Config, WrongTypesAreErrorsNamingTheKey) {
+    const std::vector<TypeCase> cases{
+        {"surprise:\n  xi: abc\n", "test.yaml:2:7: surprise.xi: expected a number, got `abc`"},
+        {"surprise:\n  xi:\n", "surprise.xi: expected a number, got nothing"},
+        {"channels: {intensity_threshold: true}", "channels.intensity_threshold: expected a number, got `true`"},
+        {"normalize: {M: [1]}", "normalize.M: expected a number, got a list"},
+        {"gabor: {size: 9.5}", "gabor.size: expected an integer, got `9.5`"},
+        {"gabor: {orientations: four}", "gabor.orientations: expected an integer"},
+        {"feature_maps: {centers: 3}", "feature_maps.centers: expected a list of integers"},
+        {"feature_maps: {deltas: {a: 1}}", "feature_maps.deltas: expected a list of integers"},
+        {"feature_maps: {centers: [2, x, 4]}", "feature_maps.centers[1]: expected an integer, got `x`"},
+        {"surprise: {formula: exakt}", "surprise.formula: expected exact or as_printed, got `exakt`"},
+        {"surprise: {formula: [exact]}", "surprise.formula: expected exact or as_printed, got a list"},
+        {"surprise: {memory: forever}", "surprise.memory: expected paper or accumulate, got `forever`"},
+        {"surprise: 5", "surprise: expected a mapping of keys, got `5`"},
+        {"- channels", "the document: expected a mapping of keys, got a list"},
+        {"[a, b]: 1", "keys are plain names, got a list"},
+    };
+    for (const TypeCase& c : cases) {
+        SCOPED_TRACE(c.yaml);
+        EXPECT_TRUE(Contains(parse_error(c.yaml), c.expected));
+    }
+}
+
+TEST(Config, EnumNamesRoundTrip) {
+    EXPECT_EQ(to_string(SurpriseFormula::exact), "exact");
+    EXPECT_EQ(to_string(SurpriseFormula::as_printed), "as_printed");
+    EXPECT_EQ(to_string(SurpriseMemory::paper), "paper");
+    EXPECT_EQ(to_string(SurpriseMemory::accumulate), "accumulate");
+    for (const auto formula : {SurpriseFormula::exact, SurpriseFormula::as_printed})
+        EXPECT_EQ(parse_config("surprise: {formula: " + to_string(formula) + "}").surprise.formula, formula);
+    for (const auto memory : {SurpriseMemory::paper, SurpriseMemory::accumulate})
+        EXPECT_EQ(parse_config("surprise: {memory: " + to_string(memory) + "}").surprise.memory, memory);
+}
+
+TEST(Config, MalformedYamlNamesTheFileAndPosition) {
+    const TempFile file("malformed.yaml", "surprise:\n  xi: [0.5\n");
+    const std::string message = error_of([&] { load_config(file.path()); });
+    EXPECT_TRUE(Contains(message, file.path().string() + ":"));
+    EXPECT_TRUE(Contains(message, "malformed YAML"));
+    EXPECT_TRUE(std::regex_search(message, std::regex(":[0-9]+:[0-9]+: malformed YAML: .+"))) << message;
+
+    EXPECT_TRUE(Contains(parse_error("a: b: c\n"), "test.yaml:1:5: malformed YAML"));
+}
+
+TEST(Config, AMissingFileOrAFolderNamesThePath) {
+    const auto missing = std::filesystem::path(::testing::TempDir()) / "no_such_saccade_config.yaml";
+    EXPECT_EQ(error_of([&] { load_config(missing); }), missing.string() + ": no such configuration file");
+
+    const auto folder = std::filesystem::path(::testing::TempDir());
+    EXPECT_TRUE(Contains(error_of([&] { load_config(folder); }), folder.string() + ": not a regular file"));
+}
+
+TEST(Config, AnUnreadableFileNamesTheFile) {
+    const TempFile locked("locked.yaml", "surprise: {xi: 0.5}\n");
+    std::filesystem::permissions(locked.path(), std::filesystem::perms::none);
+    if (std::ifstream(locked.path()).is_open()) GTEST_SKIP() << "running as root: permissions do not lock a file";
+    EXPECT_TRUE(Contains(error_of([&] { load_config(locked.path()); }),
+                         locked.path().string() + ": cannot open the file: Permission denied"));
+}
+
+TEST(Config, LoadConfigReadsAFileAndNamesItInRangeErrors) {
+    const TempFile good("good.yaml", "surprise:\n  xi: 0.5\n");
+    EXPECT_FLOAT_EQ(load_config(good.path()).surprise.B, 2.0f);
+
+    const TempFile bad("bad.yaml", "surprise:\n  xi: 1.5\n");
+    EXPECT_EQ(error_of([&] { load_config(bad.path()); }),
+              bad.path().string() + ": surprise.xi = 1.5 is out of range: allowed 0 < xi < 1");
+}
+
+TEST(Config, ExampleFileHoldsEveryKeyAtItsDefault) {
+    const auto example = std::filesystem::path(SACCADE_SOURCE_DIR) / "examples" / "attention.yaml";
+    expect_same(load_config(example), Config{});
+}
+
+}  // namespace
+}  // namespace saccade

@@ -1,0 +1,210 @@
+// Each CPU pass on inputs whose answer is known.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "cpu/passes.hpp"
+#include "saccade/saccade.hpp"
+
+namespace saccade {
+namespace {
+
+std::vector<cv::Size> pyramid_sizes(cv::Size size, int levels) {
+    std::vector<cv::Size> sizes{size};
+    cv::Mat level(size, CV_32FC3, cv::Scalar::all(0.5)), next;
+    for (int l = 1; l < levels; ++l) {
+        cpu::pyr_down(level, next);
+        EXPECT_EQ(next.size(), cpu::pyr_down_size(level.size()));
+        sizes.push_back(next.size());
+        level = next.clone();
+    }
+    return sizes;
+}
+
+TEST(PyrDown, LevelSizesOf640x480GoDownTo2x1) {
+    const std::vector<cv::Size> expected{{640, 480}, {320, 240}, {160, 120}, {80, 60}, {40, 30},
+                                         {20, 15},   {10, 7},    {5, 3},     {2, 1}};
+    EXPECT_EQ(pyramid_sizes({640, 480}, 9), expected);
+}
+
+TEST(PyrDown, LevelSizesOfOddFramesAreFloored) {
+    const std::vector<cv::Size> expected{{641, 479}, {320, 239}, {160, 119}, {80, 59}, {40, 29},
+                                         {20, 14},   {10, 7},    {5, 3},     {2, 1}};
+    EXPECT_EQ(pyramid_sizes({641, 479}, 9), expected);
+    EXPECT_EQ(pyramid_sizes({333, 257}, 9).back(), cv::Size(1, 1));
+}
+
+// An impulse through the blur and decimation gives the [1 4 6 4 1]/16 taps.
+TEST(PyrDown, BlurKernelIsBinomialWithReflect101Border) {
+    cv::Mat src(16, 16, CV_32F, cv::Scalar(0)), dst;
+    src.at<float>(8, 8) = 1;  // even position: lands on dst(4,4) with the centre tap
+    cpu::pyr_down(src, dst);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 4), 6.f / 16 * 6.f / 16);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 5), 6.f / 16 * 1.f / 16);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 3), 6.f / 16 * 1.f / 16);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 6), 0.f);
+    src.setTo(0);
+    src.at<float>(8, 9) = 1;  // odd position: the two 4/16 taps
+    cpu::pyr_down(src, dst);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 4), 6.f / 16 * 4.f / 16);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 5), 6.f / 16 * 4.f / 16);
+    src.setTo(0);
+    src.at<float>(8, 1) = 1;  // reflect-101 mirrors column 1 to column −1: 4/16 twice at dst column 0
+    cpu::pyr_down(src, dst);
+    EXPECT_FLOAT_EQ(dst.at<float>(4, 0), 6.f / 16 * 8.f / 16);
+}
+
+cv::Vec3f channels_of(const cv::Vec3b& bgr, const cv::Vec3b& brightest = {255, 255, 255}) {
+    cv::Mat image(1, 2, CV_8UC3), out;
+    image.at<cv::Vec3b>(0, 0) = bgr;
+    image.at<cv::Vec3b>(0, 1) = brightest;
+    cpu::channels(image, ChannelsConfig{}, out);
+    return out.at<cv::Vec3f>(0, 0);
+}
+
+TEST(Channels, FormulasOnChosenPixels) {
+    // Pure red: I = 1/3, r = 3, R = 3, G = B = Y = 0.
+    const cv::Vec3f red = channels_of({0, 0, 255});
+    EXPECT_FLOAT_EQ(red[0], 1.f / 3);
+    EXPECT_FLOAT_EQ(red[1], 3.f);
+    EXPECT_FLOAT_EQ(red[2], 0.f);
+    // Yellow: r = g = 1.5, R = G = 0.75, B = 0, Y = 1.5 → RG = 0, BY = −1.5.
+    const cv::Vec3f yellow = channels_of({0, 255, 255});
+    EXPECT_FLOAT_EQ(yellow[0], 2.f / 3);
+    EXPECT_NEAR(yellow[1], 0.f, 1e-6);
+    EXPECT_FLOAT_EQ(yellow[2], -1.5f);
+    // Blue: B = 3, Y = max(0, 0 − 3) = 0 → BY = 3; G = R = 0.
+    const cv::Vec3f blue = channels_of({255, 0, 0});
+    EXPECT_FLOAT_EQ(blue[2], 3.f);
+    EXPECT_FLOAT_EQ(blue[1], 0.f);
+    // Grey has no hue.
+    const cv::Vec3f grey = channels_of({128, 128, 128});
+    EXPECT_NEAR(grey[0], 128.f / 255, 1e-6);
+    EXPECT_FLOAT_EQ(grey[1], 0.f);
+    EXPECT_FLOAT_EQ(grey[2], 0.f);
+}
+
+TEST(Channels, HueIsZeroBelowATenthOfTheBrightestIntensity) {
+    const cv::Vec3f dark_red = channels_of({0, 0, 60});  // I = 0.078 < 0.1 · 1
+    EXPECT_NEAR(dark_red[0], 60.f / 765, 1e-6);
+    EXPECT_FLOAT_EQ(dark_red[1], 0.f);
+    const cv::Vec3f same_but_darker_scene = channels_of({0, 0, 60}, {0, 0, 90});  // threshold 0.1 · 90/765
+    EXPECT_FLOAT_EQ(same_but_darker_scene[1], 3.f);
+}
+
+cv::Mat gaussian_peak(cv::Size size, cv::Point centre, float sigma, float height) {
+    cv::Mat map(size, CV_32F);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            const float d2 = static_cast<float>((x - centre.x) * (x - centre.x) + (y - centre.y) * (y - centre.y));
+            map.at<float>(y, x) = height * std::exp(-d2 / (2 * sigma * sigma));
+        }
+    return map;
+}
+
+TEST(Normalize, PromotesOneStrongPeakOverManyEqualPeaks) {
+    const cv::Size size(80, 60);
+    cv::Mat one = gaussian_peak(size, {40, 30}, 3, 1.0f) + gaussian_peak(size, {10, 10}, 3, 0.05f);
+    cv::Mat many(size, CV_32F, cv::Scalar(0));
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) many += gaussian_peak(size, {10 + 20 * i, 10 + 20 * j}, 3, 1.0f);
+    cv::Mat n_one, n_many;
+    const NormalizeConfig config;
+    cpu::normalize(one, config, n_one);
+    cpu::normalize(many, config, n_many);
+    double max_one = 0, max_many = 0, min_one = 1;
+    cv::minMaxLoc(n_one, &min_one, &max_one);
+    cv::minMaxLoc(n_many, nullptr, &max_many);
+    EXPECT_NEAR(max_one, config.M, 1e-5);  // the faint peak is under the threshold: m̄ = 0
+    EXPECT_NEAR(min_one, 0, 1e-6);
+    EXPECT_LT(max_many, 0.01 * max_one);    // m̄ ≈ M: the many equal peaks cancel out
+}
+
+TEST(Normalize, WeightsByTheMeanOfTheOtherLocalMaxima) {
+    cv::Mat map(20, 20, CV_32F, cv::Scalar(0)), out;
+    map.at<float>(5, 5) = 4;  // global maximum → M
+    map.at<float>(14, 14) = 2;  // → 0.5 M: m̄ = 0.5, factor (1 − 0.5)² = 0.25
+    cpu::normalize(map, NormalizeConfig{}, out);
+    EXPECT_FLOAT_EQ(out.at<float>(5, 5), 0.25f);
+    EXPECT_FLOAT_EQ(out.at<float>(14, 14), 0.125f);
+}
+
+TEST(Normalize, ConstantMapBecomesZero) {
+    cv::Mat map(10, 10, CV_32F, cv::Scalar(3)), out;
+    cpu::normalize(map, NormalizeConfig{}, out);
+    EXPECT_EQ(cv::countNonZero(out), 0);
+}
+
+cv::Mat grating(cv::Size size, double theta_degrees, double wavelength) {
+    cv::Mat image(size, CV_32F);
+    const double t = theta_degrees * CV_PI / 180;
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x)
+            image.at<float>(y, x) = static_cast<float>(0.5 + 0.5 * std::cos(2 * CV_PI / wavelength * (x * std::cos(t) + y * std::sin(t))));
+    return image;
+}
+
+TEST(Gabor, RespondsMostToItsOwnOrientationAndNotToUniformLight) {
+    const GaborConfig config;
+    const auto kernels = cpu::make_gabor_kernels(config);
+    cv::Mat energy, scratch;
+    for (int theta = 0; theta < config.orientations; ++theta) {
+        std::vector<double> responses;
+        for (int other = 0; other < config.orientations; ++other) {
+            cpu::gabor(grating({64, 64}, 180.0 * theta / config.orientations, config.wavelength), kernels, other, energy, scratch);
+            responses.push_back(cv::mean(energy(cv::Rect(16, 16, 32, 32)))[0]);
+        }
+        const auto best = std::max_element(responses.begin(), responses.end()) - responses.begin();
+        EXPECT_EQ(best, theta) << "grating at " << 180 * theta / config.orientations << "°";
+    }
+    cpu::gabor(cv::Mat(32, 32, CV_32F, cv::Scalar(0.7)), kernels, 1, energy, scratch);
+    double peak = 0;
+    cv::minMaxLoc(energy, nullptr, &peak);
+    EXPECT_LT(peak, 1e-5);
+}
+
+TEST(InterpolateLevel, SamplesAtDyadicPixelCentres) {
+    // A ramp s(x) = x one level up: pixel x below samples it at x/2, where pyr_down took it from.
+    cv::Mat coarse(1, 4, CV_32F), fine;
+    for (int x = 0; x < 4; ++x) coarse.at<float>(0, x) = static_cast<float>(x);
+    cpu::interpolate_level(coarse, 1, {9, 2}, fine);  // 9 = 2·4 + 1: the floor-halved level is wider
+    EXPECT_FLOAT_EQ(fine.at<float>(0, 0), 0.f);
+    EXPECT_FLOAT_EQ(fine.at<float>(1, 1), 0.5f);
+    EXPECT_FLOAT_EQ(fine.at<float>(0, 5), 2.5f);
+    EXPECT_FLOAT_EQ(fine.at<float>(0, 8), 3.f);  // beyond the coarse level: its last column
+    cv::Mat down;
+    cpu::interpolate_level(fine, -1, {4, 1}, down);  // one level down: pixel x samples fine 2x
+    EXPECT_FLOAT_EQ(down.at<float>(0, 1), 1.0f);
+    EXPECT_FLOAT_EQ(down.at<float>(0, 3), 3.0f);
+}
+
+TEST(CenterSurround, AbsoluteDifferenceWithTheInterpolatedSurround) {
+    cv::Mat center(8, 8, CV_32F, cv::Scalar(0.25)), surround(1, 1, CV_32F, cv::Scalar(1.0)), out, scratch;
+    center.at<float>(3, 3) = 2;
+    cpu::center_surround(center, surround, 3, out, scratch);
+    EXPECT_FLOAT_EQ(out.at<float>(0, 0), 0.75f);
+    EXPECT_FLOAT_EQ(out.at<float>(3, 3), 1.0f);
+}
+
+TEST(AcrossScaleSum, InterpolatesToTheMapLevelAndAdds) {
+    cv::Mat fine(8, 8, CV_32F, cv::Scalar(1)), coarse(4, 4, CV_32F, cv::Scalar(2)), sum, scratch;
+    cpu::across_scale_sum({{&fine, 3}, {&coarse, 4}}, 4, {4, 4}, sum, scratch);
+    EXPECT_EQ(sum.size(), cv::Size(4, 4));
+    EXPECT_FLOAT_EQ(sum.at<float>(2, 1), 3.f);
+}
+
+TEST(Saliency, IsTheWeightedMeanOfTheNormalisedConspicuityMaps) {
+    std::array<cv::Mat, 3> conspicuity;
+    for (int f = 0; f < 3; ++f) {
+        conspicuity[f] = cv::Mat(10, 10, CV_32F, cv::Scalar(0));
+        conspicuity[f].at<float>(2 + 3 * f, 2) = 1 + f;  // one peak each: N gives M there
+    }
+    cv::Mat S, scratch;
+    cpu::saliency(conspicuity, WeightsConfig{1, 1, 2}, NormalizeConfig{}, S, scratch);
+    EXPECT_FLOAT_EQ(S.at<float>(2, 2), 0.25f);
+    EXPECT_FLOAT_EQ(S.at<float>(5, 2), 0.25f);
+    EXPECT_FLOAT_EQ(S.at<float>(8, 2), 0.5f);
+}
+
+}  // namespace
+}  // namespace saccade

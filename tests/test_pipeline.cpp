@@ -1,0 +1,160 @@
+// The pipeline object: map shapes and ranges, the 42 feature maps, frame types, sizes, beliefs.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "saccade/saccade.hpp"
+#include "test_data.hpp"
+
+namespace saccade {
+namespace {
+
+cv::Mat sample_image() {
+    cv::Mat image = cv::imread(test::data_file("fruits.jpg").string());
+    EXPECT_FALSE(image.empty());
+    cv::resize(image, image, {640, 480});
+    return image;
+}
+
+void expect_finite_in(const cv::Mat& map, double lo, double hi) {
+    ASSERT_EQ(map.type(), CV_32F);
+    EXPECT_TRUE(cv::checkRange(map, true, nullptr, lo, hi + 1e-6));
+}
+
+TEST(Pipeline, MapsAtLevelFourWithTheirRanges) {
+    Pipeline pipeline(Config{});
+    const Maps& maps = pipeline.process(sample_image());
+    EXPECT_EQ(maps.input_size, cv::Size(640, 480));
+    EXPECT_EQ(maps.map_level, 4);
+    for (const cv::Mat& map : maps.conspicuity) {
+        EXPECT_EQ(map.size(), cv::Size(40, 30));
+        expect_finite_in(map, 0, 1e6);
+    }
+    EXPECT_EQ(maps.saliency.size(), cv::Size(40, 30));
+    expect_finite_in(maps.saliency, 0, 1);
+    double peak = 0;
+    cv::minMaxLoc(maps.saliency, nullptr, &peak);
+    EXPECT_GT(peak, 0.05);
+    EXPECT_EQ(cv::countNonZero(maps.surprise), 0) << "LS is zero on the first frame";
+    EXPECT_TRUE(maps.features.empty()) << "feature maps only on request";
+}
+
+TEST(Pipeline, FortyTwoFeatureMapsOnRequest) {
+    Pipeline pipeline(Config{}, Backend::cpu, {.keep_features = true});
+    const Maps& maps = pipeline.process(sample_image());
+    ASSERT_EQ(maps.features.size(), 42u);
+    std::map<std::string, int> per_channel;
+    for (const FeatureMap& f : maps.features) {
+        ++per_channel[f.name];
+        EXPECT_TRUE(f.surround - f.center == 3 || f.surround - f.center == 4) << f.name;
+        EXPECT_EQ(f.map.size(), cv::Size(640 >> f.center, 480 >> f.center)) << f.name << f.center;
+        expect_finite_in(f.map, 0, 1e6);
+    }
+    const std::map<std::string, int> expected{{"I", 6},  {"RG", 6},  {"BY", 6},   {"O0", 6},
+                                              {"O45", 6}, {"O90", 6}, {"O135", 6}};
+    EXPECT_EQ(per_channel, expected);
+}
+
+TEST(Pipeline, OddFrameSizes) {
+    Pipeline pipeline(Config{});
+    for (const cv::Size size : {cv::Size(641, 479), cv::Size(333, 257), cv::Size(256, 256)}) {
+        cv::Mat frame;
+        cv::resize(sample_image(), frame, size);
+        const Maps& maps = pipeline.process(frame);
+        EXPECT_EQ(maps.saliency.size(), cv::Size(size.width >> 4, size.height >> 4)) << size;
+        expect_finite_in(maps.saliency, 0, 1);
+        EXPECT_EQ(maps.frame_index, 0) << "a new size restarts the sequence";
+    }
+}
+
+TEST(Pipeline, RefusesFramesItCannotUseWithAReason) {
+    Pipeline pipeline(Config{});
+    auto message_of = [&](const cv::Mat& frame) {
+        try {
+            pipeline.process(frame);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message_of(cv::Mat()).find("empty"), std::string::npos);
+    EXPECT_NE(message_of(cv::Mat(100, 300, CV_8UC3)).find("256×256"), std::string::npos);
+    EXPECT_NE(message_of(cv::Mat(480, 640, CV_32FC3)).find("depth"), std::string::npos);
+    EXPECT_NE(message_of(cv::Mat(480, 640, CV_8UC2)).find("channels"), std::string::npos);
+}
+
+TEST(Pipeline, ConvertsGreySixteenBitAndBgra) {
+    Pipeline pipeline(Config{});
+    const cv::Mat bgr = sample_image();
+    cv::Mat grey, bgra, wide;
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(bgr, bgra, cv::COLOR_BGR2BGRA);
+    bgr.convertTo(wide, CV_16U, 257);
+    const cv::Mat reference = pipeline.process(bgr).saliency.clone();
+    pipeline.reset();
+    EXPECT_LT(cv::norm(pipeline.process(bgra).saliency, reference, cv::NORM_INF), 1e-6);
+    pipeline.reset();
+    EXPECT_LT(cv::norm(pipeline.process(wide).saliency, reference, cv::NORM_INF), 1e-6);
+    pipeline.reset();
+    const Maps& from_grey = pipeline.process(grey);
+    EXPECT_EQ(cv::countNonZero(from_grey.conspicuity[1]), 0) << "grey has no colour conspicuity";
+}
+
+TEST(Pipeline, SurpriseIsHigherForAnOnsetThanForAStaticScene) {
+    const cv::Mat background = sample_image();
+    cv::Mat onset = background.clone();
+    cv::circle(onset, {480, 120}, 30, cv::Scalar(255, 0, 255), cv::FILLED);
+    Pipeline pipeline(Config{});
+    pipeline.process(background);
+    cv::Mat static_ls = pipeline.process(background).surprise.clone();
+    pipeline.reset();
+    pipeline.process(background);
+    const Maps& maps = pipeline.process(onset);
+    double static_peak = 0, onset_peak = 0;
+    cv::Point where;
+    cv::minMaxLoc(static_ls, nullptr, &static_peak);
+    cv::minMaxLoc(maps.surprise, nullptr, &onset_peak, nullptr, &where);
+    EXPECT_GT(onset_peak, static_peak);
+    EXPECT_LT(cv::norm(maps.to_input(where) - cv::Point2f(480, 120)), 48.0);
+}
+
+TEST(Pipeline, ResetClearsTheBeliefs) {
+    Pipeline pipeline(Config{});
+    const cv::Mat frame = sample_image();
+    pipeline.process(frame);
+    EXPECT_GT(cv::countNonZero(pipeline.process(frame).surprise), 0);
+    pipeline.reset();
+    const Maps& maps = pipeline.process(frame);
+    EXPECT_EQ(maps.frame_index, 0);
+    EXPECT_EQ(cv::countNonZero(maps.surprise), 0);
+}
+
+TEST(Pipeline, SurpriseOverAVideoSequence) {
+    cv::VideoCapture video(test::data_file("vtest.avi").string());
+    ASSERT_TRUE(video.isOpened());
+    Pipeline pipeline(Config{});
+    cv::Mat frame;
+    for (int i = 0; i < 10 && video.read(frame); ++i) {
+        const Maps& maps = pipeline.process(frame);
+        expect_finite_in(maps.surprise, 0, 10);
+        EXPECT_EQ(maps.frame_index, i);
+    }
+}
+
+TEST(Attend, WinnersInDescendingOrderWithInhibitionOfReturn) {
+    cv::Mat map(30, 40, CV_32F, cv::Scalar(0));
+    map.at<float>(5, 5) = 1.0f;
+    map.at<float>(6, 6) = 0.9f;  // inside the first winner's IOR disk
+    map.at<float>(20, 30) = 0.5f;
+    const auto fixations = attend(map, {640, 480}, 5);
+    ASSERT_EQ(fixations.size(), 2u);
+    EXPECT_EQ(fixations[0].position, cv::Point2f(5 * 16, 5 * 16));
+    EXPECT_FLOAT_EQ(fixations[0].value, 1.0f);
+    EXPECT_EQ(fixations[1].position, cv::Point2f(30 * 16, 20 * 16));
+    EXPECT_THROW(attend(cv::Mat(), {640, 480}, 1), Error);
+}
+
+}  // namespace
+}  // namespace saccade
