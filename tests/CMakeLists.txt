@@ -12,3 +12,8 @@ target_compile_definitions(saccade_tests PRIVATE
   SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
 add_dependencies(saccade_tests saccade_cli)
 gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache")
+
+# The README's embedding example, built against the installed package in a temporary prefix.
+add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
+  -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDATA_DIR=${SACCADE_DATA_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_embed.cmake)

@@ -48,8 +48,9 @@ void normalize(const cv::Mat& src, const NormalizeConfig& config, cv::Mat& dst) 
         dst.setTo(0);
         return;
     }
-    const double scale = config.M / (hi - lo);
-    src.convertTo(dst, CV_32F, scale, -lo * scale);
+    // Subtract first, then scale: the minimum becomes exactly 0 and nothing goes below it.
+    cv::subtract(src, cv::Scalar(lo), dst);
+    dst *= config.M / (hi - lo);
     const float m_bar = mean_of_other_local_maxima(dst, config.local_max_threshold * config.M);
     dst *= (config.M - m_bar) * (config.M - m_bar);
 }

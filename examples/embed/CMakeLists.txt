@@ -1,0 +1,7 @@
+cmake_minimum_required(VERSION 3.22)
+project(embed LANGUAGES CXX)
+find_package(saccade REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS videoio)
+add_executable(embed main.cpp)
+target_compile_features(embed PRIVATE cxx_std_20)
+target_link_libraries(embed PRIVATE saccade::saccade opencv_videoio)

@@ -1,0 +1,22 @@
+#pragma once
+// The checks the `saccade` program makes on an input file before the library sees its frames.
+#include <filesystem>
+
+#include <opencv2/core.hpp>
+
+namespace saccade::cli {
+
+// Whether the extension names an image format OpenCV reads; any other file is tried as a video.
+bool has_image_extension(const std::filesystem::path& path);
+
+// Throws saccade::Error unless `path` is an existing, non-empty, readable regular file.
+void check_input_file(const std::filesystem::path& path);
+
+// Reads an image grey or colour, 8 or 16 bits, as stored: the library converts it. Unlike
+// IMREAD_UNCHANGED this applies the EXIF orientation, so that positions refer to the upright image;
+// an alpha channel is dropped (saliency has no use for it).
+// Throws saccade::Error for a file that is not a complete image. OpenCV decodes a truncated JPEG
+// or PNG with no more than a libjpeg/libpng warning, so their end markers are checked first.
+cv::Mat read_image(const std::filesystem::path& path);
+
+}  // namespace saccade::cli

@@ -1,0 +1,48 @@
+// The `saccade` program: one CLI11 subcommand per job. Any failure is one line on stderr,
+// "saccade: <message>", and exit status 2 (DESIGN.md, Conventions).
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "saliency_command.hpp"
+
+namespace {
+
+constexpr int failure_status = 2;
+
+// stdout carries the results (JSON lines): warnings and notices go to stderr.
+void log_to_stderr() {
+    auto logger = spdlog::stderr_color_mt("saccade");
+    logger->set_pattern("%n: %l: %v");
+    spdlog::set_default_logger(logger);
+}
+
+// Some messages (OpenCV's among them) span lines; the convention is one line per error.
+std::string one_line(std::string message) {
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    std::ranges::replace(message, '\n', ' ');
+    return message;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    log_to_stderr();
+    CLI::App app{"saccade: where a camera looks next (Itti-Koch saliency and Bayesian local surprise)."};
+    app.require_subcommand(1);
+    saccade::cli::add_saliency_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+        return app.exit(error) == 0 ? 0 : failure_status;  // --help is a ParseError with status 0
+    } catch (const std::exception& error) {
+        std::cerr << "saccade: " << one_line(error.what()) << '\n';
+        return failure_status;
+    }
+    return 0;
+}

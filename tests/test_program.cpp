@@ -1,0 +1,338 @@
+// The `saccade` program end to end: the real binary on the sample data and on broken inputs,
+// each test in a fresh folder under the system's temporary directory.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "test_data.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int map_level = 4;  // the default configuration's
+constexpr int failure_status = 2;
+
+std::string read_text(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void write_text(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+
+// For the shell: single quotes (the paths here contain none).
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+struct ProgramResult {
+    int status = -1;
+    std::string out;
+    std::string err;
+
+    std::vector<json> records() const {
+        std::vector<json> lines;
+        std::istringstream stream(out);
+        for (std::string line; std::getline(stream, line);) lines.push_back(json::parse(line));
+        return lines;
+    }
+    // The program's own message comes last, after any warnings of the decoders.
+    std::string last_error_line() const {
+        std::istringstream stream(err);
+        std::string last;
+        for (std::string line; std::getline(stream, line);)
+            if (!line.empty()) last = line;
+        return last;
+    }
+};
+
+void expect_failure(const ProgramResult& result, const std::string& message_part) {
+    EXPECT_EQ(result.status, failure_status) << result.err;
+    const std::string message = result.last_error_line();
+    EXPECT_EQ(message.rfind("saccade: ", 0), 0u) << message;
+    EXPECT_NE(message.find(message_part), std::string::npos) << "expected '" << message_part << "' in: " << message;
+}
+
+constexpr float largest = std::numeric_limits<float>::max();
+
+// A float map at the map level whose values are finite and within [low, high]; the spec bounds
+// only S (to [0, M]), so by default only finiteness is checked.
+void expect_map(const fs::path& file, cv::Size input_size, float low = -largest, float high = largest) {
+    SCOPED_TRACE(file.string());
+    const cv::Mat map = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    ASSERT_FALSE(map.empty());
+    EXPECT_EQ(map.type(), CV_32F);
+    EXPECT_EQ(map.size(), cv::Size(input_size.width >> map_level, input_size.height >> map_level));
+    cv::Point bad;
+    // checkRange excludes its maximum.
+    EXPECT_TRUE(cv::checkRange(map, true, &bad, low, std::nextafter(high, largest)))
+        << "value " << map.at<float>(bad) << " at " << bad;
+}
+
+void expect_record(const json& record, const fs::path& input, long frame, cv::Size input_size) {
+    for (const char* key :
+         {"input", "frame", "width", "height", "map_width", "map_height", "fixations", "surprise_peak"})
+        EXPECT_TRUE(record.contains(key)) << key;
+    EXPECT_EQ(record["input"], input.string());
+    EXPECT_EQ(record["frame"], frame);
+    EXPECT_EQ(record["width"], input_size.width);
+    EXPECT_EQ(record["height"], input_size.height);
+    EXPECT_EQ(record["map_width"], input_size.width >> map_level);
+    EXPECT_EQ(record["map_height"], input_size.height >> map_level);
+    ASSERT_TRUE(record["fixations"].is_array());
+    EXPECT_FALSE(record["fixations"].empty());
+    for (const json& fixation : record["fixations"]) {
+        EXPECT_GE(fixation["x"], 0.0);
+        EXPECT_LT(fixation["x"], input_size.width);
+        EXPECT_GE(fixation["y"], 0.0);
+        EXPECT_LT(fixation["y"], input_size.height);
+        EXPECT_GE(fixation["value"], 0.0);
+    }
+}
+
+// The first `count` frames of vtest.avi as an MJPG AVI: a short video keeps the tests fast.
+cv::Size write_test_video(const fs::path& file, int count) {
+    cv::VideoCapture source(saccade::test::data_file("vtest.avi").string());
+    cv::VideoWriter writer;
+    cv::Mat frame;
+    for (int i = 0; i < count && source.read(frame); ++i) {
+        if (!writer.isOpened())
+            writer.open(file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, frame.size());
+        writer.write(frame);
+    }
+    return frame.size();
+}
+
+fs::path frame_file(const fs::path& folder, int frame, const std::string& map_name) {
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%06d_%s.tiff", frame, map_name.c_str());
+    return folder / name;
+}
+
+class ProgramTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+        std::string name = std::string(test->test_suite_name()) + "_" + test->name();
+        std::ranges::replace(name, '/', '_');  // parameterised tests
+        folder_ = fs::temp_directory_path() / ("saccade_program_" + std::to_string(getpid()) + "_" + name);
+        fs::remove_all(folder_);
+        fs::create_directories(folder_);
+    }
+    void TearDown() override { fs::remove_all(folder_); }
+
+    fs::path temp(const std::string& name) const { return folder_ / name; }
+    fs::path out() const { return folder_ / "out"; }
+
+    ProgramResult run(const std::string& arguments) const {
+        const fs::path out_file = temp("stdout.txt");
+        const fs::path err_file = temp("stderr.txt");
+        const std::string command =
+            quoted(SACCADE_PROGRAM) + " " + arguments + " >" + quoted(out_file) + " 2>" + quoted(err_file);
+        const int status = std::system(command.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out_file), read_text(err_file)};
+    }
+
+    ProgramResult saliency(std::initializer_list<fs::path> inputs, const std::string& options = "") const {
+        std::string arguments = "saliency";
+        for (const fs::path& input : inputs) arguments += " " + quoted(input);
+        return run(arguments + " --out " + quoted(out()) + " " + options);
+    }
+
+private:
+    fs::path folder_;
+};
+
+class ProgramImageTest : public ProgramTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(ProgramImageTest, WritesFloatMapsHeatmapAndOneRecord) {
+    const fs::path input = saccade::test::data_file(GetParam());
+    const cv::Size size = cv::imread(input.string()).size();
+    const ProgramResult result = saliency({input});
+    ASSERT_EQ(result.status, 0) << result.err;
+
+    const fs::path folder = out() / input.stem();
+    expect_map(folder / "saliency.tiff", size, 0.0f, 1.0f);
+    for (const char* feature : {"intensity", "color", "orientation"})
+        expect_map(folder / ("conspicuity_" + std::string(feature) + ".tiff"), size);
+    const cv::Mat heatmap = cv::imread((folder / "heatmap.png").string(), cv::IMREAD_UNCHANGED);
+    EXPECT_EQ(heatmap.size(), size);
+    EXPECT_EQ(heatmap.type(), CV_8UC3);
+
+    const std::vector<json> records = result.records();
+    ASSERT_EQ(records.size(), 1u);
+    expect_record(records[0], input, 0, size);
+    EXPECT_LE(records[0]["fixations"].size(), 5u);
+    EXPECT_TRUE(records[0]["surprise_peak"].is_null());
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleImages, ProgramImageTest, ::testing::Values("fruits.jpg", "smarties.png"));
+
+TEST_F(ProgramTest, FixationsOptionSetsTheCount) {
+    const ProgramResult result = saliency({saccade::test::data_file("fruits.jpg")}, "--fixations 2");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.records().at(0)["fixations"].size(), 2u);
+}
+
+TEST_F(ProgramTest, VideoWritesEveryFrameAndItsSurprisePeak) {
+    const fs::path video = temp("short.avi");
+    const int frames = 12;
+    const cv::Size size = write_test_video(video, frames);
+    const ProgramResult result = saliency({video});
+    ASSERT_EQ(result.status, 0) << result.err;
+
+    const std::vector<json> records = result.records();
+    ASSERT_EQ(records.size(), static_cast<std::size_t>(frames));
+    for (int frame = 0; frame < frames; ++frame) {
+        SCOPED_TRACE(frame);
+        expect_map(frame_file(out() / "short", frame, "saliency"), size, 0.0f, 1.0f);
+        expect_map(frame_file(out() / "short", frame, "surprise"), size);
+        const json& record = records[frame];
+        expect_record(record, video, frame, size);
+        if (frame == 0) {
+            EXPECT_TRUE(record["surprise_peak"].is_null());
+            continue;
+        }
+        ASSERT_TRUE(record["surprise_peak"].is_object());
+        EXPECT_GE(record["surprise_peak"]["bits"], 0.0);
+        EXPECT_GE(record["surprise_peak"]["x"], 0.0);
+        EXPECT_LT(record["surprise_peak"]["x"], size.width);
+        EXPECT_GE(record["surprise_peak"]["y"], 0.0);
+        EXPECT_LT(record["surprise_peak"]["y"], size.height);
+    }
+}
+
+TEST_F(ProgramTest, EveryWritesEveryNthFrameButPrintsAll) {
+    const fs::path video = temp("short.avi");
+    write_test_video(video, 5);
+    const ProgramResult result = saliency({video}, "--every 2");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.records().size(), 5u);
+    for (int frame = 0; frame < 5; ++frame) {
+        EXPECT_EQ(fs::exists(frame_file(out() / "short", frame, "saliency")), frame % 2 == 0) << frame;
+        EXPECT_EQ(fs::exists(frame_file(out() / "short", frame, "surprise")), frame % 2 == 0) << frame;
+    }
+}
+
+TEST_F(ProgramTest, AcceptsGrey16BitAndFourChannelPng) {
+    const cv::Mat colour = cv::imread(saccade::test::data_file("fruits.jpg").string());
+    cv::Mat grey, deep, bgra;
+    cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+    colour.convertTo(deep, CV_16U, 257.0);
+    cv::cvtColor(colour, bgra, cv::COLOR_BGR2BGRA);
+    ASSERT_TRUE(cv::imwrite(temp("grey.png").string(), grey));
+    ASSERT_TRUE(cv::imwrite(temp("deep.png").string(), deep));
+    ASSERT_TRUE(cv::imwrite(temp("bgra.png").string(), bgra));
+    ASSERT_EQ(cv::imread(temp("deep.png").string(), cv::IMREAD_UNCHANGED).depth(), CV_16U);
+
+    const ProgramResult result = saliency({temp("grey.png"), temp("deep.png"), temp("bgra.png")});
+    EXPECT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.records().size(), 3u);
+}
+
+TEST_F(ProgramTest, RefusesAMissingFile) { expect_failure(saliency({temp("missing.jpg")}), "no such file"); }
+
+TEST_F(ProgramTest, RefusesATextFileNamedPng) {
+    write_text(temp("x.png"), "this is not an image\n");
+    expect_failure(saliency({temp("x.png")}), "not an image");
+}
+
+TEST_F(ProgramTest, RefusesAnEmptyFile) {
+    write_text(temp("empty.jpg"), "");
+    expect_failure(saliency({temp("empty.jpg")}), "empty");
+}
+
+TEST_F(ProgramTest, RefusesAnImageSmallerThanThePyramid) {
+    ASSERT_TRUE(cv::imwrite(temp("small.png").string(), cv::Mat(100, 100, CV_8UC3, cv::Scalar(10, 200, 30))));
+    expect_failure(saliency({temp("small.png")}), "256");
+}
+
+TEST_F(ProgramTest, RefusesATruncatedJpeg) {
+    const std::string jpeg = read_text(saccade::test::data_file("fruits.jpg"));
+    write_text(temp("half.jpg"), jpeg.substr(0, jpeg.size() / 2));
+    expect_failure(saliency({temp("half.jpg")}), "truncated");
+}
+
+TEST_F(ProgramTest, RefusesAConfigurationValueOutOfRange) {
+    write_text(temp("attention.yaml"), "surprise:\n  xi: 2\n");
+    const ProgramResult result =
+        saliency({saccade::test::data_file("fruits.jpg")}, "--config " + quoted(temp("attention.yaml")));
+    expect_failure(result, "surprise.xi");
+}
+
+TEST_F(ProgramTest, RefusesAnUnknownBackend) {
+    expect_failure(saliency({saccade::test::data_file("fruits.jpg")}, "--backend abacus"), "abacus");
+}
+
+TEST_F(ProgramTest, RefusesAnOutputFolderThatCannotBeCreated) {
+    const ProgramResult result =
+        run("saliency " + quoted(saccade::test::data_file("fruits.jpg")) + " --out /proc/forbidden");
+    expect_failure(result, "/proc/forbidden");
+}
+
+TEST_F(ProgramTest, ReportsATruncatedVideoAfterWritingTheFramesBeforeTheBreak) {
+    const fs::path video = temp("cut.avi");
+    write_test_video(video, 20);
+    fs::resize_file(video, fs::file_size(video) * 6 / 10);
+    const ProgramResult result = saliency({video});
+    expect_failure(result, "frames");
+
+    const std::vector<json> records = result.records();
+    ASSERT_FALSE(records.empty());
+    EXPECT_LT(records.size(), 20u);
+    for (std::size_t frame = 0; frame < records.size(); ++frame) {
+        EXPECT_EQ(records[frame]["frame"], frame);
+        EXPECT_TRUE(fs::exists(frame_file(out() / "cut", static_cast<int>(frame), "saliency"))) << frame;
+        EXPECT_TRUE(fs::exists(frame_file(out() / "cut", static_cast<int>(frame), "surprise"))) << frame;
+    }
+}
+
+TEST_F(ProgramTest, StopsAtTheFirstBadInputKeepingEarlierOutputs) {
+    const fs::path good = saccade::test::data_file("fruits.jpg");
+    const ProgramResult result = saliency({good, temp("missing.png"), saccade::test::data_file("smarties.png")});
+    expect_failure(result, "missing.png");
+    EXPECT_EQ(result.records().size(), 1u);
+    EXPECT_TRUE(fs::exists(out() / "fruits" / "saliency.tiff"));
+    EXPECT_FALSE(fs::exists(out() / "smarties"));
+}
+
+TEST_F(ProgramTest, RefusesAnUnknownOption) {
+    const ProgramResult result = saliency({saccade::test::data_file("fruits.jpg")}, "--bogus");
+    EXPECT_EQ(result.status, failure_status);
+    EXPECT_NE(result.err.find("--bogus"), std::string::npos) << result.err;
+}
+
+TEST_F(ProgramTest, RefusesAMissingSubcommand) { EXPECT_EQ(run("").status, failure_status); }
+
+TEST_F(ProgramTest, HelpNamesTheSubcommands) {
+    const ProgramResult result = run("--help");
+    EXPECT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.out.find("saliency"), std::string::npos) << result.out;
+}
+
+TEST_F(ProgramTest, SaliencyHelpExplainsEveryOption) {
+    const ProgramResult result = run("saliency --help");
+    EXPECT_EQ(result.status, 0) << result.err;
+    for (const char* option : {"INPUT", "--out", "--backend", "--config", "--fixations", "--every"})
+        EXPECT_NE(result.out.find(option), std::string::npos) << option << " in:\n" << result.out;
+}
+
+}  // namespace
