@@ -1,4 +1,7 @@
 #include <algorithm>
+#include <limits>
+
+#include <opencv2/core.hpp>
 
 #include "cpu/passes.hpp"
 
@@ -6,31 +9,26 @@ namespace saccade::cpu {
 
 namespace {
 
-bool is_local_max(const cv::Mat& map, int x, int y) {
-    const float v = map.at<float>(y, x);
-    for (int dy = -1; dy <= 1; ++dy) {
-        const int yy = y + dy;
-        if (yy < 0 || yy >= map.rows) continue;
-        const float* row = map.ptr<float>(yy);
-        for (int dx = -1; dx <= 1; ++dx) {
-            const int xx = x + dx;
-            if ((dx || dy) && xx >= 0 && xx < map.cols && row[xx] > v) return false;
-        }
-    }
-    return true;
-}
-
+// A local maximum is at least as large as each of its 8 neighbours; outside the map there are
+// none. Rows are padded by one pixel of −∞ so that the border needs no special case.
 // m̄: mean of the local maxima at or above `threshold`, the global maximum excluded.
-float mean_of_other_local_maxima(const cv::Mat& map, float threshold) {
+float mean_of_other_local_maxima(const cv::Mat& map, float threshold, cv::Mat& padded) {
+    cv::copyMakeBorder(map, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(-std::numeric_limits<float>::infinity()));
     double sum = 0;
     float largest = 0;
     int count = 0;
-    for (int y = 0; y < map.rows; ++y) {
-        const float* row = map.ptr<float>(y);
-        for (int x = 0; x < map.cols; ++x) {
-            if (row[x] < threshold || !is_local_max(map, x, y)) continue;
-            sum += row[x];
-            largest = std::max(largest, row[x]);
+    for (int y = 1; y <= map.rows; ++y) {
+        const float* above = padded.ptr<float>(y - 1);
+        const float* row = padded.ptr<float>(y);
+        const float* below = padded.ptr<float>(y + 1);
+        for (int x = 1; x <= map.cols; ++x) {
+            const float v = row[x];
+            if (v < threshold) continue;
+            if (v < row[x - 1] || v < row[x + 1] || v < above[x - 1] || v < above[x] || v < above[x + 1] ||
+                v < below[x - 1] || v < below[x] || v < below[x + 1])
+                continue;
+            sum += v;
+            largest = std::max(largest, v);
             ++count;
         }
     }
@@ -51,7 +49,8 @@ void normalize(const cv::Mat& src, const NormalizeConfig& config, cv::Mat& dst) 
     // Subtract first, then scale: the minimum becomes exactly 0 and nothing goes below it.
     cv::subtract(src, cv::Scalar(lo), dst);
     dst *= config.M / (hi - lo);
-    const float m_bar = mean_of_other_local_maxima(dst, config.local_max_threshold * config.M);
+    thread_local cv::Mat padded;  // one per worker thread, kept from frame to frame
+    const float m_bar = mean_of_other_local_maxima(dst, config.local_max_threshold * config.M, padded);
     dst *= (config.M - m_bar) * (config.M - m_bar);
 }
 
