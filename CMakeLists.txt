@@ -14,7 +14,7 @@ set(SACCADE_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Sample data
 
 include(GNUInstallDirs)
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect calib3d aruco)
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)

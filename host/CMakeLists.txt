@@ -2,6 +2,16 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(spdlog REQUIRED)
 
+# The host side: detectors (and, with the host issue, FOA, tracker and state machine).
+add_library(saccade_host STATIC
+  detection/detector.cpp
+  detection/cascade_detector.cpp
+  detection/aruco_detector.cpp
+)
+target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(saccade_host PUBLIC saccade opencv_objdetect opencv_aruco opencv_calib3d)
+target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
+
 # The `saccade` program.
 add_executable(saccade_cli
   main.cpp

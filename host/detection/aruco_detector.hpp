@@ -1,0 +1,40 @@
+#pragma once
+#include <string>
+
+#include <opencv2/aruco.hpp>
+
+#include "detection/detector.hpp"
+
+namespace saccade {
+
+struct PinholeCamera {
+    double fx = 525, fy = 525;   // focal lengths in pixels
+    double cx = 319.5, cy = 239.5;  // principal point
+    cv::Matx33d matrix() const { return {fx, 0, cx, 0, fy, cy, 0, 0, 1}; }
+};
+
+struct ArucoDetectorConfig {
+    std::string dictionary = "DICT_4X4_50";  // an OpenCV predefined ArUco dictionary
+    double marker_length = 0.2;              // side of the black square, metres
+    PinholeCamera camera;                    // for the 3-D pose; no lens distortion
+};
+
+// ArUco markers: the identity is the marker id, the position the marker centre in camera
+// coordinates from its pose.
+class ArucoDetector final : public Detector {
+public:
+    explicit ArucoDetector(const ArucoDetectorConfig& config);  // throws Error for an unknown dictionary
+    using Detector::detect;
+    std::vector<Detection> detect(const cv::Mat& image, cv::Rect region) override;
+
+private:
+    ArucoDetectorConfig config_;
+    cv::Ptr<cv::aruco::Dictionary> dictionary_;
+    cv::Ptr<cv::aruco::DetectorParameters> parameters_;
+    cv::Mat grey_;
+};
+
+// The OpenCV dictionary of that name ("DICT_4X4_50", "DICT_6X6_250", …); throws Error if unknown.
+cv::Ptr<cv::aruco::Dictionary> aruco_dictionary(const std::string& name);
+
+}  // namespace saccade

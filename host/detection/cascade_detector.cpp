@@ -1,0 +1,45 @@
+#include "detection/cascade_detector.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "saccade/error.hpp"
+
+namespace saccade {
+
+CascadeDetector::CascadeDetector(const CascadeDetectorConfig& config) : config_(config) {
+    if (!std::filesystem::is_regular_file(config.cascade))
+        throw Error("cascade file " + config.cascade.string() + " does not exist");
+    bool loaded = false;
+    try {
+        loaded = classifier_.load(config.cascade.string()) && !classifier_.empty();
+    } catch (const cv::Exception&) {  // a file that is XML but no cascade makes OpenCV throw
+    }
+    if (!loaded) throw Error("cascade file " + config.cascade.string() + " is not an OpenCV Haar or LBP cascade");
+}
+
+std::vector<Detection> CascadeDetector::detect(const cv::Mat& image, cv::Rect region) {
+    region = clip_to_image(image, region);
+    if (region.empty()) return {};
+    grey_crop(image, region, grey_);
+    const int side = std::min(region.width, region.height);
+    const double upscale = side < config_.upscale_below ? static_cast<double>(config_.upscale_below) / side : 1.0;
+    const cv::Mat* searched = &grey_;
+    if (upscale > 1.0) {
+        cv::resize(grey_, scaled_, {}, upscale, upscale, cv::INTER_LINEAR);
+        searched = &scaled_;
+    }
+    std::vector<cv::Rect> boxes;
+    std::vector<int> neighbours;
+    classifier_.detectMultiScale(*searched, boxes, neighbours, config_.scale_factor, config_.min_neighbors, 0,
+                                 {config_.min_size, config_.min_size});
+    std::vector<Detection> detections;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        const cv::Rect& b = boxes[i];
+        const cv::Rect box(region.x + cvRound(b.x / upscale), region.y + cvRound(b.y / upscale),
+                           cvRound(b.width / upscale), cvRound(b.height / upscale));
+        detections.push_back({config_.identity, box, static_cast<double>(neighbours[i]), std::nullopt});
+    }
+    return detections;
+}
+
+}  // namespace saccade

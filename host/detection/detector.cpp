@@ -1,0 +1,17 @@
+#include "detection/detector.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace saccade {
+
+cv::Rect clip_to_image(const cv::Mat& image, cv::Rect region) { return region & cv::Rect(0, 0, image.cols, image.rows); }
+
+void grey_crop(const cv::Mat& image, cv::Rect region, cv::Mat& grey) {
+    const cv::Mat crop = image(region);
+    if (crop.channels() == 1)
+        crop.copyTo(grey);
+    else
+        cv::cvtColor(crop, grey, crop.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+}
+
+}  // namespace saccade

@@ -1,0 +1,130 @@
+// The detectors on real data: the frontal-face cascade on Megamind.avi, ArUco on a rendered marker.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "detection/aruco_detector.hpp"
+#include "detection/cascade_detector.hpp"
+#include "saccade/error.hpp"
+#include "test_data.hpp"
+
+namespace saccade {
+namespace {
+
+const std::filesystem::path frontal_face = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+
+std::vector<cv::Mat> megamind_frames(int count, int step) {
+    cv::VideoCapture video(test::data_file("Megamind.avi").string());
+    std::vector<cv::Mat> frames;
+    cv::Mat frame;
+    for (int i = 0; static_cast<int>(frames.size()) < count && video.read(frame); ++i)
+        if (i % step == 0) frames.push_back(frame.clone());
+    EXPECT_EQ(static_cast<int>(frames.size()), count);
+    return frames;
+}
+
+TEST(CascadeDetector, FindsTheFaceInMegamindInTheWholeImageAndInARegionAroundIt) {
+    CascadeDetector detector({.cascade = frontal_face, .identity = 3});
+    int whole = 0, in_region = 0;
+    const auto frames = megamind_frames(12, 15);
+    for (const cv::Mat& frame : frames) {
+        const auto found = detector.detect(frame);
+        if (found.empty()) continue;
+        ++whole;
+        EXPECT_EQ(found[0].identity, 3);
+        // A region twice the face's size around it, as an FOA sized to the target would be.
+        const cv::Rect face = found[0].box;
+        const cv::Rect region(face.x - face.width / 2, face.y - face.height / 2, 2 * face.width, 2 * face.height);
+        const auto again = detector.detect(frame, region);
+        if (!again.empty() && (again[0].box & face).area() > face.area() / 2) ++in_region;
+    }
+    EXPECT_GE(whole, 9) << "of " << frames.size() << " frames";
+    EXPECT_GE(in_region, 0.8 * whole);
+}
+
+TEST(CascadeDetector, SearchesOnlyTheRegion) {
+    CascadeDetector detector({.cascade = frontal_face});
+    const cv::Mat frame = megamind_frames(2, 30)[1];
+    const auto found = detector.detect(frame);
+    ASSERT_FALSE(found.empty());
+    const cv::Rect face = found[0].box;
+    const cv::Rect elsewhere = face.x > frame.cols / 2 ? cv::Rect(0, 0, face.x - 1, frame.rows)
+                                                       : cv::Rect(face.br().x + 1, 0, frame.cols - face.br().x - 1, frame.rows);
+    for (const Detection& d : detector.detect(frame, elsewhere)) EXPECT_TRUE((d.box & elsewhere) == d.box);
+    EXPECT_TRUE(detector.detect(frame, {frame.cols + 10, 0, 20, 20}).empty()) << "a region outside the image";
+}
+
+TEST(CascadeDetector, RefusesAMissingOrInvalidCascadeFile) {
+    EXPECT_THROW(CascadeDetector({.cascade = "/nonexistent/cascade.xml"}), Error);
+    const auto bogus = std::filesystem::temp_directory_path() / "saccade_not_a_cascade.xml";
+    std::ofstream(bogus) << "<opencv_storage><nothing/></opencv_storage>\n";
+    try {
+        CascadeDetector detector({.cascade = bogus});
+        ADD_FAILURE() << "accepted a file without a cascade";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("not an OpenCV"), std::string::npos) << e.what();
+    }
+}
+
+// A marker of side L on a plane with a known pose, rendered through the pinhole camera.
+struct RenderedMarker {
+    cv::Mat image;
+    cv::Vec3d centre;  // camera coordinates, metres
+};
+
+RenderedMarker render_marker(int id, double length, cv::Vec3d centre, double yaw_degrees, const PinholeCamera& camera) {
+    const int side = 240, quiet = 40;  // marker pixels and a white quiet zone around them
+    cv::Mat marker;
+    cv::aruco::drawMarker(aruco_dictionary("DICT_4X4_50"), id, side, marker);
+    cv::copyMakeBorder(marker, marker, quiet, quiet, quiet, quiet, cv::BORDER_CONSTANT, cv::Scalar(255));
+    const double half = length / 2 * (side + 2.0 * quiet) / side;  // the quiet zone lies on the plane too
+    const std::vector<cv::Point3d> plane{{-half, -half, 0}, {half, -half, 0}, {half, half, 0}, {-half, half, 0}};
+    const cv::Vec3d rotation(0, yaw_degrees * CV_PI / 180, 0);
+    std::vector<cv::Point2d> projected;
+    cv::projectPoints(plane, rotation, centre, camera.matrix(), cv::noArray(), projected);
+    // The outer edges of the marker image: pixel centres are at integers, so its corners at −½.
+    const float w = static_cast<float>(marker.cols) - 0.5f, h = static_cast<float>(marker.rows) - 0.5f;
+    const std::vector<cv::Point2f> from{{-0.5f, -0.5f}, {w, -0.5f}, {w, h}, {-0.5f, h}};
+    const std::vector<cv::Point2f> to(projected.begin(), projected.end());
+    RenderedMarker rendered{cv::Mat(480, 640, CV_8UC1, cv::Scalar(90)), centre};
+    cv::warpPerspective(marker, rendered.image, cv::getPerspectiveTransform(from, to), rendered.image.size(),
+                        cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+    return rendered;
+}
+
+TEST(ArucoDetector, GivesTheIdentityAndThePoseOfARenderedMarker) {
+    const ArucoDetectorConfig config;
+    ArucoDetector detector(config);
+    for (const auto& [centre, yaw] : {std::pair{cv::Vec3d(0.10, -0.05, 1.5), 20.0}, std::pair{cv::Vec3d(-0.3, 0.1, 2.5), -35.0},
+                                      std::pair{cv::Vec3d(0.0, 0.0, 1.0), 0.0}}) {
+        const RenderedMarker rendered = render_marker(7, config.marker_length, centre, yaw, config.camera);
+        const auto found = detector.detect(rendered.image);
+        ASSERT_EQ(found.size(), 1u) << "marker at " << centre;
+        EXPECT_EQ(found[0].identity, 7);
+        ASSERT_TRUE(found[0].position.has_value());
+        // Within 2 % of the distance: corner localisation to a fraction of a pixel.
+        EXPECT_LT(cv::norm(*found[0].position - centre), 0.02 * cv::norm(centre)) << *found[0].position << " vs " << centre;
+    }
+}
+
+TEST(ArucoDetector, SearchesOnlyTheRegionAndReportsImageCoordinates) {
+    const ArucoDetectorConfig config;
+    ArucoDetector detector(config);
+    const RenderedMarker rendered = render_marker(11, config.marker_length, {0.25, 0.0, 1.5}, 10, config.camera);
+    const auto whole = detector.detect(rendered.image);
+    ASSERT_EQ(whole.size(), 1u);
+    const cv::Rect box = whole[0].box;
+    const cv::Rect around(box.x - 20, box.y - 20, box.width + 40, box.height + 40);
+    const auto inside = detector.detect(rendered.image, around);
+    ASSERT_EQ(inside.size(), 1u);
+    EXPECT_LE(cv::norm(inside[0].box.tl() - box.tl()), 1.0);
+    EXPECT_TRUE(detector.detect(rendered.image, {0, 0, box.x - 10, 480}).empty());
+    EXPECT_THROW(ArucoDetector({.dictionary = "DICT_9X9_1"}), Error);
+}
+
+}  // namespace
+}  // namespace saccade
