@@ -1,3 +1,16 @@
+# The host library: tracking and observation uncertainty, the attention state machine (the main
+# paper's Fig. 2) and FOA selection. Pure C++ on top of the library; the program links it.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(saccade_host STATIC
+  host_config.cpp
+)
+target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen)
+target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
+
+# The program's sources may be absent in a checkout that builds only the host library.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(spdlog REQUIRED)
@@ -14,3 +27,4 @@ target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_cli PRIVATE saccade opencv_imgcodecs opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

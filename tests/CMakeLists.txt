@@ -5,10 +5,12 @@ include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(saccade_tests ${test_sources})
 target_include_directories(saccade_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_tests PRIVATE saccade GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
+target_link_libraries(saccade_tests PRIVATE saccade saccade_host GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
 target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
-  SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
-add_dependencies(saccade_tests saccade_cli)
+  SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET saccade_cli)
+  target_compile_definitions(saccade_tests PRIVATE SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
+  add_dependencies(saccade_tests saccade_cli)
+endif()
 gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache")

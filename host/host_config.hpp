@@ -1,0 +1,63 @@
+#pragma once
+#include <string>
+
+namespace saccade {
+
+// The host's configuration, one plain struct tree like saccade::Config; the keys in error
+// messages are the field paths (`tracking.measurement_sigma`, `switching.L`, `foa.fraction`).
+// The main paper gives only the uncertainty threshold; every other default is our choice and
+// says why.
+
+// The Kalman filter over the target position (see kalman_filter.hpp). Units are those of the
+// measurement (pixels for x, y, scale in the image plane; metres in 3-D) and of one frame.
+struct TrackingConfig {
+    // σ_a of the white acceleration that the constant-velocity model leaves unexplained, per
+    // frame². It sets a floor under the uncertainty of a still target: every view then still
+    // tells what the noise hid, about ½·log2(1 + P⁻/σ_m²) bit per axis. With σ_m = 2 px the
+    // mean over a settled track was 0.05 bit at σ_a = 0, 0.08 at 0.001, 0.15 at 0.005 and 0.22
+    // at 0.01 (x, y, scale): above about 0.003 the paper's 0.12 bit is met only by chance.
+    // In the searching mode the robot stands and the target is still in the image.
+    float acceleration_sigma = 0.001f;
+    // σ of one detection on each axis: a few pixels for a box found by a detector.
+    float measurement_sigma = 2.0f;
+    // σ of the velocity before the first detection: nothing is known but that the target
+    // moves less than this many units a frame.
+    float initial_velocity_sigma = 10.0f;
+};
+
+// The transitions of the paper's Fig. 2 (see state_machine.hpp).
+struct SwitchingConfig {
+    // L: frames a lost target is still looked for at its last region (tt) before bottom-up
+    // search resumes (tb). Not given in the paper: a third of a second at 30 frames/s.
+    int L = 10;
+    // Observation uncertainty (bits) below which the target is known well enough to operate (t1);
+    // the paper's value.
+    float uncertainty_threshold = 0.12f;
+};
+
+// FOA selection from an attention map (see foa.hpp).
+struct FoaConfig {
+    // A region is the connected area around a maximum above this fraction of its value.
+    float fraction = 0.5f;
+    // Added on each side of the region's box, as a fraction of its side: a detector needs some
+    // context around the salient blob.
+    float margin = 0.25f;
+    // Bounds of the FOA's side in input pixels: below min_side a cascade detector has no room for
+    // its window, above max_side the FOA no longer saves work over the whole image.
+    int min_side = 32;
+    int max_side = 320;
+    // Share of the inhibition of return that survives each frame while the view is still:
+    // 1 inhibits an attended region until the camera moves, 0 only for the next selection.
+    float ior_decay = 0.9f;
+};
+
+struct HostConfig {
+    TrackingConfig tracking;
+    SwitchingConfig switching;
+    FoaConfig foa;
+};
+
+// Checks every value; throws saccade::Error naming `where`, the key and its allowed range.
+void validate(const HostConfig& config, const std::string& where = "host config");
+
+}  // namespace saccade
