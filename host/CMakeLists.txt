@@ -4,6 +4,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(saccade_host STATIC
   host_config.cpp
+  observation_uncertainty.cpp
+  kalman_filter.cpp
+  tracker.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen)
