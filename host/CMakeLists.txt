@@ -7,6 +7,7 @@ add_library(saccade_host STATIC
   observation_uncertainty.cpp
   kalman_filter.cpp
   tracker.cpp
+  state_machine.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen)
