@@ -8,6 +8,7 @@ add_library(saccade_host STATIC
   kalman_filter.cpp
   tracker.cpp
   state_machine.cpp
+  foa.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen)
