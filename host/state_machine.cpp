@@ -47,6 +47,11 @@ std::string to_string(Transition transition) {
     throw Error("to_string: unknown transition");
 }
 
+std::string to_string(const TransitionEvent& event) {
+    return "frame " + std::to_string(event.frame) + ": " + to_string(event.name) + " " + to_string(event.from) +
+           " -> " + to_string(event.to) + ", target " + std::to_string(event.target);
+}
+
 StateMachine::StateMachine(const SwitchingConfig& config, Task task)
     : config_(config), task_(std::move(task)), state_(task_.empty() ? State::BU_e : State::BU_s) {}
 

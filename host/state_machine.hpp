@@ -50,6 +50,9 @@ struct TransitionEvent {
     std::size_t target;  // index in the task of the target it concerns
 };
 
+// The log line of a transition: `frame 24: bt BU_s -> TD_s, target 0`.
+std::string to_string(const TransitionEvent& event);
+
 class StateMachine {
 public:
     // With a task the machine starts searching for its first target (BU_s); with an empty one

@@ -71,6 +71,7 @@ TEST(StateMachine, BtWhenTheTargetIsFoundInTheFoa) {
     expect_event(log[0], Transition::bt, 3, State::BU_s, State::TD_s, 0);
     EXPECT_EQ(machine.state(), State::TD_s);
     EXPECT_EQ(machine.frame(), 4);
+    EXPECT_EQ(to_string(log[0]), "frame 3: bt BU_s -> TD_s, target 0");
 }
 
 TEST(StateMachine, TtWhileLostForAtMostLFramesThenTb) {
