@@ -15,7 +15,7 @@ struct TrackingConfig {
     // frame². It sets a floor under the uncertainty of a still target: every view then still
     // tells what the noise hid, about ½·log2(1 + P⁻/σ_m²) bit per axis. With σ_m = 2 px the
     // mean over a settled track was 0.05 bit at σ_a = 0, 0.08 at 0.001, 0.15 at 0.005 and 0.22
-    // at 0.01 (x, y, scale): above about 0.003 the paper's 0.12 bit is met only by chance.
+    // at 0.01 (x, y, scale): above about 0.003 the mean exceeds the paper's 0.12 bit.
     // In the searching mode the robot stands and the target is still in the image.
     float acceleration_sigma = 0.001f;
     // σ of one detection on each axis: a few pixels for a box found by a detector.
