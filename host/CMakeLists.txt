@@ -1,6 +1,8 @@
 # The host library: tracking and observation uncertainty, the attention state machine (the main
-# paper's Fig. 2) and FOA selection. Pure C++ on top of the library; the program links it.
+# paper's Fig. 2), FOA selection and detection in the FOA. Pure C++ on top of the library; the
+# program links it.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS objdetect aruco calib3d)
 
 add_library(saccade_host STATIC
   host_config.cpp
@@ -9,9 +11,11 @@ add_library(saccade_host STATIC
   tracker.cpp
   state_machine.cpp
   foa.cpp
+  cascade_detector.cpp
+  aruco_detector.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen)
+target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
 target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
 
 # The program's sources may be absent in a checkout that builds only the host library.
