@@ -1,9 +1,10 @@
-# The host library: tracking and observation uncertainty, the attention state machine (the main
-# paper's Fig. 2), FOA selection and detection in the FOA. Pure C++ on top of the library; the
-# program links it.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS objdetect aruco calib3d)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)
 
+# The host library: detectors, tracking and observation uncertainty, the attention state machine
+# (the main paper's Fig. 2) and FOA selection. Pure C++ on top of the library; the program links it.
 add_library(saccade_host STATIC
   host_config.cpp
   observation_uncertainty.cpp
@@ -11,27 +12,12 @@ add_library(saccade_host STATIC
   tracker.cpp
   state_machine.cpp
   foa.cpp
-  cascade_detector.cpp
-  aruco_detector.cpp
-)
-target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
-target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
-
-# The program's sources may be absent in a checkout that builds only the host library.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(spdlog REQUIRED)
-
-# The host side: detectors (and, with the host issue, FOA, tracker and state machine).
-add_library(saccade_host STATIC
   detection/detector.cpp
   detection/cascade_detector.cpp
   detection/aruco_detector.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_host PUBLIC saccade opencv_objdetect opencv_aruco opencv_calib3d)
+target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
 target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
 
 # The `saccade` program.
@@ -46,4 +32,3 @@ target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_cli PRIVATE saccade opencv_imgcodecs opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-endif()

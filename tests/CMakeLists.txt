@@ -8,11 +8,9 @@ target_include_directories(saccade_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMA
 target_link_libraries(saccade_tests PRIVATE saccade saccade_host GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
 target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
-  SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-if(TARGET saccade_cli)
-  target_compile_definitions(saccade_tests PRIVATE SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
-  add_dependencies(saccade_tests saccade_cli)
-endif()
+  SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
+add_dependencies(saccade_tests saccade_cli)
 gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache")
 
 # The README's embedding example, built against the installed package in a temporary prefix.
