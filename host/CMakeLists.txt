@@ -1,10 +1,11 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(spdlog REQUIRED)
 
 # The host library: detectors, tracking and observation uncertainty, the attention state machine
-# (the main paper's Fig. 2) and FOA selection. Pure C++ on top of the library; the program links it.
+# (the main paper's Fig. 2), FOA selection and the simulated world. Pure C++ on top of the library; the program links it.
 add_library(saccade_host STATIC
   host_config.cpp
   observation_uncertainty.cpp
@@ -15,9 +16,14 @@ add_library(saccade_host STATIC
   detection/detector.cpp
   detection/cascade_detector.cpp
   detection/aruco_detector.cpp
+  world/trapezoid.cpp
+  world/robot.cpp
+  world/scene.cpp
+  world/props.cpp
+  world/world.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
+target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
 target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
 
 # The `saccade` program.

@@ -31,8 +31,10 @@ cv::Ptr<cv::aruco::Dictionary> aruco_dictionary(const std::string& name) {
 ArucoDetector::ArucoDetector(const ArucoDetectorConfig& config)
     : config_(config), dictionary_(aruco_dictionary(config.dictionary)), parameters_(cv::aruco::DetectorParameters::create()) {
     if (!(config.marker_length > 0)) throw Error("ArUco marker_length must be > 0 metres");
-    // Sub-pixel corners: the pose of a distant marker rests on a few pixels.
+    // Sub-pixel corners: the pose of a distant marker rests on a few pixels. A small window, so
+    // that the corner of a marker 20 pixels wide is not pulled towards its inner cells.
     parameters_->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+    parameters_->cornerRefinementWinSize = 2;
 }
 
 std::vector<Detection> ArucoDetector::detect(const cv::Mat& image, cv::Rect region) {

@@ -4,14 +4,9 @@
 #include <opencv2/aruco.hpp>
 
 #include "detection/detector.hpp"
+#include "pinhole_camera.hpp"
 
 namespace saccade {
-
-struct PinholeCamera {
-    double fx = 525, fy = 525;   // focal lengths in pixels
-    double cx = 319.5, cy = 239.5;  // principal point
-    cv::Matx33d matrix() const { return {fx, 0, cx, 0, fy, cy, 0, 0, 1}; }
-};
 
 struct ArucoDetectorConfig {
     std::string dictionary = "DICT_4X4_50";  // an OpenCV predefined ArUco dictionary
