@@ -1,7 +1,7 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 
 # The host library: detectors, tracking and observation uncertainty, the attention state machine
@@ -21,9 +21,11 @@ add_library(saccade_host STATIC
   world/scene.cpp
   world/props.cpp
   world/world.cpp
+  report/frame_record.cpp
+  report/annotate.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
+target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
 target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
 
 # The `saccade` program.

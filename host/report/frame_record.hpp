@@ -1,0 +1,36 @@
+#pragma once
+// One line of timeline.jsonl: what the host decided at a frame, in the form the reports read.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "state_machine.hpp"
+
+namespace saccade {
+
+struct DetectionRecord {
+    int identity = 0;
+    cv::Rect box;
+};
+
+struct FrameRecord {
+    long frame = 0;
+    State state = State::BU_e;
+    std::optional<cv::Rect> foa;
+    std::optional<std::string> target;          // the current target's name; none in BU_e
+    std::vector<DetectionRecord> detections;
+    std::optional<double> uncertainty_bits;     // none without a detection of the target
+    std::vector<std::string> transitions;       // names of the transitions fired at this frame
+    std::map<std::string, double> ms;           // stage → milliseconds
+};
+
+// {"frame", "mode", "state", "foa": {"x","y","w","h"} or null, "target", "detections",
+//  "uncertainty_bits", "transitions", "ms": {stage: ms}}; an infinite uncertainty (the first
+// view of a target) is written as null, as JSON has no infinity.
+nlohmann::ordered_json to_json(const FrameRecord& record);
+
+}  // namespace saccade
