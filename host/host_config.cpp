@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 
 #include "saccade/error.hpp"
 
@@ -39,10 +40,12 @@ struct Checker {
 
 void validate(const HostConfig& config, const std::string& where) {
     const Checker check{where};
-    const TrackingConfig& t = config.tracking;
-    check("tracking.acceleration_sigma", t.acceleration_sigma, t.acceleration_sigma >= 0, ">= 0");
-    check("tracking.measurement_sigma", t.measurement_sigma, t.measurement_sigma > 0, "> 0");
-    check("tracking.initial_velocity_sigma", t.initial_velocity_sigma, t.initial_velocity_sigma > 0, "> 0");
+    for (const auto& [prefix, k] : {std::pair{"tracking.image.", config.tracking.image}, {"tracking.space.", config.tracking.space}}) {
+        const std::string key(prefix);
+        check(key + "acceleration_sigma", k.acceleration_sigma, k.acceleration_sigma >= 0, ">= 0");
+        check(key + "measurement_sigma", k.measurement_sigma, k.measurement_sigma > 0, "> 0");
+        check(key + "initial_velocity_sigma", k.initial_velocity_sigma, k.initial_velocity_sigma > 0, "> 0");
+    }
 
     const SwitchingConfig& s = config.switching;
     check("switching.L", s.L, s.L >= 0, ">= 0");

@@ -8,21 +8,30 @@ namespace saccade {
 // The main paper gives only the uncertainty threshold; every other default is our choice and
 // says why.
 
-// The Kalman filter over the target position (see kalman_filter.hpp). Units are those of the
-// measurement (pixels for x, y, scale in the image plane; metres in 3-D) and of one frame.
-struct TrackingConfig {
+// The noises of a Kalman filter over the target position (see kalman_filter.hpp), in the units
+// of the measurement and per frame.
+struct KalmanConfig {
     // σ_a of the white acceleration that the constant-velocity model leaves unexplained, per
     // frame². It sets a floor under the uncertainty of a still target: every view then still
-    // tells what the noise hid, about ½·log2(1 + P⁻/σ_m²) bit per axis. With σ_m = 2 px the
-    // mean over a settled track was 0.05 bit at σ_a = 0, 0.08 at 0.001, 0.15 at 0.005 and 0.22
-    // at 0.01 (x, y, scale): above about 0.003 the mean exceeds the paper's 0.12 bit.
-    // In the searching mode the robot stands and the target is still in the image.
+    // tells what the noise hid, about ½·log2(1 + P⁻/σ_m²) bit per axis, and only the ratio
+    // σ_a/σ_m decides it. At σ_m = 2 px the mean over a settled track was 0.05 bit at σ_a = 0,
+    // 0.08 at 0.001, 0.15 at 0.005 and 0.22 at 0.01 (x, y, scale): above about 0.003 the mean
+    // exceeds the paper's 0.12 bit. In the searching mode the robot stands and the target is
+    // still in the image.
     float acceleration_sigma = 0.001f;
-    // σ of one detection on each axis: a few pixels for a box found by a detector.
+    // σ_m of one detection on each axis: a few pixels for a box found by a detector.
     float measurement_sigma = 2.0f;
     // σ of the velocity before the first detection: nothing is known but that the target
     // moves less than this many units a frame.
     float initial_velocity_sigma = 10.0f;
+};
+
+struct TrackingConfig {
+    // x, y and scale (√(width·height)) of a detection's box, in pixels.
+    KalmanConfig image;
+    // The 3-D position in the camera frame, in metres, where the detector gives depth (ArUco:
+    // about a centimetre at a metre); σ_a/σ_m as in the image plane, and so the same floor.
+    KalmanConfig space{.acceleration_sigma = 5e-6f, .measurement_sigma = 0.01f, .initial_velocity_sigma = 0.05f};
 };
 
 // The transitions of the paper's Fig. 2 (see state_machine.hpp).

@@ -8,7 +8,7 @@
 
 namespace saccade {
 
-KalmanFilter::KalmanFilter(const Eigen::VectorXd& z, const TrackingConfig& config) : n_(z.size()) {
+KalmanFilter::KalmanFilter(const Eigen::VectorXd& z, const KalmanConfig& config) : n_(z.size()) {
     if (n_ < 1) throw Error("Kalman filter: the measurement has no axes");
     const auto I = Eigen::MatrixXd::Identity(n_, n_);
     const double q = double(config.acceleration_sigma) * config.acceleration_sigma;

@@ -15,7 +15,7 @@ namespace saccade {
 class KalmanFilter {
 public:
     // Starts from a first measurement z: p = z with σ_m, v = 0 with config.initial_velocity_sigma.
-    KalmanFilter(const Eigen::VectorXd& z, const TrackingConfig& config);
+    KalmanFilter(const Eigen::VectorXd& z, const KalmanConfig& config);
 
     // One frame of the model: the predicted belief, prior to this frame's measurement.
     void predict();

@@ -15,7 +15,7 @@ namespace saccade {
 // less and less, so the uncertainty falls; a surprise (a jump) raises it.
 class Tracker {
 public:
-    explicit Tracker(const TrackingConfig& config) : config_(config) {}
+    explicit Tracker(const KalmanConfig& config) : config_(config) {}
 
     // A detection z this frame. The first one starts the track and returns +∞: against no
     // prior knowledge (a flat prior) any observation is infinitely informative. Later ones
@@ -32,7 +32,7 @@ public:
     const Gaussian& belief() const;
 
 private:
-    TrackingConfig config_;
+    KalmanConfig config_;
     std::optional<KalmanFilter> filter_;
 };
 

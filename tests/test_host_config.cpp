@@ -35,9 +35,9 @@ TEST(HostConfig, EachBadValueNamesItsKeyAndRange) {
         std::string message;
     };
     const Case cases[] = {
-        {[](HostConfig& c) { c.tracking.acceleration_sigma = -1; }, "tracking.acceleration_sigma = -1 is out of range: allowed >= 0"},
-        {[](HostConfig& c) { c.tracking.measurement_sigma = 0; }, "tracking.measurement_sigma = 0 is out of range: allowed > 0"},
-        {[](HostConfig& c) { c.tracking.initial_velocity_sigma = 0; }, "tracking.initial_velocity_sigma = 0 is out of range: allowed > 0"},
+        {[](HostConfig& c) { c.tracking.image.acceleration_sigma = -1; }, "tracking.image.acceleration_sigma = -1 is out of range: allowed >= 0"},
+        {[](HostConfig& c) { c.tracking.image.measurement_sigma = 0; }, "tracking.image.measurement_sigma = 0 is out of range: allowed > 0"},
+        {[](HostConfig& c) { c.tracking.space.initial_velocity_sigma = 0; }, "tracking.space.initial_velocity_sigma = 0 is out of range: allowed > 0"},
         {[](HostConfig& c) { c.switching.L = -1; }, "switching.L = -1 is out of range: allowed >= 0"},
         {[](HostConfig& c) { c.switching.uncertainty_threshold = 0; }, "switching.uncertainty_threshold = 0 is out of range: allowed > 0"},
         {[](HostConfig& c) { c.foa.fraction = 1.5f; }, "foa.fraction = 1.5 is out of range: allowed (0, 1]"},
@@ -52,8 +52,8 @@ TEST(HostConfig, EachBadValueNamesItsKeyAndRange) {
         EXPECT_EQ(validation_error(config), "host.yaml: " + c.message);
     }
     HostConfig not_a_number;
-    not_a_number.tracking.measurement_sigma = nan;
-    EXPECT_EQ(validation_error(not_a_number), "host.yaml: tracking.measurement_sigma = nan is out of range: allowed > 0");
+    not_a_number.tracking.space.measurement_sigma = nan;
+    EXPECT_EQ(validation_error(not_a_number), "host.yaml: tracking.space.measurement_sigma = nan is out of range: allowed > 0");
     HostConfig infinite;
     infinite.switching.uncertainty_threshold = inf;
     EXPECT_EQ(validation_error(infinite), "host.yaml: switching.uncertainty_threshold = inf is out of range: allowed > 0");

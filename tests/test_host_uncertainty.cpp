@@ -106,7 +106,7 @@ int frames_to_certainty(Tracker& tracker, NoisyDetector& detect, Truth truth, in
 }
 
 TEST(KalmanTracker, FirstObservationIsInfinitelyInformative) {
-    Tracker tracker(TrackingConfig{});
+    Tracker tracker(KalmanConfig{});
     EXPECT_FALSE(tracker.tracking());
     EXPECT_THROW(tracker.belief(), Error);
     EXPECT_EQ(tracker.observe(Eigen::Vector3d(320, 240, 48)), std::numeric_limits<double>::infinity());
@@ -116,8 +116,8 @@ TEST(KalmanTracker, FirstObservationIsInfinitelyInformative) {
 }
 
 TEST(KalmanTracker, StillTargetFallsBelowThresholdWithinBoundedFrames) {
-    Tracker tracker(TrackingConfig{});
-    NoisyDetector detect(TrackingConfig{}.measurement_sigma);
+    Tracker tracker(KalmanConfig{});
+    NoisyDetector detect(KalmanConfig{}.measurement_sigma);
     const Eigen::Vector3d target(320, 240, 48);
     const int frames = frames_to_certainty(tracker, detect, [&](int) { return target; }, 100);
     // Not at once: the first views are informative (the paper needed 35 frames).
@@ -146,8 +146,8 @@ double mean_bits(Tracker& tracker, NoisyDetector& detect, const Eigen::Vector3d&
 }
 
 TEST(KalmanTracker, JumpOfTheTargetRaisesUncertainty) {
-    Tracker tracker(TrackingConfig{});
-    NoisyDetector detect(TrackingConfig{}.measurement_sigma);
+    Tracker tracker(KalmanConfig{});
+    NoisyDetector detect(KalmanConfig{}.measurement_sigma);
     const Eigen::Vector3d target(320, 240, 48);
     for (int i = 0; i < 100; ++i) tracker.observe(detect(target));
     const double before = mean_bits(tracker, detect, target, 50);
@@ -157,8 +157,8 @@ TEST(KalmanTracker, JumpOfTheTargetRaisesUncertainty) {
 }
 
 TEST(KalmanTracker, ConstantVelocityTargetBecomesCertainAndItsVelocityKnown) {
-    Tracker tracker(TrackingConfig{});
-    NoisyDetector detect(TrackingConfig{}.measurement_sigma);
+    Tracker tracker(KalmanConfig{});
+    NoisyDetector detect(KalmanConfig{}.measurement_sigma);
     const Eigen::Vector3d start(100, 240, 48), velocity(3, -1, 0.2);  // pixels a frame
     const auto truth = [&](int frame) { return Eigen::Vector3d(start + frame * velocity); };
     const int frames = frames_to_certainty(tracker, detect, truth, 100);
@@ -168,8 +168,8 @@ TEST(KalmanTracker, ConstantVelocityTargetBecomesCertainAndItsVelocityKnown) {
 }
 
 TEST(KalmanTracker, CoastingWidensTheBeliefSoTheNextViewInformsMore) {
-    Tracker tracker(TrackingConfig{});
-    NoisyDetector detect(TrackingConfig{}.measurement_sigma);
+    Tracker tracker(KalmanConfig{});
+    NoisyDetector detect(KalmanConfig{}.measurement_sigma);
     const Eigen::Vector3d target(320, 240, 48);
     tracker.coast();  // before the first detection: nothing to predict
     EXPECT_FALSE(tracker.tracking());
