@@ -43,4 +43,8 @@ private:
     cv::Mat fill_mask_;   // cv::floodFill's mask, one pixel wider on each side than the map
 };
 
+// The FOA in the top-down states (Sec. III-B): the region around the target's last box, grown
+// by config.margin on each side, at least min_side wide and high, inside the input.
+cv::Rect top_down_foa(const cv::Rect& target, cv::Size input_size, const FoaConfig& config);
+
 }  // namespace saccade

@@ -172,6 +172,14 @@ TEST(Foa, InhibitionIsClearedWhenTheViewMovesOrTheMapSizeChanges) {
     EXPECT_FLOAT_EQ(select.next(smaller, input)->value, 1.0f);
 }
 
+TEST(Foa, TopDownFoaFollowsTheTargetsSizeWithTheMargin) {
+    const FoaConfig config;  // margin ¼, min_side 32, max_side 320
+    EXPECT_EQ(top_down_foa({100, 100, 40, 20}, input, config), cv::Rect(90, 94, 60, 32));  // 30 high grows to 32
+    // A near target is not cut to max_side, but to the image.
+    EXPECT_EQ(top_down_foa({40, 0, 400, 300}, input, config), cv::Rect(0, 0, 600, 450));
+    EXPECT_EQ(top_down_foa({600, 450, 40, 30}, input, config), cv::Rect(580, 435, 60, 45));  // shifted into the image
+}
+
 TEST(Foa, RejectsMapsThatAreNotAttentionMaps) {
     FoaSelector select(FoaConfig{});
     EXPECT_THROW(select.next(cv::Mat(), input), Error);
