@@ -13,6 +13,7 @@ add_library(saccade_host STATIC
   foa.cpp
   cascade_detector.cpp
   aruco_detector.cpp
+  attention_controller.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)

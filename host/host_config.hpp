@@ -44,8 +44,13 @@ struct SwitchingConfig {
     float uncertainty_threshold = 0.12f;
 };
 
+// The map FOAs are chosen from in the bottom-up states: local surprise LS (the main paper's
+// choice: onsets, offsets and motion of salient objects stand out) or the saliency map S.
+enum class AttentionMap { surprise, saliency };
+
 // FOA selection from an attention map (see foa.hpp).
 struct FoaConfig {
+    AttentionMap map = AttentionMap::surprise;
     // A region is the connected area around a maximum above this fraction of its value.
     float fraction = 0.5f;
     // Added on each side of the region's box, as a fraction of its side: a detector needs some

@@ -80,14 +80,17 @@ void StateMachine::end_operation(std::vector<TransitionEvent>& events, const Fra
     }
 }
 
+void StateMachine::check(const FrameInput& input) const {
+    if (!input.new_task) return;
+    const std::string where = "state machine, frame " + std::to_string(frame_);
+    if (input.new_task->empty()) throw Error(where + ": a new task without targets");
+    if (state_ != State::BU_e)
+        throw Error(where + ": a new task arrived in " + to_string(state_) +
+                    "; Fig. 2 accepts one only in BU_e (b2), after the current task");
+}
+
 std::vector<TransitionEvent> StateMachine::step(const FrameInput& input) {
-    if (input.new_task) {
-        const std::string where = "state machine, frame " + std::to_string(frame_);
-        if (input.new_task->empty()) throw Error(where + ": a new task without targets");
-        if (state_ != State::BU_e)
-            throw Error(where + ": a new task arrived in " + to_string(state_) +
-                        "; Fig. 2 accepts one only in BU_e (b2), after the current task");
-    }
+    check(input);
     std::vector<TransitionEvent> events;
     switch (state_) {
         case State::BU_e:

@@ -66,6 +66,9 @@ public:
     // Throws saccade::Error for a new task outside BU_e (Fig. 2 has no transition for it) or
     // without targets.
     std::vector<TransitionEvent> step(const FrameInput& input);
+    // Throws what step(input) would throw, without stepping: for a caller that must not act on
+    // a frame the machine refuses.
+    void check(const FrameInput& input) const;
 
     State state() const { return state_; }
     Mode mode() const { return mode_of(state_); }

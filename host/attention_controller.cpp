@@ -1,0 +1,114 @@
+#include "attention_controller.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include <Eigen/Core>
+
+#include "saccade/error.hpp"
+
+namespace saccade {
+namespace {
+
+const HostConfig& validated(const HostConfig& config) {
+    validate(config);
+    return config;
+}
+
+Task names_of(const std::vector<TaskTarget>& targets, const std::string& where) {
+    Task names;
+    for (const TaskTarget& target : targets) {
+        if (!target.detector) throw Error(where + ": target '" + target.name + "' has no detector");
+        names.push_back(target.name);
+    }
+    return names;
+}
+
+// What the Kalman filter measures: the 3-D position where the detector knows it; else the box's
+// centre and its scale √(width·height), which grows as the target comes nearer.
+Eigen::VectorXd measurement(const Detection& detection) {
+    if (detection.position) {
+        const cv::Vec3d& p = *detection.position;
+        return Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+    const cv::Rect& b = detection.box;
+    return Eigen::Vector3d(b.x + b.width / 2.0, b.y + b.height / 2.0, std::sqrt(double(b.area())));
+}
+
+const cv::Mat& attention_map(const Maps& maps, AttentionMap which) {
+    return which == AttentionMap::saliency ? maps.saliency : maps.surprise;
+}
+
+}  // namespace
+
+AttentionController::AttentionController(const HostConfig& config, std::vector<TaskTarget> task)
+    : config_(validated(config)),
+      task_(std::move(task)),
+      machine_(config.switching, names_of(task_, "attention controller")),
+      selector_(config.foa),
+      tracker_(config.tracking.image) {}
+
+std::optional<Detection> AttentionController::detect(std::size_t target, const cv::Mat& frame,
+                                                     const cv::Rect& foa) const {
+    return task_[target].detector->detect(frame, foa);
+}
+
+double AttentionController::track(const Detection& detection) {
+    // A detector gives depth always or never, so the kind of the first detection decides.
+    if (!tracker_.tracking()) tracker_ = Tracker(detection.position ? config_.tracking.space : config_.tracking.image);
+    last_box_ = detection.box;
+    return tracker_.observe(measurement(detection));
+}
+
+Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const FrameContext& context) {
+    if (frame.size() != maps.input_size)
+        throw Error("attention controller: the frame is not the one the maps come from");
+    FrameInput input;
+    input.operation_done = context.operation_done;
+    if (context.new_task)
+        input.new_task = names_of(*context.new_task, "attention controller, frame " + std::to_string(machine_.frame()));
+    machine_.check(input);  // before anything changes
+    if (context.view_moved) selector_.view_moved();
+
+    Decision decision;
+    std::optional<Detection> next_target;  // the task's next target, in the current one's window
+    const State state = machine_.state();
+    if (state == State::BU_e || state == State::BU_s) {
+        if (const auto region = selector_.next(attention_map(maps, config_.foa.map), frame.size()))
+            decision.foa = region->box;
+        // In BU_e the robot only looks: no task, nothing to detect.
+        if (state == State::BU_s && decision.foa) decision.detection = detect(*machine_.target(), frame, *decision.foa);
+    } else {
+        const std::size_t target = *machine_.target();
+        decision.foa = top_down_foa(*last_box_, frame.size(), config_.foa);
+        decision.detection = detect(target, frame, *decision.foa);
+        if (state == State::TD_o && context.operation_done && target + 1 < task_.size())
+            next_target = detect(target + 1, frame, *decision.foa);
+    }
+
+    if (decision.detection) {
+        decision.uncertainty_bits = track(*decision.detection);
+        input.target_detected = true;
+        input.uncertainty_bits = decision.uncertainty_bits;
+    } else {
+        tracker_.coast();
+    }
+    input.next_target_visible = next_target.has_value();
+
+    decision.transitions = machine_.step(input);
+    for (const TransitionEvent& event : decision.transitions) {
+        if (event.name == Transition::b2) task_ = *context.new_task;
+        // The target is done, lost in operation or given up: its track ends.
+        if (event.name == Transition::t2 || event.name == Transition::tb) {
+            tracker_.reset();
+            last_box_.reset();
+        }
+        // The hand-over (t2 then bt in one frame): the next target's track starts from this view.
+        if (event.name == Transition::bt && next_target) track(*next_target);
+    }
+    selector_.decay();
+    decision.state = machine_.state();
+    return decision;
+}
+
+}  // namespace saccade

@@ -1,0 +1,73 @@
+#pragma once
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "detector.hpp"
+#include "foa.hpp"
+#include "host_config.hpp"
+#include "saccade/maps.hpp"
+#include "state_machine.hpp"
+#include "tracker.hpp"
+
+namespace saccade {
+
+// One target of a task: its name, for the log, and the detector that finds it.
+struct TaskTarget {
+    std::string name;
+    std::shared_ptr<Detector> detector;
+};
+
+// What the robot tells the controller about a frame.
+struct FrameContext {
+    bool view_moved = false;      // the camera moved since the last frame: IOR no longer applies
+    bool operation_done = false;  // TD_o: the operation on the current target is finished
+    std::optional<std::vector<TaskTarget>> new_task;  // a task arrives (accepted in BU_e)
+};
+
+// What the controller decided for a frame.
+struct Decision {
+    State state = State::BU_e;               // after this frame's transitions
+    std::optional<cv::Rect> foa;             // the region attended, input pixels
+    std::optional<Detection> detection;      // the current target found in the FOA
+    // The observation uncertainty of that detection, bits: +∞ for the first of a track, NaN
+    // without a detection.
+    double uncertainty_bits = std::numeric_limits<double>::quiet_NaN();
+    std::vector<TransitionEvent> transitions;
+};
+
+// The host on top of the maps: per frame it picks the FOA for the attention state (bottom-up: the
+// next region of the attention map; top-down: the window around the target), runs the current
+// target's detector in it (not in BU_e, where the robot only looks), tracks the target, and
+// steps the state machine. A track ends with the target (t2) or when it is given up (tb): a
+// target found again starts a new one.
+class AttentionController {
+public:
+    // Throws saccade::Error for an invalid configuration or a target without a detector.
+    explicit AttentionController(const HostConfig& config, std::vector<TaskTarget> task = {});
+
+    // One frame: `frame` (BGR8) is what the detectors search, `maps` its maps from the pipeline.
+    Decision step(const cv::Mat& frame, const Maps& maps, const FrameContext& context = {});
+
+    const StateMachine& machine() const { return machine_; }
+    const std::vector<TaskTarget>& task() const { return task_; }
+
+private:
+    std::optional<Detection> detect(std::size_t target, const cv::Mat& frame, const cv::Rect& foa) const;
+    // Starts or continues the current target's track; returns the uncertainty in bits.
+    double track(const Detection& detection);
+
+    HostConfig config_;
+    std::vector<TaskTarget> task_;
+    StateMachine machine_;
+    FoaSelector selector_;
+    Tracker tracker_;
+    std::optional<cv::Rect> last_box_;  // the current target's last detection
+};
+
+}  // namespace saccade

@@ -1,0 +1,184 @@
+// The attention controller on synthetic scenes: ArUco markers on a grey image and attention maps
+// with peaks where we put them, so that each frame's FOA, detection and transition is known.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "aruco_detector.hpp"
+#include "attention_controller.hpp"
+#include "saccade/error.hpp"
+
+namespace saccade {
+namespace {
+
+const cv::Size input(640, 480);  // maps of 40×30: one map pixel is 16 input pixels
+
+// A grey image with 80-pixel markers of DICT_4X4_50, each in a white quiet zone.
+cv::Mat scene(const std::vector<std::pair<int, cv::Point>>& markers) {
+    cv::Mat image(input, CV_8UC3, cv::Scalar::all(128));
+    const auto dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+    for (const auto& [id, at] : markers) {
+        image(cv::Rect(at.x - 16, at.y - 16, 112, 112)).setTo(cv::Scalar::all(255));
+        cv::Mat marker;
+        cv::aruco::drawMarker(dictionary, id, 80, marker);
+        cv::cvtColor(marker, image(cv::Rect(at, cv::Size(80, 80))), cv::COLOR_GRAY2BGR);
+    }
+    return image;
+}
+
+// Maps whose surprise (and saliency) has blocks of 7×7 map pixels (112 input pixels: a marker
+// with its quiet zone) centred on input points.
+Maps maps_with_peaks(const std::vector<std::pair<cv::Point, float>>& peaks) {
+    Maps maps;
+    maps.input_size = input;
+    maps.map_level = 4;
+    maps.surprise = cv::Mat::zeros(30, 40, CV_32F);
+    for (const auto& [at, value] : peaks) maps.surprise(cv::Rect(at.x / 16 - 3, at.y / 16 - 3, 7, 7)).setTo(value);
+    maps.saliency = maps.surprise;
+    return maps;
+}
+
+TaskTarget marker(int id, std::optional<CameraIntrinsics> camera = std::nullopt) {
+    return {"marker " + std::to_string(id), std::make_shared<ArucoDetector>(id, ArucoOptions{}, camera)};
+}
+
+std::string names(const std::vector<TransitionEvent>& events) {
+    std::string text;
+    for (const TransitionEvent& e : events) text += (text.empty() ? "" : " ") + to_string(e.name);
+    return text;
+}
+
+// Marker 7 at (400, 200), centre (440, 240); a brighter distractor peak at (120, 360).
+const cv::Point at_7(400, 200), centre_7(440, 240), distractor(120, 360);
+
+TEST(HostController, SearchesBottomUpThenFollowsAndOperatesOnTheTarget) {
+    AttentionController controller(HostConfig{}, {marker(7)});
+    const cv::Mat frame = scene({{7, at_7}});
+    const Maps maps = maps_with_peaks({{distractor, 1.0f}, {centre_7, 0.8f}});
+
+    // The most salient region first: no marker there.
+    Decision d = controller.step(frame, maps);
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(distractor));
+    EXPECT_FALSE(d.detection);
+    EXPECT_EQ(d.state, State::BU_s);
+    // Inhibition of return: the next region is the marker's; found there (bt).
+    d = controller.step(frame, maps);
+    ASSERT_TRUE(d.foa && d.detection);
+    EXPECT_TRUE(d.foa->contains(centre_7));
+    EXPECT_EQ(names(d.transitions), "bt");
+    EXPECT_EQ(d.uncertainty_bits, std::numeric_limits<double>::infinity());  // a new track
+
+    // Top-down: the window around the marker, whatever the map says; t1 once certain.
+    int frames = 0;
+    for (; d.state == State::TD_s && frames < 60; ++frames) {
+        d = controller.step(frame, maps_with_peaks({{distractor, 1.0f}}));
+        ASSERT_TRUE(d.detection);
+        EXPECT_TRUE(d.foa->contains(centre_7));
+    }
+    EXPECT_EQ(d.state, State::TD_o);
+    EXPECT_EQ(names(d.transitions), "t1");
+    EXPECT_LT(d.uncertainty_bits, 0.12);
+    EXPECT_GT(frames, 1);
+
+    d = controller.step(frame, maps, {.operation_done = true});
+    EXPECT_EQ(names(d.transitions), "t2 b1");
+    // Exploring: the robot looks at salient regions and detects nothing.
+    d = controller.step(frame, maps, {.view_moved = true});
+    EXPECT_EQ(d.state, State::BU_e);
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(distractor));
+    EXPECT_FALSE(d.detection);
+}
+
+TEST(HostController, KeepsLookingAtTheLastRegionForLFramesThenSearches) {
+    HostConfig config;
+    config.switching.L = 2;
+    AttentionController controller(config, {marker(7)});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}, {distractor, 0.5f}});
+    EXPECT_EQ(names(controller.step(scene({{7, at_7}}), maps).transitions), "bt");
+    const cv::Mat hidden = scene({});
+    Decision d = controller.step(hidden, maps);
+    const cv::Rect window = *d.foa;
+    EXPECT_EQ(names(d.transitions), "tt");
+    d = controller.step(hidden, maps);
+    EXPECT_EQ(names(d.transitions), "tt");
+    EXPECT_EQ(*d.foa, window);  // the last region, still
+    d = controller.step(hidden, maps);
+    EXPECT_EQ(names(d.transitions), "tb");
+    // Bottom-up again, with a new track when the marker is back.
+    d = controller.step(scene({{7, at_7}}), maps, {.view_moved = true});
+    EXPECT_EQ(names(d.transitions), "bt");
+    EXPECT_EQ(d.uncertainty_bits, std::numeric_limits<double>::infinity());
+}
+
+TEST(HostController, HandsOverToTheNextTargetSeenInTheWindow) {
+    HostConfig config;
+    config.foa.margin = 1.5f;  // a window of four marker sides: room for the neighbour
+    AttentionController controller(config, {marker(7), marker(3)});
+    const cv::Point at_3(at_7.x + 100, at_7.y);  // inside marker 7's window [280, 600)
+    const cv::Mat frame = scene({{7, at_7}, {3, at_3}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    EXPECT_EQ(names(controller.step(frame, maps).transitions), "bt");
+    Decision d;
+    for (int i = 0; i < 60 && controller.machine().state() == State::TD_s; ++i) d = controller.step(frame, maps);
+    ASSERT_EQ(controller.machine().state(), State::TD_o);
+    d = controller.step(frame, maps, {.operation_done = true});
+    ASSERT_EQ(names(d.transitions), "t2 bt");
+    EXPECT_EQ(d.transitions[1].target, 1u);
+    // The next frame's window is around marker 3, whose track has begun.
+    d = controller.step(frame, maps);
+    ASSERT_TRUE(d.detection);
+    EXPECT_TRUE(d.foa->contains(at_3 + cv::Point(40, 40)));
+    EXPECT_LT(cv::norm(cv::Point(d.detection->box.tl() - at_3)), 3);
+    EXPECT_TRUE(std::isfinite(d.uncertainty_bits));
+}
+
+TEST(HostController, TracksIn3dWhereTheDetectorGivesDepth) {
+    AttentionController controller(HostConfig{}, {marker(7, CameraIntrinsics{500, 500, 320, 240})});
+    const cv::Mat frame = scene({{7, at_7}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    Decision d = controller.step(frame, maps);
+    ASSERT_TRUE(d.detection && d.detection->position);
+    EXPECT_NEAR((*d.detection->position)[2], 500 * 0.1 / 80, 0.02);  // f · side / pixels
+    for (int i = 0; i < 60 && d.state == State::TD_s; ++i) d = controller.step(frame, maps);
+    EXPECT_EQ(d.state, State::TD_o);
+}
+
+TEST(HostController, RefusesBadInputBeforeActingOnIt) {
+    EXPECT_THROW(AttentionController(HostConfig{}, {{"nothing", nullptr}}), Error);
+    HostConfig bad;
+    bad.foa.fraction = 0;
+    EXPECT_THROW(AttentionController(bad, {}), Error);
+
+    AttentionController controller(HostConfig{}, {marker(7)});
+    const cv::Mat frame = scene({{7, at_7}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    EXPECT_THROW(controller.step(frame, maps, {.new_task = std::vector{marker(3)}}), Error);  // not in BU_e
+    EXPECT_EQ(controller.machine().frame(), 0);
+    cv::Mat small;
+    cv::resize(frame, small, {320, 240});
+    EXPECT_THROW(controller.step(small, maps), Error);
+    EXPECT_EQ(names(controller.step(frame, maps).transitions), "bt");  // and goes on as before
+}
+
+TEST(HostController, ANewTaskStartsTheSearchFromExploring) {
+    AttentionController controller(HostConfig{});
+    const cv::Mat frame = scene({{7, at_7}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    Decision d = controller.step(frame, maps);
+    EXPECT_EQ(d.state, State::BU_e);
+    EXPECT_FALSE(d.detection);
+    d = controller.step(frame, maps, {.view_moved = true, .new_task = std::vector{marker(7)}});
+    EXPECT_EQ(names(d.transitions), "b2");
+    EXPECT_EQ(controller.task().size(), 1u);
+    d = controller.step(frame, maps, {.view_moved = true});
+    EXPECT_EQ(names(d.transitions), "bt");
+}
+
+}  // namespace
+}  // namespace saccade
