@@ -11,6 +11,7 @@
 #include "aruco_detector.hpp"
 #include "attention_controller.hpp"
 #include "saccade/error.hpp"
+#include "saccade/pipeline.hpp"
 
 namespace saccade {
 namespace {
@@ -177,6 +178,20 @@ TEST(HostController, ANewTaskStartsTheSearchFromExploring) {
     EXPECT_EQ(names(d.transitions), "b2");
     EXPECT_EQ(controller.task().size(), 1u);
     d = controller.step(frame, maps, {.view_moved = true});
+    EXPECT_EQ(names(d.transitions), "bt");
+}
+
+// End to end with the library's pipeline: on a grey scene the marker is the salient and, from
+// the second frame on, the surprising region (LS is zero on a first frame).
+TEST(HostController, FindsTheMarkerOnThePipelinesSurpriseMap) {
+    Pipeline pipeline(Config{}, Backend::cpu);
+    AttentionController controller(HostConfig{}, {marker(7)});
+    const cv::Mat frame = scene({{7, at_7}});
+    Decision d = controller.step(frame, pipeline.process(frame));
+    EXPECT_FALSE(d.foa);
+    d = controller.step(frame, pipeline.process(frame));
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(centre_7));
     EXPECT_EQ(names(d.transitions), "bt");
 }
 
