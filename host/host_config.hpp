@@ -4,7 +4,7 @@
 namespace saccade {
 
 // The host's configuration, one plain struct tree like saccade::Config; the keys in error
-// messages are the field paths (`tracking.measurement_sigma`, `switching.L`, `foa.fraction`).
+// messages are the field paths (`tracking.image.measurement_sigma`, `switching.L`, `foa.fraction`).
 // The main paper gives only the uncertainty threshold; every other default is our choice and
 // says why.
 
@@ -53,11 +53,13 @@ struct FoaConfig {
     AttentionMap map = AttentionMap::surprise;
     // A region is the connected area around a maximum above this fraction of its value.
     float fraction = 0.5f;
-    // Added on each side of the region's box, as a fraction of its side: a detector needs some
-    // context around the salient blob.
+    // Added on each side of the region's or the target's box, as a fraction of its side: a
+    // detector needs context around the salient blob (an ArUco marker its white quiet zone),
+    // and a moving target room to stay in the top-down window.
     float margin = 0.25f;
     // Bounds of the FOA's side in input pixels: below min_side a cascade detector has no room for
-    // its window, above max_side the FOA no longer saves work over the whole image.
+    // its window, above max_side a bottom-up FOA no longer saves work over the whole image (a
+    // top-down FOA is as large as its target needs).
     int min_side = 32;
     int max_side = 320;
     // Share of the inhibition of return that survives each frame while the view is still:
