@@ -23,6 +23,7 @@ add_library(saccade_host STATIC
   world/world.cpp
   report/frame_record.cpp
   report/annotate.cpp
+  attention_controller.cpp
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)

@@ -97,11 +97,11 @@ RenderedMarker render_marker(int id, double length, cv::Vec3d centre, double yaw
 }
 
 TEST(ArucoDetector, GivesTheIdentityAndThePoseOfARenderedMarker) {
-    const ArucoDetectorConfig config;
+    const ArucoDetectorConfig config{.camera = PinholeCamera{}};
     ArucoDetector detector(config);
     for (const auto& [centre, yaw] : {std::pair{cv::Vec3d(0.10, -0.05, 1.5), 20.0}, std::pair{cv::Vec3d(-0.3, 0.1, 2.5), -35.0},
                                       std::pair{cv::Vec3d(0.0, 0.0, 1.0), 0.0}}) {
-        const RenderedMarker rendered = render_marker(7, config.marker_length, centre, yaw, config.camera);
+        const RenderedMarker rendered = render_marker(7, config.marker_length, centre, yaw, *config.camera);
         const auto found = detector.detect(rendered.image);
         ASSERT_EQ(found.size(), 1u) << "marker at " << centre;
         EXPECT_EQ(found[0].identity, 7);
@@ -114,7 +114,7 @@ TEST(ArucoDetector, GivesTheIdentityAndThePoseOfARenderedMarker) {
 TEST(ArucoDetector, SearchesOnlyTheRegionAndReportsImageCoordinates) {
     const ArucoDetectorConfig config;
     ArucoDetector detector(config);
-    const RenderedMarker rendered = render_marker(11, config.marker_length, {0.25, 0.0, 1.5}, 10, config.camera);
+    const RenderedMarker rendered = render_marker(11, config.marker_length, {0.25, 0.0, 1.5}, 10, PinholeCamera{});
     const auto whole = detector.detect(rendered.image);
     ASSERT_EQ(whole.size(), 1u);
     const cv::Rect box = whole[0].box;
@@ -123,6 +123,7 @@ TEST(ArucoDetector, SearchesOnlyTheRegionAndReportsImageCoordinates) {
     ASSERT_EQ(inside.size(), 1u);
     EXPECT_LE(cv::norm(inside[0].box.tl() - box.tl()), 1.0);
     EXPECT_TRUE(detector.detect(rendered.image, {0, 0, box.x - 10, 480}).empty());
+    EXPECT_FALSE(inside[0].position.has_value()) << "no camera, no pose";
     EXPECT_THROW(ArucoDetector({.dictionary = "DICT_9X9_1"}), Error);
 }
 

@@ -48,11 +48,14 @@ std::vector<Detection> ArucoDetector::detect(const cv::Mat& image, cv::Rect regi
     for (auto& quad : corners)
         for (auto& p : quad) p += cv::Point2f(static_cast<float>(region.x), static_cast<float>(region.y));
     std::vector<cv::Vec3d> rotations, translations;
-    cv::aruco::estimatePoseSingleMarkers(corners, static_cast<float>(config_.marker_length), config_.camera.matrix(),
-                                         cv::noArray(), rotations, translations);
+    if (config_.camera)
+        cv::aruco::estimatePoseSingleMarkers(corners, static_cast<float>(config_.marker_length), config_.camera->matrix(),
+                                             cv::noArray(), rotations, translations);
     std::vector<Detection> detections;
-    for (std::size_t i = 0; i < ids.size(); ++i)
-        detections.push_back({ids[i], cv::boundingRect(corners[i]), 1.0, translations[i]});
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+        detections.push_back({ids[i], cv::boundingRect(corners[i]), 1.0, std::nullopt});
+        if (config_.camera) detections.back().position = translations[i];
+    }
     return detections;
 }
 

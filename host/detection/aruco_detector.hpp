@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include <opencv2/aruco.hpp>
@@ -11,11 +12,11 @@ namespace saccade {
 struct ArucoDetectorConfig {
     std::string dictionary = "DICT_4X4_50";  // an OpenCV predefined ArUco dictionary
     double marker_length = 0.2;              // side of the black square, metres
-    PinholeCamera camera;                    // for the 3-D pose; no lens distortion
+    std::optional<PinholeCamera> camera;     // for the 3-D pose (no lens distortion); without it, no position
 };
 
-// ArUco markers: the identity is the marker id, the position the marker centre in camera
-// coordinates from its pose.
+// ArUco markers: the identity is the marker id, the position (given a camera) the marker centre
+// in camera coordinates from its pose.
 class ArucoDetector final : public Detector {
 public:
     explicit ArucoDetector(const ArucoDetectorConfig& config);  // throws Error for an unknown dictionary
