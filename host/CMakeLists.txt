@@ -24,20 +24,25 @@ add_library(saccade_host STATIC
   report/frame_record.cpp
   report/annotate.cpp
   attention_controller.cpp
+  task_file.cpp
 )
-target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d)
+target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
 target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
 
 # The `saccade` program.
 add_executable(saccade_cli
   main.cpp
+  cli_support.cpp
+  frame_source.cpp
+  run_outputs.cpp
+  run_command.cpp
   saliency_command.cpp
   input_file.cpp
   heatmap.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_cli PRIVATE saccade opencv_imgcodecs opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade saccade_host opencv_imgcodecs opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,7 +1,5 @@
 #include "saliency_command.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,11 +13,11 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
 
+#include "cli_support.hpp"
 #include "heatmap.hpp"
 #include "input_file.hpp"
 #include "saccade/saccade.hpp"
@@ -89,44 +87,7 @@ fs::path frame_file(const fs::path& folder, long frame, const std::string& map_n
     return folder / fmt::format("frame_{:06d}_{}.tiff", frame, map_name);
 }
 
-// "frame 120/795" on stderr, rewritten in place; only on a terminal, where a person waits for a
-// long video (in a log file it would be clutter).
-class ProgressLine {
-public:
-    ProgressLine(std::string name, long total)
-        : name_(std::move(name)), total_(total), enabled_(isatty(STDERR_FILENO)) {}
-    ProgressLine(const ProgressLine&) = delete;
-    ProgressLine& operator=(const ProgressLine&) = delete;
-    // Ends the line, so that what follows (an error message, the shell prompt) starts on a new one.
-    ~ProgressLine() {
-        if (shown_) std::fputc('\n', stderr);
-    }
-
-    void show(long done) {
-        if (!enabled_) return;
-        if (total_ > 0) std::fprintf(stderr, "\r%s: frame %ld/%ld", name_.c_str(), done, total_);
-        else std::fprintf(stderr, "\r%s: frame %ld", name_.c_str(), done);
-        std::fflush(stderr);
-        shown_ = true;
-    }
-
-private:
-    std::string name_;
-    long total_;
-    bool enabled_;
-    bool shown_ = false;
-};
-
 Config load_configuration(const std::string& file) { return file.empty() ? Config{} : load_config(file); }
-
-// OpenCV logs every backend that fails to open the file (GStreamer, image sequences, ...): for a
-// file that is not a video the one message that matters is the program's.
-cv::VideoCapture open_video(const std::string& path) {
-    const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-    cv::VideoCapture video(path);
-    cv::utils::logging::setLogLevel(level);
-    return video;
-}
 
 class SaliencyRun {
 public:
@@ -194,12 +155,6 @@ private:
     Config config_;
     Pipeline pipeline_;
 };
-
-// Without a description of its own, CLI11's Range would print its upper bound, INT_MAX, in the help;
-// the option's text says the minimum instead.
-CLI::Validator at_least(int minimum) {
-    return CLI::Range(minimum, std::numeric_limits<int>::max()).description("");
-}
 
 void run_saliency(const SaliencyOptions& options) {
     SaliencyRun run(options);

@@ -1,6 +1,7 @@
 # The library: configuration, the pass table and its CPU reference backend, winner-take-all.
 add_library(saccade SHARED
   config.cpp
+  yaml_fields.cpp
   maps.cpp
   attend.cpp
   frame_input.cpp

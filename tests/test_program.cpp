@@ -21,55 +21,16 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "program_fixture.hpp"
 #include "test_data.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+using namespace saccade::test;
 
 constexpr int map_level = 4;  // the default configuration's
-constexpr int failure_status = 2;
-
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-void write_text(const fs::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
-
-// For the shell: single quotes (the paths here contain none).
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
-
-struct ProgramResult {
-    int status = -1;
-    std::string out;
-    std::string err;
-
-    std::vector<json> records() const {
-        std::vector<json> lines;
-        std::istringstream stream(out);
-        for (std::string line; std::getline(stream, line);) lines.push_back(json::parse(line));
-        return lines;
-    }
-    // The program's own message comes last, after any warnings of the decoders.
-    std::string last_error_line() const {
-        std::istringstream stream(err);
-        std::string last;
-        for (std::string line; std::getline(stream, line);)
-            if (!line.empty()) last = line;
-        return last;
-    }
-};
-
-void expect_failure(const ProgramResult& result, const std::string& message_part) {
-    EXPECT_EQ(result.status, failure_status) << result.err;
-    const std::string message = result.last_error_line();
-    EXPECT_EQ(message.rfind("saccade: ", 0), 0u) << message;
-    EXPECT_NE(message.find(message_part), std::string::npos) << "expected '" << message_part << "' in: " << message;
-}
 
 constexpr float largest = std::numeric_limits<float>::max();
 
@@ -127,38 +88,13 @@ fs::path frame_file(const fs::path& folder, int frame, const std::string& map_na
     return folder / name;
 }
 
-class ProgramTest : public ::testing::Test {
+class ProgramTest : public saccade::test::ProgramFixture {
 protected:
-    void SetUp() override {
-        const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = std::string(test->test_suite_name()) + "_" + test->name();
-        std::ranges::replace(name, '/', '_');  // parameterised tests
-        folder_ = fs::temp_directory_path() / ("saccade_program_" + std::to_string(getpid()) + "_" + name);
-        fs::remove_all(folder_);
-        fs::create_directories(folder_);
-    }
-    void TearDown() override { fs::remove_all(folder_); }
-
-    fs::path temp(const std::string& name) const { return folder_ / name; }
-    fs::path out() const { return folder_ / "out"; }
-
-    ProgramResult run(const std::string& arguments) const {
-        const fs::path out_file = temp("stdout.txt");
-        const fs::path err_file = temp("stderr.txt");
-        const std::string command =
-            quoted(SACCADE_PROGRAM) + " " + arguments + " >" + quoted(out_file) + " 2>" + quoted(err_file);
-        const int status = std::system(command.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out_file), read_text(err_file)};
-    }
-
     ProgramResult saliency(std::initializer_list<fs::path> inputs, const std::string& options = "") const {
         std::string arguments = "saliency";
         for (const fs::path& input : inputs) arguments += " " + quoted(input);
         return run(arguments + " --out " + quoted(out()) + " " + options);
     }
-
-private:
-    fs::path folder_;
 };
 
 class ProgramImageTest : public ProgramTest, public ::testing::WithParamInterface<const char*> {};

@@ -1,0 +1,36 @@
+#pragma once
+// What the subcommands of the program share: the progress line, opening videos quietly, option
+// validators.
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace saccade::cli {
+
+// "name: frame 120/795 …" on stderr, rewritten in place; only on a terminal, where a person
+// waits for a long run (in a log file it would be clutter), and not when silenced.
+class ProgressLine {
+public:
+    ProgressLine(std::string name, long total, bool quiet = false);
+    ProgressLine(const ProgressLine&) = delete;
+    ProgressLine& operator=(const ProgressLine&) = delete;
+    // Ends the line, so that what follows (an error message, the shell prompt) starts on a new one.
+    ~ProgressLine();
+    void show(long done, const std::string& extra = {});
+
+private:
+    std::string name_;
+    long total_;
+    bool enabled_;
+    bool shown_ = false;
+};
+
+// OpenCV logs every backend that fails to open the file (GStreamer, image sequences, ...): for a
+// file that is not a video the one message that matters is the program's.
+cv::VideoCapture open_video(const std::string& path);
+
+// An integer option's lower bound, without CLI11's INT_MAX upper bound in the help.
+CLI::Validator at_least(int minimum);
+
+}  // namespace saccade::cli

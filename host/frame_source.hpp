@@ -1,0 +1,30 @@
+#pragma once
+// The frames `saccade run` works on: a video file or a folder of images (in name order).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+namespace saccade::cli {
+
+class FrameSource {
+public:
+    // Throws saccade::Error for a missing input, an empty folder or a file OpenCV cannot open.
+    explicit FrameSource(const std::filesystem::path& input);
+    // The next frame; false at the end. Throws for an image in the folder that cannot be read.
+    bool read(cv::Mat& frame);
+    long declared_frames() const { return declared_; }  // <= 0: unknown
+    long frames_read() const { return read_; }
+    // Throws saccade::Error when a video ended before the frame count its container declares.
+    void check_complete() const;
+
+private:
+    std::filesystem::path input_;
+    std::vector<std::filesystem::path> images_;
+    cv::VideoCapture video_;
+    long declared_ = 0, read_ = 0;
+};
+
+}  // namespace saccade::cli

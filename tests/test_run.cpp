@@ -1,0 +1,118 @@
+// `saccade run`: the attention controller over Megamind.avi with the face task, its outputs and
+// their agreement, and the errors of task files and broken videos.
+#include <map>
+
+#include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
+
+#include "program_fixture.hpp"
+#include "test_data.hpp"
+
+namespace {
+
+using namespace saccade::test;
+
+const fs::path face_task = fs::path(SACCADE_SOURCE_DIR) / "examples" / "tasks" / "megamind_face.yaml";
+
+class RunTest : public ProgramFixture {
+protected:
+    ProgramResult run_task(const fs::path& input, const fs::path& task, const std::string& options = "") const {
+        return run("run --input " + quoted(input) + " --task " + quoted(task) + " --out " + quoted(out()) + " " + options);
+    }
+    std::vector<json> timeline() const {
+        std::vector<json> lines;
+        std::istringstream stream(read_text(out() / "timeline.jsonl"));
+        for (std::string line; std::getline(stream, line);) lines.push_back(json::parse(line));
+        return lines;
+    }
+};
+
+// The transitions of the paper's Fig. 2, from and to.
+const std::map<std::string, std::pair<std::string, std::string>> transition_states{
+    {"bt", {"BU_s", "TD_s"}}, {"tt", {"TD_s", "TD_s"}}, {"tb", {"TD_s", "BU_s"}}, {"t1", {"TD_s", "TD_o"}},
+    {"t2", {"TD_o", "BU_s"}}, {"b1", {"BU_s", "BU_e"}}, {"b2", {"BU_e", "BU_s"}}};
+
+TEST_F(RunTest, FindsTheFaceInMegamindAndEveryStateChangeHasItsTransition) {
+    const ProgramResult result = run_task(data_file("Megamind.avi"), face_task, "--max-frames 80 --quiet");
+    ASSERT_EQ(result.status, 0) << result.err;
+    const std::vector<json> lines = timeline();
+    ASSERT_EQ(lines.size(), 80u);
+    std::string state = "BU_s";  // a task starts in the searching mode
+    bool found = false;
+    for (const json& line : lines) {
+        for (const char* key : {"frame", "mode", "state", "foa", "target", "detections", "uncertainty_bits", "transitions", "ms"})
+            ASSERT_TRUE(line.contains(key)) << key;
+        for (const auto& name : line["transitions"]) {
+            const auto& [from, to] = transition_states.at(name.get<std::string>());
+            EXPECT_EQ(from, state) << name << " at frame " << line["frame"];
+            state = to;
+            found = found || name == "bt";
+        }
+        EXPECT_EQ(line["state"], state) << "frame " << line["frame"] << ": a state change without its transition";
+    }
+    EXPECT_TRUE(found) << "the face is never found (no bt)";
+
+    // The summary and the video agree with the timeline.
+    const json summary = json::parse(read_text(out() / "summary.json"));
+    EXPECT_EQ(summary["frames"], 80);
+    long per_state = 0, transitions = 0;
+    for (const auto& [name, count] : summary["frames_per_state"].items()) per_state += count.get<long>();
+    for (const json& line : lines) transitions += static_cast<long>(line["transitions"].size());
+    EXPECT_EQ(per_state, 80);
+    EXPECT_EQ(static_cast<long>(summary["transitions"].size()), transitions);
+    fs::path video = out() / "annotated.mp4";
+    if (!fs::exists(video)) video = out() / "annotated.avi";
+    cv::VideoCapture annotated(video.string());
+    ASSERT_TRUE(annotated.isOpened()) << video;
+    int frames = 0;
+    for (cv::Mat frame; annotated.read(frame);) ++frames;
+    EXPECT_EQ(frames, 80);
+    EXPECT_TRUE(fs::file_size(out() / "timeline.png") > 0 && fs::file_size(out() / "contact_sheet.png") > 0);
+}
+
+TEST_F(RunTest, ATaskFileErrorNamesTheKey) {
+    const fs::path video = data_file("Megamind.avi");
+    const auto task = [&](const std::string& name, const std::string& text) {
+        write_text(temp(name), text);
+        return temp(name);
+    };
+    expect_failure(run_task(video, task("missing.yaml", "targets:\n  - {name: face, detector: cascade, cascade: nowhere.xml}\n")),
+                   "targets[0]: cascade file");
+    expect_failure(run_task(video, task("kind.yaml", "targets:\n  - {name: face, detector: yolo}\n")),
+                   "targets[0].detector = 'yolo' is unknown");
+    expect_failure(run_task(video, task("value.yaml", "targets:\n  - {name: s, detector: aruco, identity: 3}\nswitching: {L: -1}\n")),
+                   "switching.L = -1 is out of range");
+    expect_failure(run_task(video, task("typo.yaml", "targets:\n  - {name: s, detector: aruco}\nfoa: {fracton: 0.5}\n")),
+                   "unknown key foa.fracton");
+    expect_failure(run_task(video, task("foreign.yaml", "targets:\n  - {name: s, detector: aruco, cascade: x.xml}\n")),
+                   "targets[0].cascade is not a key of a aruco target");
+    expect_failure(run_task(video, task("empty.yaml", "operation_frames: 5\n")), "targets is missing");
+    expect_failure(run_task(video, temp("absent.yaml")), "no such task file");
+}
+
+TEST_F(RunTest, ATruncatedVideoStopsWithCompleteOutputsForTheFramesBefore) {
+    const fs::path video = temp("cut.avi");
+    {
+        cv::VideoCapture source(data_file("Megamind.avi").string());
+        cv::VideoWriter writer;
+        cv::Mat frame;
+        for (int i = 0; i < 30 && source.read(frame); ++i) {
+            if (!writer.isOpened()) writer.open(video.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 25, frame.size());
+            writer.write(frame);
+        }
+    }
+    fs::resize_file(video, fs::file_size(video) * 6 / 10);
+    const ProgramResult result = run_task(video, face_task, "--quiet");
+    expect_failure(result, "breaks off");
+    const auto lines = timeline();
+    EXPECT_GT(lines.size(), 5u);
+    EXPECT_LT(lines.size(), 30u);
+    const json summary = json::parse(read_text(out() / "summary.json"));
+    EXPECT_EQ(summary["frames"], static_cast<long>(lines.size()));
+    cv::VideoCapture annotated((out() / (fs::exists(out() / "annotated.mp4") ? "annotated.mp4" : "annotated.avi")).string());
+    int frames = 0;
+    for (cv::Mat frame; annotated.read(frame);) ++frames;
+    EXPECT_EQ(frames, static_cast<int>(lines.size())) << "the video is finalised up to the break";
+}
+
+}  // namespace
