@@ -21,6 +21,8 @@ add_library(saccade_host STATIC
   world/scene.cpp
   world/props.cpp
   world/world.cpp
+  world/motion.cpp
+  world/experiment.cpp
   report/frame_record.cpp
   report/annotate.cpp
   attention_controller.cpp
@@ -37,6 +39,7 @@ add_executable(saccade_cli
   frame_source.cpp
   run_outputs.cpp
   run_command.cpp
+  demo_command.cpp
   saliency_command.cpp
   input_file.cpp
   heatmap.cpp

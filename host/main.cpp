@@ -9,6 +9,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "demo_command.hpp"
 #include "run_command.hpp"
 #include "saliency_command.hpp"
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     saccade::cli::add_saliency_command(app);
     saccade::cli::add_run_command(app);
+    saccade::cli::add_demo_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -27,15 +27,6 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-FrameRecord record_of(const Decision& d, long frame, const AttentionController& controller) {
-    FrameRecord r{.frame = frame, .state = d.state, .foa = d.foa};
-    if (const auto target = controller.machine().target()) r.target = controller.task()[*target].name;
-    if (d.detection) r.detections.push_back({d.detection->identity, d.detection->box});
-    if (!std::isnan(d.uncertainty_bits)) r.uncertainty_bits = d.uncertainty_bits;
-    for (const TransitionEvent& e : d.transitions) r.transitions.push_back(to_string(e.name));
-    return r;
-}
-
 // The controller over every frame of the input. On plain video no robot acts: an operation is
 // done after the task's operation_frames frames in TD_o, and the view never moves.
 class Run {
@@ -76,7 +67,7 @@ private:
             t = std::chrono::steady_clock::now();
             const FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
             const Decision decision = controller_.step(frame, maps, context);
-            FrameRecord record = record_of(decision, i, controller_);
+            FrameRecord record = to_record(decision, i, controller_);
             record.ms = {{"decode", decode_ms}, {"maps", maps_ms}, {"host", milliseconds_since(t)}};
             note_progress(decision, context);
             outputs_.add(record, frame);

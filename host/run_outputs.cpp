@@ -1,5 +1,6 @@
 #include "run_outputs.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -26,8 +27,8 @@ nlohmann::ordered_json summary(const std::vector<FrameRecord>& records, const st
     std::map<std::string, double> total_ms;
     for (const FrameRecord& r : records) {
         ++per_state[to_string(r.state)];
-        for (const std::string& name : r.transitions)
-            transitions.push_back({{"name", name}, {"frame", r.frame}, {"target", r.target ? nlohmann::ordered_json(*r.target) : nlohmann::ordered_json()}});
+        for (const auto& t : r.transitions)
+            transitions.push_back({{"name", t.name}, {"frame", r.frame}, {"target", t.target ? nlohmann::ordered_json(*t.target) : nlohmann::ordered_json()}});
         for (const auto& [stage, ms] : r.ms) total_ms[stage] += ms;
     }
     nlohmann::ordered_json timings;  // mean milliseconds per frame of each stage
@@ -67,10 +68,12 @@ void RunOutputs::add(const FrameRecord& record, const cv::Mat& frame) {
     annotate(annotated_, record);
     if (!video_.isOpened()) open_video(annotated_.size());
     video_.write(annotated_);
-    if (!record.transitions.empty() && transition_frames_.size() < contact_sheet_frames) {
+    // The frames where the state changed: tt keeps the state.
+    const bool changed = std::ranges::any_of(record.transitions, [](const auto& t) { return t.name != "tt"; });
+    if (changed && transition_frames_.size() < contact_sheet_frames) {
         transition_frames_.push_back(annotated_.clone());
         std::string caption = "frame " + std::to_string(record.frame) + ":";
-        for (const std::string& name : record.transitions) caption += " " + name;
+        for (const auto& t : record.transitions) caption += " " + t.name;
         transition_captions_.push_back(caption + " -> " + to_string(record.state));
     }
     records_.push_back(record);

@@ -1,7 +1,7 @@
 #pragma once
 // What a run of the controller leaves in its output folder: timeline.jsonl (a line a frame, as it
 // goes), and at the end summary.json, timeline.png (the paper's Fig. 8), the annotated video and
-// contact_sheet.png (the frames where transitions fired, as in Figs. 6–7). finish() is also
+// contact_sheet.png (the frames where the state changed, as in Figs. 6–7). finish() is also
 // called when a run stops on an error, so that what was written is complete and readable.
 #include <filesystem>
 #include <fstream>

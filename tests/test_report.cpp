@@ -14,7 +14,7 @@ TEST(FrameRecord, JsonHasEveryKeyInOrderWithNullsForWhatIsMissing) {
     FrameRecord record{.frame = 7, .state = State::TD_s, .foa = cv::Rect(10, 20, 30, 40), .target = "face"};
     record.detections.push_back({3, {12, 22, 8, 9}});
     record.uncertainty_bits = std::numeric_limits<double>::infinity();
-    record.transitions = {"bt"};
+    record.transitions = {{"bt", "face"}};
     record.ms = {{"maps", 4.5}};
     const auto json = to_json(record);
     std::vector<std::string> keys;
@@ -59,7 +59,7 @@ TEST(PlotTimeline, ShadesOperatingFramesAndBandsTheStates) {
     for (long f = 0; f < 100; ++f) {
         FrameRecord r{.frame = f, .state = f < 30 ? State::BU_s : f < 60 ? State::TD_s : State::TD_o};
         if (f >= 30) r.uncertainty_bits = 1.0 / (f - 29);
-        if (f == 30) r.transitions = {"bt"};
+        if (f == 30) r.transitions = {{"bt", "face"}};
         records.push_back(r);
     }
     const cv::Mat plot = plot_timeline(records, 0.12, {1000, 400});

@@ -83,7 +83,7 @@ void annotate(cv::Mat& frame, const FrameRecord& record) {
     text(frame, bits_text(record.uncertainty_bits), {8, 42}, 0.55, {255, 255, 255});
     if (!record.transitions.empty()) {
         std::string fired;
-        for (const auto& name : record.transitions) fired += (fired.empty() ? "" : " ") + name;
+        for (const auto& t : record.transitions) fired += (fired.empty() ? "" : " ") + t.name;
         text(frame, fired, {8, 64}, 0.55, {0, 255, 255});
     }
 }
@@ -136,7 +136,7 @@ cv::Mat plot_timeline(const std::vector<FrameRecord>& records, double threshold_
         for (std::size_t k = 0; k < records[i].transitions.size(); ++k) {
             const int x = x_of(i + 0.5);
             cv::line(plot, {x, area.y}, {x, area.y + 6}, cv::Scalar(0, 0, 0), 1);
-            cv::putText(plot, records[i].transitions[k], {x + 2, area.y + 14 + 12 * static_cast<int>(k)},
+            cv::putText(plot, records[i].transitions[k].name, {x + 2, area.y + 14 + 12 * static_cast<int>(k)},
                         cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
         }
     for (double bits : {0.0, y_max / 2, y_max}) {

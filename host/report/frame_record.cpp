@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "attention_controller.hpp"
+
 namespace saccade {
 
 namespace {
@@ -15,6 +17,8 @@ nlohmann::ordered_json box_json(const cv::Rect& box) {
 nlohmann::ordered_json to_json(const FrameRecord& record) {
     nlohmann::ordered_json detections = nlohmann::ordered_json::array();
     for (const DetectionRecord& d : record.detections) detections.push_back({{"identity", d.identity}, {"box", box_json(d.box)}});
+    nlohmann::ordered_json names = nlohmann::ordered_json::array();
+    for (const auto& fired : record.transitions) names.push_back(fired.name);
     nlohmann::ordered_json bits;  // null
     if (record.uncertainty_bits && std::isfinite(*record.uncertainty_bits)) bits = *record.uncertainty_bits;
     return {{"frame", record.frame},
@@ -24,8 +28,17 @@ nlohmann::ordered_json to_json(const FrameRecord& record) {
             {"target", record.target ? nlohmann::ordered_json(*record.target) : nlohmann::ordered_json()},
             {"detections", detections},
             {"uncertainty_bits", bits},
-            {"transitions", record.transitions},
+            {"transitions", names},
             {"ms", record.ms}};
+}
+
+FrameRecord to_record(const Decision& d, long frame, const AttentionController& controller) {
+    FrameRecord r{.frame = frame, .state = d.state, .foa = d.foa};
+    if (const auto target = controller.machine().target()) r.target = controller.task()[*target].name;
+    if (d.detection) r.detections.push_back({d.detection->identity, d.detection->box});
+    if (!std::isnan(d.uncertainty_bits)) r.uncertainty_bits = d.uncertainty_bits;
+    for (const TransitionEvent& e : d.transitions) r.transitions.push_back({to_string(e.name), controller.task()[e.target].name});
+    return r;
 }
 
 }  // namespace saccade

@@ -24,7 +24,11 @@ struct FrameRecord {
     std::optional<std::string> target;          // the current target's name; none in BU_e
     std::vector<DetectionRecord> detections;
     std::optional<double> uncertainty_bits;     // none without a detection of the target
-    std::vector<std::string> transitions;       // names of the transitions fired at this frame
+    struct Fired {
+        std::string name;                   // bt, tt, …
+        std::optional<std::string> target;  // the target it concerns
+    };
+    std::vector<Fired> transitions;             // the transitions fired at this frame, in order
     std::map<std::string, double> ms;           // stage → milliseconds
 };
 
@@ -32,5 +36,10 @@ struct FrameRecord {
 //  "uncertainty_bits", "transitions", "ms": {stage: ms}}; an infinite uncertainty (the first
 // view of a target) is written as null, as JSON has no infinity.
 nlohmann::ordered_json to_json(const FrameRecord& record);
+
+class AttentionController;
+struct Decision;
+// The record of what the controller decided at `frame`, with the targets' names.
+FrameRecord to_record(const Decision& decision, long frame, const AttentionController& controller);
 
 }  // namespace saccade

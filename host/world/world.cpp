@@ -1,6 +1,9 @@
 #include "world/world.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <random>
 
@@ -35,7 +38,25 @@ SimulatedWorld::SimulatedWorld(const WorldConfig& config) : config_(config) {
     scene_.panels.push_back(upright_panel(person_position(0), std::numbers::pi, person_width, person_height, person_texture()));
 }
 
+void SimulatedWorld::walk_person(const glm::dvec3& from, const glm::dvec3& via, const glm::dvec3& to, double start_time,
+                                 double pause) {
+    const auto on_floor = [](const glm::dvec3& p) { return glm::dvec3(p.x, p.y, person_height / 2); };
+    walk_ = Walk{on_floor(from), on_floor(via), on_floor(to), start_time, pause};
+}
+
 glm::dvec3 SimulatedWorld::person_position(double time) const {
+    if (walk_) {
+        // Where a walk from a to b is after `walked` metres of it, and how far it is.
+        const auto along = [](const glm::dvec3& a, const glm::dvec3& b, double walked) {
+            const double length = glm::length(b - a);
+            return length > 0 ? a + std::clamp(walked / length, 0.0, 1.0) * (b - a) : b;
+        };
+        const double walked = std::max(0.0, time - walk_->start_time) * config_.person_speed;
+        const double first = glm::length(walk_->via - walk_->from);
+        if (walked <= first) return along(walk_->from, walk_->via, walked);
+        const double after_pause = walked - first - walk_->pause * config_.person_speed;
+        return after_pause <= 0 ? walk_->via : along(walk_->via, walk_->to, after_pause);
+    }
     // Back and forth across the room: a triangle wave in Y.
     const double period = 4 * walk_half_span / config_.person_speed;
     const double phase = std::fmod(time, period) / period;

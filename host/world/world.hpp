@@ -1,4 +1,6 @@
 #pragma once
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -30,6 +32,10 @@ public:
     const std::vector<Sign>& signs() const { return signs_; }
     double marker_length() const { return config_.sign_side * config_.marker_fraction; }
     glm::dvec3 person_position(double time) const;
+    // From `start_time` on, the person walks from `from` to `via`, stands there for `pause`
+    // seconds, walks on to `to` at person_speed and stays there, instead of walking back and
+    // forth across the room: an occlusion scripted by an experiment.
+    void walk_person(const glm::dvec3& from, const glm::dvec3& via, const glm::dvec3& to, double start_time, double pause);
     const Scene& scene_at(double time);  // the person moved to where it is at `time` (seconds)
 
 private:
@@ -37,6 +43,11 @@ private:
     std::vector<Sign> signs_;
     Scene scene_;
     std::size_t person_panel_ = 0;
+    struct Walk {
+        glm::dvec3 from, via, to;
+        double start_time, pause;
+    };
+    std::optional<Walk> walk_;
 };
 
 }  // namespace saccade

@@ -1,0 +1,194 @@
+#include "world/experiment.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "detection/aruco_detector.hpp"
+#include "saccade/error.hpp"
+
+namespace saccade {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+// Where the head looks when the bottom-up search has nothing left in view, in turn.
+constexpr std::array<double, 6> sweep_pans{0.0, 0.7, -0.7, 1.3, -1.3, 0.35};
+constexpr int fruitless_limit = 5;   // FOAs without the target before the head looks elsewhere
+constexpr int ior_radius = 56;       // pixels around an inspected direction in the attention map
+
+double milliseconds(std::chrono::steady_clock::time_point from, std::chrono::steady_clock::time_point to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+}
+
+std::vector<TaskTarget> signs_task(const SimulatedWorld& world, const PinholeCamera& camera, int experiment) {
+    const ArucoDetectorConfig aruco{"DICT_4X4_50", world.marker_length(), camera};
+    std::vector<TaskTarget> task;
+    for (const Sign& sign : world.signs()) {
+        if (experiment == 1 && sign.marker_id != 2) continue;  // experiment 1: one sign
+        task.push_back({"sign " + std::to_string(sign.marker_id), std::make_shared<ArucoDetector>(aruco), sign.marker_id});
+    }
+    return task;
+}
+
+// The host's defaults, but a top-down window with room for the white quiet zone that ArUco needs
+// around a marker, and for the sign to move in while the head follows it.
+HostConfig signs_host_config(HostConfig host) {
+    host.foa.margin = std::max(host.foa.margin, 0.75f);
+    return host;
+}
+
+ExperimentConfig checked(const ExperimentConfig& config) {
+    if (config.experiment != 1 && config.experiment != 2)
+        throw Error("experiment " + std::to_string(config.experiment) + " does not exist: 1 or 2 expected");
+    if (config.max_frames < 1) throw Error("the experiment needs max_frames >= 1");
+    if (config.ior_frames < 0) throw Error("the experiment needs ior_frames >= 0");
+    if (!(config.fps > 0)) throw Error("the experiment needs fps > 0");
+    return config;
+}
+
+}  // namespace
+
+Experiment::Experiment(const ExperimentConfig& config)
+    : config_(checked(config)),
+      world_(WorldConfig{.seed = config.seed}),
+      pipeline_(Config{}, config.backend),
+      controller_(signs_host_config(config.host), signs_task(world_, camera_, config.experiment)) {}
+
+std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const {
+    const CameraPose pose = robot_.camera();
+    const glm::dvec3 d = pose.to_world({(pixel.x - camera_.cx) / camera_.fx, (pixel.y - camera_.cy) / camera_.fy, 1.0}) - pose.centre;
+    return {std::atan2(d.y, d.x) - robot_.heading, std::atan2(d.z, std::hypot(d.x, d.y))};
+}
+
+void Experiment::inspected_here(const cv::Rect& foa) {
+    const CameraPose pose = robot_.camera();
+    const cv::Point2d c = (foa.tl() + foa.br()) * 0.5;
+    inspected_.push_back({glm::normalize(pose.to_world({(c.x - camera_.cx) / camera_.fx, (c.y - camera_.cy) / camera_.fy, 1.0}) - pose.centre),
+                          frame_index_});
+}
+
+// IOR in the world's 3-D space: the directions inspected from here in the last ior_frames frames
+// are dark in the attention map, wherever the head turned since. They are forgotten after that:
+// a sign hidden by a passer-by when its direction was inspected is seen again later.
+cv::Mat Experiment::inhibit_inspected(const cv::Mat& map) const {
+    cv::Mat inhibited = map.clone();
+    const CameraPose pose = robot_.camera();
+    const double scale = static_cast<double>(map.cols) / camera_.size.width;
+    for (const auto& [direction, frame] : inspected_) {
+        cv::Point2d pixel;
+        if (frame_index_ - frame > config_.ior_frames || !project(pose, camera_, pose.centre + 5.0 * direction, pixel)) continue;
+        cv::circle(inhibited, pixel * scale, cvRound(ior_radius * scale), cv::Scalar(0), cv::FILLED);
+    }
+    return inhibited;
+}
+
+bool Experiment::step() {
+    const double time = frame_index_ / config_.fps;
+    const auto started = std::chrono::steady_clock::now();
+    render(world_.scene_at(time), robot_.camera(), camera_, frame_);
+    const auto rendered = std::chrono::steady_clock::now();
+    Maps maps = pipeline_.process(frame_);  // headers only: the pipeline keeps the buffers
+    maps.surprise = inhibit_inspected(maps.surprise);
+    maps.saliency = inhibit_inspected(maps.saliency);
+    const auto maps_done = std::chrono::steady_clock::now();
+    const bool operation_done = operating_ && !base_.busy();
+    const Decision decision = controller_.step(frame_, maps, {.view_moved = moved_, .operation_done = operation_done});
+    record_ = to_record(decision, frame_index_, controller_);
+    record_.ms = {{"render", milliseconds(started, rendered)}, {"maps", milliseconds(rendered, maps_done)},
+                  {"host", milliseconds(maps_done, std::chrono::steady_clock::now())}};
+
+    react(decision, operation_done);
+    const bool head_moved = head_.step(robot_, 1 / config_.fps, config_.limits);
+    const bool base_moved = base_.step(robot_, 1 / config_.fps, config_.limits);
+    moved_ = head_moved || base_moved;
+    if (base_moved) inspected_.clear();  // directions seen from elsewhere say nothing here
+    ++frame_index_;
+    if (decision.state == State::BU_e && !reached_.empty() && !base_.busy()) ++explored_;
+    return frame_index_ < config_.max_frames && explored_ < config_.explore_frames;
+}
+
+void Experiment::react(const Decision& decision, bool operation_done) {
+    for (const TransitionEvent& e : decision.transitions) {
+        if (e.name == Transition::t2) {
+            if (operation_done) reached_.push_back(controller_.task()[e.target].name);
+            operating_ = false;
+            base_.stop();  // an approach whose target was lost ends here
+            inspected_.clear();
+            fruitless_ = 0;
+            // Experiment 2: the head turns away to search for the next sign; experiment 1: done.
+            if (config_.experiment == 2) head_.look_at(sweep_pans[sweep_++ % sweep_pans.size()], 0.0);
+        }
+        if (e.name == Transition::bt) head_.stop();  // hold still: repeated views make the observation certain
+        if (e.name == Transition::b1 && config_.experiment == 1) {  // done: explore on the way back
+            base_.turn(pi);
+            base_.drive(std::hypot(robot_.x - 1.0, robot_.y));
+        }
+    }
+    switch (decision.state) {
+        case State::BU_s: search(decision); break;
+        case State::TD_s:
+            // Experiment 2's occlusion: the person crosses in front of the second sign once.
+            if (config_.experiment == 2 && !occlusion_scripted_ && record_.target == "sign 2" && decision.detection &&
+                decision.detection->position) {
+                const CameraPose pose = robot_.camera();
+                const cv::Vec3d& p = *decision.detection->position;
+                const glm::dvec3 sign = pose.to_world({p[0], p[1], p[2]});
+                // Halfway to the sign, from 0.9 m aside into the line of sight, standing there for
+                // 2 s (longer than L frames: tt, then tb) and on to 2 m beyond.
+                const glm::dvec3 middle = pose.centre + 0.5 * (sign - pose.centre);
+                const glm::dvec3 across = glm::normalize(glm::cross(sign - pose.centre, glm::dvec3(0, 0, 1)));
+                world_.walk_person(middle - 0.9 * across, middle, middle + 2.0 * across, frame_index_ / config_.fps, 2.0);
+                occlusion_scripted_ = true;
+            }
+            break;
+        case State::TD_o:
+            if (!decision.detection) break;
+            if (!operating_) approach(*decision.detection);
+            // The head follows the sign, slowly enough that it stays in the top-down window.
+            head_.follow(head_angles_towards((decision.detection->box.tl() + decision.detection->box.br()) * 0.5).first,
+                         robot_.tilt);
+            break;
+        case State::BU_e: explore(decision); break;
+    }
+}
+
+// BU_s: the detector looked in the FOA and found nothing: remember the direction, and after a
+// few such FOAs (or with nothing salient left) turn the head to look elsewhere.
+void Experiment::search(const Decision& decision) {
+    if (decision.detection || moved_) return;
+    if (decision.foa) inspected_here(*decision.foa);
+    if (++fruitless_ < fruitless_limit && decision.foa) return;
+    fruitless_ = 0;
+    head_.look_at(sweep_pans[sweep_++ % sweep_pans.size()], 0.0);
+}
+
+// TD_o: turn the base towards the sign and drive to approach_distance in front of it. The head
+// keeps its direction as the base turns under it, so the sign stays in view and the head ends
+// straight ahead.
+void Experiment::approach(const Detection& detection) {
+    if (!detection.position) return;
+    const CameraPose pose = robot_.camera();
+    const cv::Vec3d& p = *detection.position;
+    const glm::dvec3 sign = pose.to_world({p[0], p[1], p[2]});
+    const double bearing = std::atan2(sign.y - robot_.y, sign.x - robot_.x);
+    const double turn = std::remainder(bearing - robot_.heading, 2 * pi);
+    base_.turn(turn);
+    base_.drive(std::max(0.0, std::hypot(sign.x - robot_.x, sign.y - robot_.y) - config_.approach_distance));
+    operating_ = true;
+}
+
+// BU_e: the robot only looks: the head follows the FOA, inspected directions are not revisited.
+void Experiment::explore(const Decision& decision) {
+    if (!decision.foa || moved_) return;
+    inspected_here(*decision.foa);
+    const auto [pan, tilt] = head_angles_towards((decision.foa->tl() + decision.foa->br()) * 0.5);
+    head_.look_at(std::clamp(pan, -1.4, 1.4), std::clamp(tilt, -0.3, 0.3));
+}
+
+}  // namespace saccade

@@ -1,0 +1,82 @@
+#pragma once
+// The main paper's experiments in the simulated world (its Sec. IV): the controller's decisions
+// move the robot's head and base, and the world tells the controller whether the view moved and
+// whether an operation is done.
+//   1: find a sign, approach it to 1 m, then explore (BU_e): turn 180° and drive back.
+//   2: three signs one after another; after each the head turns away to search; a person walks
+//      in front of the second sign while it is being observed (lost, tt, and found again).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <opencv2/core.hpp>
+
+#include "attention_controller.hpp"
+#include "report/frame_record.hpp"
+#include "saccade/pipeline.hpp"
+#include "world/motion.hpp"
+#include "world/world.hpp"
+
+namespace saccade {
+
+struct ExperimentConfig {
+    int experiment = 2;        // 1 or 2
+    unsigned seed = 1;         // the world's
+    int max_frames = 600;      // the run ends here at the latest
+    double fps = 10;           // simulated frames per second
+    Backend backend = Backend::cpu;
+    HostConfig host;
+    MotionLimits limits;
+    double approach_distance = 1.0;  // metres in front of a sign where the operation ends
+    int explore_frames = 30;         // frames of BU_e after the task (and the way back) before the run ends
+    int ior_frames = 40;             // frames an inspected direction stays inhibited
+};
+
+class Experiment {
+public:
+    explicit Experiment(const ExperimentConfig& config);  // throws saccade::Error for a bad config
+    // One frame; false when the experiment is over (then frame() and record() are the last).
+    bool step();
+    const cv::Mat& frame() const { return frame_; }
+    const FrameRecord& record() const { return record_; }
+    const std::vector<std::string>& targets_reached() const { return reached_; }
+    const AttentionController& controller() const { return controller_; }
+    double fps() const { return config_.fps; }
+
+private:
+    void react(const Decision& decision, bool operation_done);
+    void search(const Decision& decision);
+    void approach(const Detection& detection);
+    void explore(const Decision& decision);
+    // Where the camera would look to centre an image point: (pan, tilt) of the robot's head.
+    std::pair<double, double> head_angles_towards(cv::Point2d pixel) const;
+    void inspected_here(const cv::Rect& foa);
+    cv::Mat inhibit_inspected(const cv::Mat& map) const;
+
+    ExperimentConfig config_;
+    SimulatedWorld world_;
+    PinholeCamera camera_;
+    Pipeline pipeline_;
+    AttentionController controller_;
+    RobotState robot_;
+    HeadControl head_;
+    BaseControl base_;
+    cv::Mat frame_;
+    FrameRecord record_;
+    long frame_index_ = 0;
+    bool moved_ = false;             // the view moved during the last step
+    bool operating_ = false;         // an approach is planned and running
+    bool occlusion_scripted_ = false;
+    int fruitless_ = 0;              // FOAs in a row without the target while searching
+    int sweep_ = 0;                  // the next search direction of the head
+    int explored_ = 0;               // frames in BU_e after the task
+    struct Inspected {
+        glm::dvec3 direction;  // world, from the camera
+        long frame;            // when
+    };
+    std::vector<Inspected> inspected_;  // directions looked at from here (3-D IOR)
+    std::vector<std::string> reached_;
+};
+
+}  // namespace saccade

@@ -1,0 +1,116 @@
+// The main paper's experiments in the simulated world: the states in the paper's order, every
+// target reached in order, t1 only under the threshold, the occlusion, mostly top-down frames,
+// and the same timeline for the same seed.
+#include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
+
+#include "program_fixture.hpp"
+#include "saccade/error.hpp"
+#include "world/experiment.hpp"
+
+namespace saccade {
+namespace {
+
+struct ExperimentRun {
+    std::vector<FrameRecord> records;
+    std::vector<std::string> reached;
+};
+
+ExperimentRun run_experiment(int experiment, unsigned seed = 1) {
+    Experiment e({.experiment = experiment, .seed = seed});
+    ExperimentRun run;
+    for (bool going = true; going;) {
+        going = e.step();
+        run.records.push_back(e.record());
+    }
+    run.reached = e.targets_reached();
+    return run;
+}
+
+// The transitions that change the state, with their targets, in order.
+std::vector<std::string> state_changes(const ExperimentRun& run) {
+    std::vector<std::string> changes;
+    for (const FrameRecord& r : run.records)
+        for (const auto& t : r.transitions)
+            if (t.name != "tt") changes.push_back(t.name + " " + t.target.value_or(""));
+    return changes;
+}
+
+void expect_t1_only_under_the_threshold(const ExperimentRun& run) {
+    for (const FrameRecord& r : run.records)
+        for (const auto& t : r.transitions)
+            if (t.name == "t1") {
+                ASSERT_TRUE(r.uncertainty_bits.has_value()) << "frame " << r.frame;
+                EXPECT_LT(*r.uncertainty_bits, HostConfig{}.switching.uncertainty_threshold) << "frame " << r.frame;
+            }
+}
+
+TEST(Experiment, TwoVisitsTheThreeSignsInOrderThroughAnOcclusionMostlyTopDown) {
+    const ExperimentRun run = run_experiment(2);
+    EXPECT_EQ(run.reached, (std::vector<std::string>{"sign 1", "sign 2", "sign 3"}));
+    // Each sign: found (bt), certain (t1), operated on and done (t2); sign 2 is hidden by the
+    // person once for longer than L frames (tb) and found again.
+    const std::vector<std::string> expected{"bt sign 1", "t1 sign 1", "t2 sign 1", "bt sign 2", "tb sign 2", "bt sign 2",
+                                            "t1 sign 2", "t2 sign 2", "bt sign 3", "t1 sign 3", "t2 sign 3", "b1 sign 3"};
+    EXPECT_EQ(state_changes(run), expected);
+    int tt = 0, top_down = 0;
+    for (const FrameRecord& r : run.records) {
+        for (const auto& t : r.transitions) tt += t.name == "tt";
+        top_down += r.state == State::TD_s || r.state == State::TD_o;
+    }
+    EXPECT_EQ(tt, HostConfig{}.switching.L) << "the occlusion: L frames of tt before tb";
+    EXPECT_GT(2 * top_down, static_cast<int>(run.records.size())) << "most frames are top-down";
+    EXPECT_EQ(run.records.back().state, State::BU_e);
+    expect_t1_only_under_the_threshold(run);
+}
+
+TEST(Experiment, OneApproachesTheSignThenExploresTheSameWayForTheSameSeed) {
+    const ExperimentRun run = run_experiment(1);
+    EXPECT_EQ(run.reached, std::vector<std::string>{"sign 2"});
+    const auto changes = state_changes(run);
+    ASSERT_GE(changes.size(), 4u);
+    EXPECT_EQ(changes.front(), "bt sign 2");
+    EXPECT_EQ(changes[changes.size() - 3], "t1 sign 2");
+    EXPECT_EQ(changes[changes.size() - 2], "t2 sign 2");
+    EXPECT_EQ(changes.back(), "b1 sign 2");
+    EXPECT_EQ(run.records.back().state, State::BU_e);
+    expect_t1_only_under_the_threshold(run);
+
+    const ExperimentRun again = run_experiment(1);
+    ASSERT_EQ(again.records.size(), run.records.size());
+    for (std::size_t i = 0; i < run.records.size(); ++i) {
+        auto a = to_json(again.records[i]), b = to_json(run.records[i]);
+        a.erase("ms"), b.erase("ms");  // timings are no part of the timeline
+        EXPECT_EQ(a.dump(), b.dump()) << "frame " << i;
+    }
+}
+
+TEST(Experiment, RefusesAnExperimentThatDoesNotExist) { EXPECT_THROW(Experiment({.experiment = 3}), Error); }
+
+class DemoTest : public test::ProgramFixture {};
+
+TEST_F(DemoTest, WritesAVideoWithTheTimelinesFramesAndASummaryThatAgrees) {
+    const test::ProgramResult result = run("demo --experiment 1 --frames 40 --quiet --out " + test::quoted(out()));
+    ASSERT_EQ(result.status, 0) << result.err;
+    std::vector<test::json> lines;
+    std::istringstream stream(test::read_text(out() / "timeline.jsonl"));
+    for (std::string line; std::getline(stream, line);) lines.push_back(test::json::parse(line));
+    ASSERT_EQ(lines.size(), 40u);
+    const test::json summary = test::json::parse(test::read_text(out() / "summary.json"));
+    EXPECT_EQ(summary["frames"], 40);
+    std::map<std::string, long> per_state;
+    for (const auto& line : lines) ++per_state[line["state"].get<std::string>()];
+    for (const auto& [state, count] : per_state) EXPECT_EQ(summary["frames_per_state"][state], count) << state;
+    const std::filesystem::path video = std::filesystem::exists(out() / "annotated.mp4") ? out() / "annotated.mp4" : out() / "annotated.avi";
+    cv::VideoCapture annotated(video.string());
+    ASSERT_TRUE(annotated.isOpened());
+    int frames = 0;
+    for (cv::Mat frame; annotated.read(frame);) ++frames;
+    EXPECT_EQ(frames, 40);
+    const test::ProgramResult refused = run("demo --experiment 3 --out " + test::quoted(out()));
+    EXPECT_EQ(refused.status, test::failure_status);
+    EXPECT_NE(refused.err.find("--experiment"), std::string::npos) << refused.err;
+}
+
+}  // namespace
+}  // namespace saccade
