@@ -26,12 +26,20 @@ void ProgressLine::show(long done, const std::string& extra) {
     shown_ = true;
 }
 
-cv::VideoCapture open_video(const std::string& path) {
+namespace {
+
+template <class Source>
+cv::VideoCapture open_quietly(const Source& source) {
     const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-    cv::VideoCapture video(path);
+    cv::VideoCapture video(source);
     cv::utils::logging::setLogLevel(level);
     return video;
 }
+
+}  // namespace
+
+cv::VideoCapture open_video(const std::string& path) { return open_quietly(path); }
+cv::VideoCapture open_camera(int index) { return open_quietly(index); }
 
 CLI::Validator at_least(int minimum) { return CLI::Range(minimum, std::numeric_limits<int>::max()).description(""); }
 

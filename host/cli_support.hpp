@@ -29,6 +29,7 @@ private:
 // OpenCV logs every backend that fails to open the file (GStreamer, image sequences, ...): for a
 // file that is not a video the one message that matters is the program's.
 cv::VideoCapture open_video(const std::string& path);
+cv::VideoCapture open_camera(int index);
 
 // An integer option's lower bound, without CLI11's INT_MAX upper bound in the help.
 CLI::Validator at_least(int minimum);

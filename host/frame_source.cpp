@@ -1,6 +1,9 @@
 #include "frame_source.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -12,25 +15,55 @@ namespace saccade::cli {
 
 namespace fs = std::filesystem;
 
-FrameSource::FrameSource(const fs::path& input) : input_(input) {
+namespace {
+
+// N of `camera:N`, or none.
+std::optional<int> camera_index(const std::string& input) {
+    constexpr std::string_view prefix = "camera:";
+    if (!input.starts_with(prefix)) return std::nullopt;
+    int index = -1;
+    const char* digits = input.data() + prefix.size();
+    const auto [end, error] = std::from_chars(digits, input.data() + input.size(), index);
+    if (error != std::errc() || end != input.data() + input.size() || index < 0)
+        throw Error(input + ": a camera is camera:N with N a device number (0, 1, ...)");
+    return index;
+}
+
+}  // namespace
+
+FrameSource::FrameSource(const std::string& input) : input_(input) {
+    if (const auto index = camera_index(input)) {
+        camera_ = true;
+        video_ = open_camera(*index);
+        if (!video_.isOpened()) throw Error(input + ": camera " + std::to_string(*index) + " cannot be opened");
+        return;
+    }
     if (fs::is_directory(input)) {
-        for (const auto& entry : fs::directory_iterator(input))
+        for (const auto& entry : fs::directory_iterator(fs::path(input)))
             if (entry.is_regular_file() && has_image_extension(entry.path().string())) images_.push_back(entry.path());
         std::ranges::sort(images_);
-        if (images_.empty()) throw Error(input.string() + ": the folder holds no images");
+        if (images_.empty()) throw Error(input + ": the folder holds no images");
         declared_ = static_cast<long>(images_.size());
         return;
     }
-    check_input_file(input.string());
-    video_ = open_video(input.string());
-    if (!video_.isOpened()) throw Error(input.string() + ": not a video that OpenCV can open");
+    try {
+        check_input_file(input);
+    } catch (const Error& e) {
+        throw Error(input + ": " + e.what());
+    }
+    video_ = open_video(input);
+    if (!video_.isOpened()) throw Error(input + ": not a video that OpenCV can open");
     declared_ = std::lround(video_.get(cv::CAP_PROP_FRAME_COUNT));
 }
 
 bool FrameSource::read(cv::Mat& frame) {
     if (!images_.empty()) {
         if (read_ >= static_cast<long>(images_.size())) return false;
-        frame = read_image(images_[read_].string());
+        try {
+            frame = read_image(images_[read_].string());
+        } catch (const Error& e) {
+            throw Error(images_[read_].string() + ": " + e.what());
+        }
     } else if (!video_.read(frame)) {
         return false;
     }
@@ -40,6 +73,7 @@ bool FrameSource::read(cv::Mat& frame) {
 
 void FrameSource::check_complete() const {
     if (read_ == 0) throw Error(input_.string() + ": no frame can be decoded");
+    if (camera_) throw Error(input_.string() + ": the camera stopped delivering after " + std::to_string(read_) + " frames");
     if (read_ < declared_)
         throw Error(fmt::format("{}: the video breaks off after {} of the {} frames its container declares "
                                 "(truncated or corrupt)", input_.string(), read_, declared_));

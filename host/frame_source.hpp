@@ -1,5 +1,6 @@
 #pragma once
-// The frames `saccade run` works on: a video file or a folder of images (in name order).
+// The frames `saccade run` works on: a video file, a folder of images (in name order) or a camera
+// (`camera:N`, OpenCV's device N).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -11,13 +12,14 @@ namespace saccade::cli {
 
 class FrameSource {
 public:
-    // Throws saccade::Error for a missing input, an empty folder or a file OpenCV cannot open.
-    explicit FrameSource(const std::filesystem::path& input);
+    // Throws saccade::Error for a missing input, an empty folder, a file or camera OpenCV cannot open.
+    explicit FrameSource(const std::string& input);
     // The next frame; false at the end. Throws for an image in the folder that cannot be read.
     bool read(cv::Mat& frame);
     long declared_frames() const { return declared_; }  // <= 0: unknown
     long frames_read() const { return read_; }
-    // Throws saccade::Error when a video ended before the frame count its container declares.
+    // Throws saccade::Error when a video ended before the frame count its container declares, or
+    // a camera stopped delivering.
     void check_complete() const;
 
 private:
@@ -25,6 +27,7 @@ private:
     std::vector<std::filesystem::path> images_;
     cv::VideoCapture video_;
     long declared_ = 0, read_ = 0;
+    bool camera_ = false;
 };
 
 }  // namespace saccade::cli

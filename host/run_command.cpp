@@ -105,8 +105,9 @@ void add_run_command(CLI::App& app) {
         ".avi where MP4 cannot be written) and contact_sheet.png. examples/tasks/ holds task files.\n"
         "An error (unreadable input, a bad task file, a video that breaks off) is one line on stderr and exit "
         "status 2; the outputs of the frames before it are finished and kept.");
-    command->add_option("--input", options->input, "a video file or a folder of images (in name order)")
-        ->type_name("VIDEO|IMAGE_DIR")
+    command->add_option("--input", options->input,
+                        "a video file, a folder of images (in name order) or camera:N (stop it with --max-frames or Ctrl-C)")
+        ->type_name("VIDEO|IMAGE_DIR|camera:N")
         ->required();
     command->add_option("--task", options->task, "the task file: targets, their detectors, the host's settings")
         ->type_name("TASK.yaml")

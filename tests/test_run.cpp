@@ -88,6 +88,9 @@ TEST_F(RunTest, ATaskFileErrorNamesTheKey) {
                    "targets[0].cascade is not a key of a aruco target");
     expect_failure(run_task(video, task("empty.yaml", "operation_frames: 5\n")), "targets is missing");
     expect_failure(run_task(video, temp("absent.yaml")), "no such task file");
+    expect_failure(run_task("camera:99", face_task), "camera 99 cannot be opened");
+    expect_failure(run_task("camera:x", face_task), "a camera is camera:N");
+    expect_failure(run_task(temp("nothing.avi"), face_task), "nothing.avi");
 }
 
 TEST_F(RunTest, ATruncatedVideoStopsWithCompleteOutputsForTheFramesBefore) {

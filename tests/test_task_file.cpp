@@ -1,0 +1,59 @@
+// Task files: the examples load and make their detectors; keys go where they belong.
+#include <gtest/gtest.h>
+
+#include "saccade/error.hpp"
+#include "task_file.hpp"
+
+namespace saccade {
+namespace {
+
+const std::filesystem::path examples = std::filesystem::path(SACCADE_SOURCE_DIR) / "examples" / "tasks";
+
+TEST(TaskFile, EveryExampleLoadsAndMakesItsDetectors) {
+    int files = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+        const TaskFile task = load_task(entry.path());
+        EXPECT_FALSE(task.targets.empty()) << entry.path();
+        EXPECT_EQ(make_task(task, entry.path().string()).size(), task.targets.size()) << entry.path();
+        ++files;
+    }
+    EXPECT_GE(files, 2);
+}
+
+TEST(TaskFile, ReadsEveryKeyIntoItsField) {
+    const TaskFile task = parse_task(R"(targets:
+  - {name: a, detector: aruco, identity: 4, dictionary: DICT_5X5_50, marker_length: 0.3}
+  - {name: b, detector: cascade, cascade: c.xml, scale_factor: 1.2, min_neighbors: 5, min_size: 30, upscale_below: 64}
+operation_frames: 12
+camera: {fx: 500, fy: 510, cx: 320, cy: 240}
+switching: {L: 7, uncertainty_threshold: 0.2}
+foa: {map: saliency, fraction: 0.4, margin: 0.5, min_side: 40, max_side: 300, ior_decay: 0.8}
+tracking: {image: {measurement_sigma: 3}, space: {acceleration_sigma: 0.0001}}
+)", "t.yaml", "/tasks");
+    ASSERT_EQ(task.targets.size(), 2u);
+    EXPECT_EQ(task.targets[0].identity, 4);
+    EXPECT_EQ(task.targets[0].dictionary, "DICT_5X5_50");
+    EXPECT_DOUBLE_EQ(task.targets[0].marker_length, 0.3);
+    EXPECT_EQ(task.targets[1].cascade, "c.xml");
+    EXPECT_DOUBLE_EQ(task.targets[1].scale_factor, 1.2);
+    EXPECT_EQ(task.targets[1].upscale_below, 64);
+    EXPECT_EQ(task.operation_frames, 12);
+    ASSERT_TRUE(task.camera.has_value());
+    EXPECT_DOUBLE_EQ(task.camera->fy, 510);
+    EXPECT_EQ(task.host.switching.L, 7);
+    EXPECT_EQ(task.host.foa.map, AttentionMap::saliency);
+    EXPECT_FLOAT_EQ(task.host.foa.ior_decay, 0.8f);
+    EXPECT_FLOAT_EQ(task.host.tracking.image.measurement_sigma, 3);
+    EXPECT_FLOAT_EQ(task.host.tracking.space.acceleration_sigma, 0.0001f);
+    EXPECT_EQ(task.folder, "/tasks");
+    try {
+        make_task(task, "t.yaml");
+        ADD_FAILURE() << "made a cascade from a file that is not there";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("t.yaml: targets[1]: cascade file /tasks/c.xml does not exist"), std::string::npos)
+            << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace saccade
