@@ -1,4 +1,26 @@
-# The library: configuration, the pass table and its CPU reference backend, winner-take-all.
+# The library: configuration, the pass table with its CPU reference and Vulkan backends, winner-take-all.
+find_package(Vulkan REQUIRED)  # the headers only: the loader is opened at run time (src/vulkan/loader.cpp)
+find_package(glm REQUIRED)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+# Every shaders/*.comp becomes SPIR-V in a generated C header (array spirv_<name>) that
+# src/vulkan/kernels.cpp includes: no shader file is read at run time.
+file(GLOB shader_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.comp)
+file(GLOB shader_includes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(shader_headers)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+foreach(source ${shader_sources})
+  get_filename_component(name ${source} NAME_WE)
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/shaders/${name}.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 --quiet -I${PROJECT_SOURCE_DIR}/shaders
+            --vn spirv_${name} -o ${header} ${source}
+    DEPENDS ${source} ${shader_includes}
+    COMMENT "glslang: shaders/${name}.comp")
+  list(APPEND shader_headers ${header})
+endforeach()
+add_custom_target(saccade_shaders DEPENDS ${shader_headers})
+
 add_library(saccade SHARED
   config.cpp
   maps.cpp
@@ -15,14 +37,27 @@ add_library(saccade SHARED
   cpu/saliency.cpp
   cpu/surprise.cpp
   cpu/cpu_engine.cpp
+  vulkan/loader.cpp
+  vulkan/context.cpp
+  vulkan/devices.cpp
+  vulkan/kernels.cpp
+  vulkan/gpu.cpp
+  vulkan/arena.cpp
+  vulkan/recorder.cpp
+  vulkan/frame_layout.cpp
+  vulkan/vulkan_engine.cpp
 )
 add_library(saccade::saccade ALIAS saccade)
 set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(saccade
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE yaml-cpp)
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(saccade saccade_shaders)
+target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE yaml-cpp Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
 target_compile_options(saccade PRIVATE -Wall -Wextra -Wpedantic)
+# Vulkan's C structs are zero-initialised as `{VK_STRUCTURE_TYPE_…}` and filled field by field.
+file(GLOB vulkan_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*.cpp)
+set_source_files_properties(${vulkan_sources} PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 install(TARGETS saccade EXPORT saccadeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,5 +19,7 @@ public:
 };
 
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options);
+// Throws saccade::Error when no Vulkan device is usable.
+std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options);
 
 }  // namespace saccade

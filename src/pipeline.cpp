@@ -24,17 +24,24 @@ Backend parse_backend(const std::string& name) {
 
 class Pipeline::Implementation {
 public:
-    Implementation(const Config& config, Backend backend, const PipelineOptions& options)
-        : config(config), backend(resolve(backend)), engine(make_cpu_engine(config, options)) {}
-
-    static Backend resolve(Backend requested) {
-        // The Vulkan backend is not built yet: `auto` means the CPU, `vulkan` is refused.
-        if (requested == Backend::vulkan) throw Error("the Vulkan backend is not available in this build");
-        return Backend::cpu;
+    Implementation(const Config& config, Backend requested, const PipelineOptions& options) : config(config) {
+        if (requested == Backend::automatic) {
+            try {
+                engine = make_vulkan_engine(config, options);
+                backend = Backend::vulkan;
+            } catch (const Error& error) {
+                notice = std::string("no usable Vulkan device, using the CPU backend (") + error.what() + ")";
+            }
+        } else if (requested == Backend::vulkan) {
+            engine = make_vulkan_engine(config, options);
+            backend = Backend::vulkan;
+        }
+        if (!engine) engine = make_cpu_engine(config, options);
     }
 
     Config config;
-    Backend backend;
+    Backend backend = Backend::cpu;
+    std::string notice;
     std::unique_ptr<Engine> engine;
     cv::Mat converted;
 };
@@ -54,6 +61,7 @@ const Maps& Pipeline::process(const cv::Mat& frame) {
 
 void Pipeline::reset() { impl_->engine->reset(); }
 Backend Pipeline::backend() const { return impl_->backend; }
+const std::string& Pipeline::notice() const { return impl_->notice; }
 const Config& Pipeline::config() const { return impl_->config; }
 
 }  // namespace saccade

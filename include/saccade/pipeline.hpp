@@ -15,12 +15,17 @@ Backend parse_backend(const std::string& name);  // "cpu", "vulkan", "auto"
 
 struct PipelineOptions {
     bool keep_features = false;  // also return the 42 feature maps
+    // The Vulkan device (an index of list_vulkan_devices()); −1: the environment variable
+    // SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device.
+    int device = -1;
 };
 
 // The bottom-up part for one camera stream: passes 1–8 of the pass table on each frame, with the
 // surprise beliefs kept from frame to frame.
 class Pipeline {
 public:
+    // Backend::vulkan throws saccade::Error when no Vulkan device is usable (no loader, no driver,
+    // no compute queue); Backend::automatic then takes the CPU and says why in notice().
     explicit Pipeline(const Config& config, Backend backend = Backend::cpu, PipelineOptions options = {});
     ~Pipeline();
     Pipeline(Pipeline&&) noexcept;
@@ -31,7 +36,9 @@ public:
     // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
     const Maps& process(const cv::Mat& frame);
     void reset();  // forget the surprise beliefs: the next frame is a first frame
-    Backend backend() const;
+    Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
+    // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
+    const std::string& notice() const;
     const Config& config() const;
 
     class Implementation;

@@ -1,0 +1,27 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace saccade {
+
+// One Vulkan physical device as `saccade devices` lists it; `index` is what `--device` and
+// SACCADE_VK_DEVICE take.
+struct DeviceInfo {
+    int index = 0;
+    std::string name;
+    std::string type;    // discrete, integrated, virtual, cpu or other
+    std::string driver;  // driver name and version information, where the device reports it
+    std::string api_version;
+    bool has_compute_queue = false;
+    std::uint32_t max_workgroup_invocations = 0;
+    std::uint64_t max_storage_buffer_range = 0;
+    std::uint32_t max_push_constants_size = 0;
+    float timestamp_period_ns = 0;  // 0: no timestamps on compute queues
+    bool chosen_by_default = false;  // the device the vulkan backend takes without --device
+};
+
+// Throws saccade::Error when there is no Vulkan loader or no instance can be created.
+std::vector<DeviceInfo> list_vulkan_devices();
+
+}  // namespace saccade

@@ -1,0 +1,34 @@
+#version 450
+// channels, stage 2: BGR8 → the I, RG, BY planes of pyramid level 0 (src/cpu/channels.cpp).
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "frame.glsl"
+
+layout(local_size_x = 16, local_size_y = 16) in;
+layout(push_constant) uniform Params {
+    uint frame;  // word offset of the BGR8 bytes
+    uint out_planes;  // I, then RG, then BY, each width × height
+    uvec2 size;
+    float intensity_threshold;
+} pc;
+
+void main() {
+    const uvec2 p = gl_GlobalInvocationID.xy;
+    if (p.x >= pc.size.x || p.y >= pc.size.y) return;
+    const uint i = p.y * pc.size.x + p.x, n = pc.size.x * pc.size.y;
+    const float threshold = pc.intensity_threshold * float(words[max_sum_word]) / (3.0 * 255.0);
+    const float scale = 1.0 / 255.0;
+    const uvec3 bgr = frame_pixel(pc.frame, i);
+    precise float b = float(bgr.x) * scale, g = float(bgr.y) * scale, r = float(bgr.z) * scale;
+    precise float I = (r + g + b) * (1.0 / 3.0);
+    // Where I is under the threshold the normalised r, g, b are 0, and with them R, G, B, Y.
+    precise float inv = (I > threshold ? 1.0 : 0.0) / max(I, 1e-30);
+    precise float rn = r * inv, gn = g * inv, bn = b * inv;
+    precise float R = max(0.0, rn - (gn + bn) * 0.5);
+    precise float G = max(0.0, gn - (rn + bn) * 0.5);
+    precise float B = max(0.0, bn - (rn + gn) * 0.5);
+    precise float Y = max(0.0, (rn + gn) * 0.5 - abs(rn - gn) * 0.5 - bn);
+    st(pc.out_planes + i, I);
+    st(pc.out_planes + n + i, R - G);
+    st(pc.out_planes + 2u * n + i, B - Y);
+}

@@ -1,0 +1,31 @@
+#version 450
+// channels, stage 1: max(r + g + b) over the frame, for the hue threshold relative to max(I).
+// A grid-stride loop per invocation, a tree in shared memory per workgroup, one atomicMax each.
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "frame.glsl"
+
+layout(local_size_x = 256) in;
+layout(push_constant) uniform Params {
+    uint frame;   // word offset of the BGR8 bytes
+    uint pixels;
+} pc;
+
+shared uint partial[256];
+
+void main() {
+    uint best = 0u;
+    const uint stride = gl_NumWorkGroups.x * 256u;
+    for (uint p = gl_GlobalInvocationID.x; p < pc.pixels; p += stride) {
+        const uvec3 bgr = frame_pixel(pc.frame, p);
+        best = max(best, bgr.x + bgr.y + bgr.z);
+    }
+    const uint l = gl_LocalInvocationIndex;
+    partial[l] = best;
+    barrier();
+    for (uint s = 128u; s > 0u; s >>= 1u) {
+        if (l < s) partial[l] = max(partial[l], partial[l + s]);
+        barrier();
+    }
+    if (l == 0u) atomicMax(words[max_sum_word], partial[0]);
+}

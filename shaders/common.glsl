@@ -1,0 +1,40 @@
+// Shared by every pass shader: the one storage buffer (the arena) that holds every plane of a
+// frame, addressed in 32-bit words; offsets come from the push constants and the feature table.
+// Every plane is float32 except the frame's BGR8 bytes and the header words.
+layout(std430, set = 0, binding = 0) coherent buffer Arena { uint words[]; };
+
+// The header at the start of the arena (mirrored by src/vulkan/frame_layout.hpp).
+const uint max_sum_word = 0u;  // max(r + g + b) over the frame, 8-bit units (atomicMax)
+const uint primed_word = 1u;   // 1 when a previous frame's beliefs exist
+
+// The feature table: 8 words per feature map (mirrored by src/vulkan/frame_layout.hpp).
+const uint entry_words = 8u;
+const uint entry_raw = 0u, entry_normalised = 1u, entry_width = 2u, entry_height = 3u, entry_level = 4u;
+
+float ld(uint i) { return uintBitsToFloat(words[i]); }
+void st(uint i, float v) { words[i] = floatBitsToUint(v); }
+
+// OpenCV's BORDER_REFLECT_101 (borderInterpolate), repeated for kernels wider than the level.
+int reflect101(int p, int n) {
+    if (n == 1) return 0;
+    while (p < 0 || p >= n) p = p < 0 ? -p : 2 * n - 2 - p;
+    return p;
+}
+
+// interpolate_level of src/cpu/interpolate.cpp for one destination pixel: pixel i samples the
+// source at i·scale (scale = 2^−levels_up), clamped to the last pixel, bilinear. `precise`
+// keeps the compiler from fusing into FMAs, so that the result is the CPU's bit for bit.
+float interpolate(uint src, ivec2 size, float scale, ivec2 p) {
+    precise float sx = min(float(p.x) * scale, float(size.x - 1));
+    precise float sy = min(float(p.y) * scale, float(size.y - 1));
+    const int x0 = int(sx), y0 = int(sy);
+    const int x1 = min(x0 + 1, size.x - 1), y1 = min(y0 + 1, size.y - 1);
+    precise float wx = sx - float(x0);
+    precise float wy = sy - float(y0);
+    const float a = ld(src + uint(y0 * size.x + x0)), b = ld(src + uint(y0 * size.x + x1));
+    const float c = ld(src + uint(y1 * size.x + x0)), d = ld(src + uint(y1 * size.x + x1));
+    precise float top = a + wx * (b - a);
+    precise float bottom = c + wx * (d - c);
+    precise float v = top + wy * (bottom - top);
+    return v;
+}

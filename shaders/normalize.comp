@@ -1,0 +1,18 @@
+#version 450
+// normalize: N(·) of every feature map in one dispatch, one workgroup per map (the map's row of
+// the feature table), the reductions in shared memory.
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+#include "normalize.glsl"
+
+layout(local_size_x = 256) in;
+layout(push_constant) uniform Params {
+    uint feature_table;
+    NormalizeParams normalize;
+} pc;
+
+void main() {
+    const uint entry = pc.feature_table + gl_WorkGroupID.x * entry_words;
+    normalize_map(words[entry + entry_raw], words[entry + entry_normalised], words[entry + entry_width],
+                  words[entry + entry_height], pc.normalize);
+}

@@ -1,0 +1,134 @@
+#include "vulkan/arena.hpp"
+
+#include <optional>
+
+#include "saccade/error.hpp"
+
+namespace saccade::vulkan {
+
+namespace {
+
+constexpr VkMemoryPropertyFlags host_flags = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+
+std::optional<uint32_t> find_memory_type(const VkPhysicalDeviceMemoryProperties& memory, uint32_t allowed,
+                                         VkMemoryPropertyFlags flags) {
+    for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
+        if ((allowed & (1u << i)) && (memory.memoryTypes[i].propertyFlags & flags) == flags) return i;
+    return std::nullopt;
+}
+
+// Unified memory: every device-local type can be mapped, so a staging copy would only copy.
+bool unified_memory(const VkPhysicalDeviceMemoryProperties& memory) {
+    for (uint32_t i = 0; i < memory.memoryTypeCount; ++i) {
+        const VkMemoryPropertyFlags flags = memory.memoryTypes[i].propertyFlags;
+        if ((flags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) && (flags & host_flags) != host_flags) return false;
+    }
+    return true;
+}
+
+struct BufferMemory {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+};
+
+BufferMemory create_buffer(const Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage,
+                           VkMemoryPropertyFlags preferred, VkMemoryPropertyFlags required) {
+    BufferMemory result;
+    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    info.size = bytes;
+    info.usage = usage;
+    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    check(vk.vkCreateBuffer(context.device(), &info, nullptr, &result.buffer), "creating a buffer");
+    VkMemoryRequirements requirements;
+    vk.vkGetBufferMemoryRequirements(context.device(), result.buffer, &requirements);
+    auto type = find_memory_type(context.memory(), requirements.memoryTypeBits, preferred | required);
+    if (!type) type = find_memory_type(context.memory(), requirements.memoryTypeBits, required);
+    VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    allocate.allocationSize = requirements.size;
+    allocate.memoryTypeIndex = type.value_or(0);
+    VkResult status = type ? vk.vkAllocateMemory(context.device(), &allocate, nullptr, &result.memory)
+                           : VK_ERROR_FEATURE_NOT_PRESENT;
+    if (status == VK_SUCCESS) status = vk.vkBindBufferMemory(context.device(), result.buffer, result.memory, 0);
+    if (status != VK_SUCCESS) {
+        if (result.memory) vk.vkFreeMemory(context.device(), result.memory, nullptr);
+        vk.vkDestroyBuffer(context.device(), result.buffer, nullptr);
+        check(status, "allocating " + std::to_string(bytes) + " bytes of device memory");
+    }
+    return result;
+}
+
+uint32_t* map(const Context& context, VkDeviceMemory memory) {
+    void* data = nullptr;
+    check(vk.vkMapMemory(context.device(), memory, 0, VK_WHOLE_SIZE, 0, &data), "mapping memory");
+    return static_cast<uint32_t*>(data);
+}
+
+}  // namespace
+
+void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
+                    VkPipelineStageFlags dst_stage, VkAccessFlags dst_access) {
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = src_access;
+    barrier.dstAccessMask = dst_access;
+    vk.vkCmdPipelineBarrier(commands, src_stage, dst_stage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+Arena::Arena(const Context& context, uint32_t words) : device_(context.device()), words_(words) {
+    const VkDeviceSize bytes = VkDeviceSize{words} * 4;
+    if (bytes > context.properties().limits.maxStorageBufferRange)
+        throw Error("the frame needs a storage buffer of " + std::to_string(bytes) + " bytes; the Vulkan device " +
+                    context.properties().deviceName + " allows " +
+                    std::to_string(context.properties().limits.maxStorageBufferRange));
+    const VkBufferUsageFlags usage =
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    if (unified_memory(context.memory())) {
+        const BufferMemory arena = create_buffer(context, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, host_flags);
+        buffer_ = arena.buffer;
+        memory_ = arena.memory;
+        host_ = map(context, memory_);
+        return;
+    }
+    const BufferMemory arena = create_buffer(context, bytes, usage, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    buffer_ = arena.buffer;
+    memory_ = arena.memory;
+    const BufferMemory staging = create_buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                               VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host_flags);
+    staging_ = staging.buffer;
+    staging_memory_ = staging.memory;
+    host_ = map(context, staging_memory_);
+}
+
+Arena::~Arena() {
+    vk.vkDestroyBuffer(device_, buffer_, nullptr);
+    vk.vkFreeMemory(device_, memory_, nullptr);  // unmaps
+    if (staging_) {
+        vk.vkDestroyBuffer(device_, staging_, nullptr);
+        vk.vkFreeMemory(device_, staging_memory_, nullptr);
+    }
+}
+
+void Arena::record_upload(VkCommandBuffer commands, uint32_t begin, uint32_t end) const {
+    if (!staged() || begin == end) return;
+    const VkBufferCopy region{VkDeviceSize{begin} * 4, VkDeviceSize{begin} * 4, VkDeviceSize{end - begin} * 4};
+    vk.vkCmdCopyBuffer(commands, staging_, buffer_, 1, &region);
+    memory_barrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void Arena::record_download(VkCommandBuffer commands, uint32_t begin, uint32_t end) const {
+    if (!staged()) {
+        memory_barrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT);
+        return;
+    }
+    memory_barrier(commands, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_READ_BIT);
+    if (begin != end) {
+        const VkBufferCopy region{VkDeviceSize{begin} * 4, VkDeviceSize{begin} * 4, VkDeviceSize{end - begin} * 4};
+        vk.vkCmdCopyBuffer(commands, buffer_, staging_, 1, &region);
+    }
+    memory_barrier(commands, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_HOST_BIT,
+                   VK_ACCESS_HOST_READ_BIT);
+}
+
+}  // namespace saccade::vulkan

@@ -1,0 +1,42 @@
+#pragma once
+// The one storage buffer that holds every plane of a frame (see frame_layout.hpp), allocated once
+// per frame size. Device-local memory; where that memory is also host-visible (lavapipe,
+// integrated GPUs: unified memory) the host reads and writes it directly, else a host-visible
+// staging mirror carries the upload and the downloads.
+#include <cstdint>
+
+#include "vulkan/context.hpp"
+
+namespace saccade::vulkan {
+
+class Arena {
+public:
+    Arena(const Context& context, uint32_t words);
+    ~Arena();
+    Arena(const Arena&) = delete;
+    Arena& operator=(const Arena&) = delete;
+
+    VkBuffer buffer() const { return buffer_; }
+    uint32_t words() const { return words_; }
+    // What the host reads and writes: the arena itself or its staging mirror.
+    uint32_t* host() const { return host_; }
+    float* host_float(uint32_t offset) const { return reinterpret_cast<float*>(host_ + offset); }
+    bool staged() const { return staging_ != VK_NULL_HANDLE; }
+    // Copies words [begin, end) between the mirror and the arena, with the barriers that order
+    // them against the host and the compute passes; nothing without staging.
+    void record_upload(VkCommandBuffer commands, uint32_t begin, uint32_t end) const;
+    void record_download(VkCommandBuffer commands, uint32_t begin, uint32_t end) const;
+
+private:
+    VkDevice device_;
+    uint32_t words_;
+    VkBuffer buffer_ = VK_NULL_HANDLE, staging_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE, staging_memory_ = VK_NULL_HANDLE;
+    uint32_t* host_ = nullptr;
+};
+
+// A global memory barrier from the stages and accesses `src` to `dst`.
+void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags src_stage, VkAccessFlags src_access,
+                    VkPipelineStageFlags dst_stage, VkAccessFlags dst_access);
+
+}  // namespace saccade::vulkan

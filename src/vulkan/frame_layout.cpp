@@ -1,0 +1,55 @@
+#include "vulkan/frame_layout.hpp"
+
+#include "cpu/passes.hpp"
+
+namespace saccade::vulkan {
+
+std::vector<CenterSurroundPair> center_surround_pairs(const FeatureMapsConfig& config) {
+    std::vector<CenterSurroundPair> pairs;
+    for (int c : config.centers)
+        for (int delta : config.deltas) pairs.push_back({c, c + delta});
+    return pairs;
+}
+
+FrameLayout::FrameLayout(const Config& config, cv::Size input)
+    : pairs(center_surround_pairs(config.feature_maps)),
+      orientations(config.gabor.orientations),
+      map_level(config.feature_maps.map_level),
+      first_gabor_level(config.feature_maps.centers.front()),
+      feature_count(static_cast<int>(pairs.size()) * (3 + config.gabor.orientations)) {
+    sizes.push_back(input);
+    for (int l = 1; l < config.levels(); ++l) sizes.push_back(cpu::pyr_down_size(sizes.back()));
+    uint32_t next = header_words;
+    const auto take = [&next](uint32_t words) {
+        const uint32_t at = next;
+        next += words;
+        return at;
+    };
+    feature_table = take(entry_words * feature_count);
+    kernels = take(2 * orientations * config.gabor.size * config.gabor.size);
+    frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
+    upload_end = next;
+
+    const int levels = static_cast<int>(sizes.size());
+    for (int l = 0; l < levels; ++l) pyramid.push_back(take(3 * plane_words(l)));
+    gabor.assign(levels, 0);
+    for (int l = first_gabor_level; l < levels; ++l) gabor[l] = take(orientations * plane_words(l));
+    const uint32_t map_words = plane_words(map_level);
+    for (int k = 0; k < feature_count; ++k)
+        normalised.push_back(take(plane_words(pairs[k % pairs.size()].center)));
+    orientation_sums = take(orientations * map_words);
+    saliency_scratch = take(3 * map_words);
+    n_previous = take(map_words);
+    alpha = take(map_words);
+    beta = take(map_words);
+
+    download_begin = next;
+    conspicuity = take(3 * map_words);
+    saliency = take(map_words);
+    surprise = take(map_words);
+    maps_end = next;
+    for (int k = 0; k < feature_count; ++k) features.push_back(take(plane_words(pairs[k % pairs.size()].center)));
+    total = next;
+}
+
+}  // namespace saccade::vulkan

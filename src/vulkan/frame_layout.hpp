@@ -1,0 +1,55 @@
+#pragma once
+// Where every plane of a frame lives in the arena, in 32-bit words: computed once per frame size.
+// The order groups what crosses to the host: first what is uploaded every frame (the header, the
+// feature table, the Gabor kernels, the BGR8 frame), last what is downloaded (Ī, C̄, Ō, S, LS,
+// then the raw feature maps, downloaded only with keep_features).
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "saccade/config.hpp"
+
+namespace saccade::vulkan {
+
+// Mirrored by shaders/common.glsl.
+inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;
+inline constexpr uint32_t entry_words = 8;
+enum EntryField : uint32_t { entry_raw, entry_normalised, entry_width, entry_height, entry_level };
+
+struct CenterSurroundPair {
+    int center, surround;
+};
+std::vector<CenterSurroundPair> center_surround_pairs(const FeatureMapsConfig& config);
+
+struct FrameLayout {
+    FrameLayout(const Config& config, cv::Size input);
+
+    uint32_t plane_words(int level) const { return static_cast<uint32_t>(sizes[level].area()); }
+    cv::Size map_size() const { return sizes[map_level]; }
+
+    std::vector<CenterSurroundPair> pairs;
+    int orientations = 0, map_level = 0, first_gabor_level = 0, feature_count = 0;
+    std::vector<cv::Size> sizes;  // per pyramid level
+
+    uint32_t feature_table = 0;  // entry_words per feature map
+    uint32_t kernels = 0;        // per θ: even then odd, side² each
+    uint32_t frame = 0;          // BGR8, four bytes a word
+    uint32_t upload_end = 0;
+
+    std::vector<uint32_t> pyramid;  // per level: I, RG, BY planes
+    std::vector<uint32_t> gabor;    // per level from first_gabor_level: one plane per θ
+    std::vector<uint32_t> normalised;
+    uint32_t orientation_sums = 0;  // one plane per θ at the map level
+    uint32_t saliency_scratch = 0;  // three planes
+    uint32_t n_previous = 0, alpha = 0, beta = 0;
+
+    uint32_t download_begin = 0;
+    uint32_t conspicuity = 0;  // Ī, C̄, Ō
+    uint32_t saliency = 0, surprise = 0;
+    std::vector<uint32_t> features;  // raw feature maps, k = channel · pairs + pair
+    uint32_t maps_end = 0;           // the end of the download without the feature maps
+    uint32_t total = 0;
+};
+
+}  // namespace saccade::vulkan

@@ -1,0 +1,47 @@
+#include "vulkan/gpu.hpp"
+
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include "vulkan/arena.hpp"
+#include "vulkan/recorder.hpp"
+
+namespace saccade::vulkan {
+
+namespace {
+
+// Drivers like lavapipe compile a pipeline at its first dispatch (30–100 ms each): one dispatch
+// of every kernel on a small zeroed arena, with all sizes 0 so that none does any work, moves
+// that to start-up.
+void warm_up(const Gpu& gpu) {
+    const Arena arena(gpu.context, 256);
+    std::fill_n(arena.host(), arena.words(), 0u);
+    Recorder recorder(gpu, arena);
+    recorder.begin();
+    arena.record_upload(recorder.commands(), 0, arena.words());
+    const std::array<uint32_t, 32> zeros{};
+    for (std::size_t k = 0; k < kernel_count; ++k) recorder.dispatch(static_cast<Kernel>(k), zeros, 1);
+    arena.record_download(recorder.commands(), 0, 0);
+    recorder.end();
+    recorder.submit_and_wait();
+}
+
+}  // namespace
+
+Gpu::Gpu(int requested_device) : context(requested_device), kernels(context) { warm_up(*this); }
+
+std::shared_ptr<Gpu> shared_gpu(int requested_device) {
+    static std::mutex mutex;
+    static std::map<std::string, std::weak_ptr<Gpu>> gpus;
+    const char* env = std::getenv("SACCADE_VK_DEVICE");
+    const std::string key = requested_device >= 0 ? std::to_string(requested_device) : std::string("env:") + (env ? env : "");
+    const std::lock_guard lock(mutex);
+    if (auto gpu = gpus[key].lock()) return gpu;
+    auto gpu = std::make_shared<Gpu>(requested_device);
+    gpus[key] = gpu;
+    return gpu;
+}
+
+}  // namespace saccade::vulkan

@@ -1,0 +1,21 @@
+#pragma once
+// A Vulkan device ready for the passes: its context and its warmed pipelines, shared by every
+// engine in the process that asks for the same device (creating them costs 0.1–1 s on lavapipe).
+#include <memory>
+
+#include "vulkan/context.hpp"
+#include "vulkan/kernels.hpp"
+
+namespace saccade::vulkan {
+
+struct Gpu {
+    explicit Gpu(int requested_device);
+    Context context;
+    Kernels kernels;
+};
+
+// requested_device < 0: SACCADE_VK_DEVICE or the default choice. Throws saccade::Error when no
+// device is usable.
+std::shared_ptr<Gpu> shared_gpu(int requested_device);
+
+}  // namespace saccade::vulkan

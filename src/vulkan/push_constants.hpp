@@ -1,0 +1,97 @@
+#pragma once
+// The push-constant blocks of the shaders, member for member. Push constants use the std430
+// layout: a uvec2 is aligned to 8 bytes, a vec3 to 16; the alignas and static_asserts keep the
+// C++ structs on the same offsets.
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+namespace saccade::vulkan {
+
+struct NormalizeParams {  // shaders/normalize.glsl
+    float M, local_max_threshold, flat_range;
+};
+static_assert(sizeof(NormalizeParams) == 12);
+
+struct ChannelsMaxParams {  // shaders/channels_max.comp
+    uint32_t frame, pixels;
+};
+static_assert(sizeof(ChannelsMaxParams) == 8);
+
+struct ChannelsParams {  // shaders/channels.comp
+    uint32_t frame, out_planes;
+    alignas(8) glm::uvec2 size;
+    float intensity_threshold;
+};
+static_assert(offsetof(ChannelsParams, size) == 8 && offsetof(ChannelsParams, intensity_threshold) == 16);
+
+struct PyrDownParams {  // shaders/pyr_down.comp
+    uint32_t src, dst;
+    alignas(8) glm::uvec2 src_size;
+    alignas(8) glm::uvec2 dst_size;
+};
+static_assert(offsetof(PyrDownParams, src_size) == 8 && offsetof(PyrDownParams, dst_size) == 16);
+
+struct GaborParams {  // shaders/gabor.comp
+    uint32_t src, dst;
+    alignas(8) glm::uvec2 size;
+    uint32_t kernels;
+    int32_t side;
+};
+static_assert(offsetof(GaborParams, size) == 8 && offsetof(GaborParams, kernels) == 16 && offsetof(GaborParams, side) == 20);
+
+struct CenterSurroundParams {  // shaders/center_surround.comp
+    uint32_t center_colour, surround_colour, center_orientation, surround_orientation;
+    alignas(8) glm::uvec2 center_size;
+    alignas(8) glm::uvec2 surround_size;
+    float scale;
+    uint32_t feature_table, pair, pairs;
+};
+static_assert(offsetof(CenterSurroundParams, center_size) == 16 && offsetof(CenterSurroundParams, surround_size) == 24 &&
+              offsetof(CenterSurroundParams, scale) == 32 && offsetof(CenterSurroundParams, pairs) == 44);
+
+struct NormalizeMapsParams {  // shaders/normalize.comp
+    uint32_t feature_table;
+    NormalizeParams normalize;
+};
+static_assert(offsetof(NormalizeMapsParams, normalize) == 4 && sizeof(NormalizeMapsParams) == 16);
+
+struct AcrossScaleSumParams {  // shaders/across_scale_sum.comp
+    uint32_t feature_table, pairs;
+    int32_t map_level;
+    alignas(8) glm::uvec2 size;
+    uint32_t conspicuity, orientation_sums;
+};
+static_assert(offsetof(AcrossScaleSumParams, size) == 16 && offsetof(AcrossScaleSumParams, orientation_sums) == 28);
+
+struct AcrossScaleSumOrientationParams {  // shaders/across_scale_sum_orientation.comp
+    uint32_t orientation_sums, orientations, out_plane;
+    alignas(8) glm::uvec2 size;
+    NormalizeParams normalize;
+};
+static_assert(offsetof(AcrossScaleSumOrientationParams, size) == 16 &&
+              offsetof(AcrossScaleSumOrientationParams, normalize) == 24);
+
+struct SaliencyParams {  // shaders/saliency.comp
+    uint32_t conspicuity, scratch, out_plane;
+    alignas(8) glm::uvec2 size;
+    NormalizeParams normalize;
+    alignas(16) glm::vec3 weights;  // w_f / Σ w_f
+};
+static_assert(offsetof(SaliencyParams, size) == 16 && offsetof(SaliencyParams, normalize) == 24 &&
+              offsetof(SaliencyParams, weights) == 48);
+
+struct SurpriseParams {  // shaders/surprise.comp
+    uint32_t saliency, out_plane, n_previous, alpha, beta, pixels;
+    float A, B, xi;
+    uint32_t as_printed, accumulate;
+};
+static_assert(offsetof(SurpriseParams, A) == 24 && offsetof(SurpriseParams, accumulate) == 40);
+
+struct SpecialFunctionsProbeParams {  // shaders/special_functions_probe.comp
+    uint32_t points, results, count;
+};
+static_assert(sizeof(SpecialFunctionsProbeParams) == 12);
+
+}  // namespace saccade::vulkan

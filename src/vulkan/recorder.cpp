@@ -1,0 +1,72 @@
+#include "vulkan/recorder.hpp"
+
+namespace saccade::vulkan {
+
+Recorder::Recorder(const Gpu& gpu, const Arena& arena) : gpu_(gpu), device_(gpu.context.device()) {
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool_info.maxSets = 1;
+    pool_info.poolSizeCount = 1;
+    pool_info.pPoolSizes = &size;
+    check(vk.vkCreateDescriptorPool(device_, &pool_info, nullptr, &descriptor_pool_), "creating a descriptor pool");
+    const VkDescriptorSetLayout set_layout = gpu.kernels.set_layout();
+    VkDescriptorSetAllocateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    set_info.descriptorPool = descriptor_pool_;
+    set_info.descriptorSetCount = 1;
+    set_info.pSetLayouts = &set_layout;
+    check(vk.vkAllocateDescriptorSets(device_, &set_info, &set_), "allocating a descriptor set");
+    const VkDescriptorBufferInfo buffer{arena.buffer(), 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set_;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    write.pBufferInfo = &buffer;
+    vk.vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
+
+    VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    command_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    command_pool.queueFamilyIndex = gpu.context.queue_family();
+    check(vk.vkCreateCommandPool(device_, &command_pool, nullptr, &pool_), "creating a command pool");
+    VkCommandBufferAllocateInfo allocate{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    allocate.commandPool = pool_;
+    allocate.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    allocate.commandBufferCount = 1;
+    check(vk.vkAllocateCommandBuffers(device_, &allocate, &commands_), "allocating a command buffer");
+    VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    check(vk.vkCreateFence(device_, &fence, nullptr, &fence_), "creating a fence");
+}
+
+Recorder::~Recorder() {
+    vk.vkDestroyFence(device_, fence_, nullptr);
+    vk.vkDestroyCommandPool(device_, pool_, nullptr);  // frees the command buffer
+    vk.vkDestroyDescriptorPool(device_, descriptor_pool_, nullptr);
+}
+
+void Recorder::begin() {
+    VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    check(vk.vkBeginCommandBuffer(commands_, &info), "beginning a command buffer");
+    vk.vkCmdBindDescriptorSets(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, gpu_.kernels.layout(), 0, 1, &set_, 0, nullptr);
+    // The beliefs written by the previous frame's submission are read by this one.
+    memory_barrier(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                   VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                   VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                       VK_ACCESS_TRANSFER_WRITE_BIT);
+}
+
+void Recorder::dispatch_bytes(Kernel kernel, const void* params, uint32_t bytes, uint32_t x, uint32_t y, uint32_t z) {
+    vk.vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, gpu_.kernels.pipeline(kernel));
+    vk.vkCmdPushConstants(commands_, gpu_.kernels.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, params);
+    vk.vkCmdDispatch(commands_, x, y, z);
+}
+
+void Recorder::pass_barrier() {
+    memory_barrier(commands_, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT,
+                   VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+}
+
+void Recorder::end() { check(vk.vkEndCommandBuffer(commands_), "ending a command buffer"); }
+
+void Recorder::submit_and_wait() { gpu_.context.submit_and_wait(commands_, fence_); }
+
+}  // namespace saccade::vulkan

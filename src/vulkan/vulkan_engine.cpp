@@ -1,0 +1,209 @@
+#include "vulkan/vulkan_engine.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "cpu/passes.hpp"
+#include "vulkan/push_constants.hpp"
+
+namespace saccade::vulkan {
+
+namespace {
+
+constexpr uint32_t tile = 16;              // 2-D passes: 16 × 16 workgroups
+constexpr uint32_t reduction_group = 256;  // 1-D passes
+constexpr uint32_t max_reduction_groups = 64;
+
+constexpr std::array<const char*, 3> colour_channel_names{"I", "RG", "BY"};
+
+glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
+
+NormalizeParams normalize_params(const NormalizeConfig& config) {
+    return {config.M, config.local_max_threshold, config.flat_range};
+}
+
+std::string feature_name(int channel, int orientations) {
+    if (channel < 3) return colour_channel_names[channel];
+    return "O" + std::to_string(180 * (channel - 3) / orientations);
+}
+
+}  // namespace
+
+VulkanEngine::VulkanEngine(const Config& config, const PipelineOptions& options)
+    : config_(config), options_(options), gpu_(shared_gpu(options.device)) {}
+
+void VulkanEngine::reset() {
+    primed_ = false;
+    frame_index_ = 0;
+}
+
+const Maps& VulkanEngine::process(const cv::Mat& bgr) {
+    if (!layout_ || bgr.size() != maps_.input_size) allocate(bgr.size());
+    upload(bgr);
+    recorder_->submit_and_wait();
+    primed_ = true;
+    maps_.frame_index = frame_index_++;
+    return maps_;
+}
+
+void VulkanEngine::upload(const cv::Mat& bgr) {
+    uint32_t* host = arena_->host();
+    host[max_sum_word] = 0;
+    host[primed_word] = primed_ ? 1 : 0;
+    auto* frame = reinterpret_cast<uchar*>(host + layout_->frame);
+    const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
+    for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
+}
+
+void VulkanEngine::allocate(cv::Size input) {
+    recorder_.reset();
+    arena_.reset();
+    layout_ = std::make_unique<FrameLayout>(config_, input);
+    arena_ = std::make_unique<Arena>(gpu_->context, layout_->total);
+    recorder_ = std::make_unique<Recorder>(*gpu_, *arena_);
+    write_constants();
+    record();
+    primed_ = false;
+    frame_index_ = 0;
+    const FrameLayout& l = *layout_;
+    maps_ = {};
+    maps_.input_size = input;
+    maps_.map_level = l.map_level;
+    for (int f = 0; f < feature_count; ++f) maps_.conspicuity[f] = plane(l.conspicuity + f * l.plane_words(l.map_level), l.map_size());
+    maps_.saliency = plane(l.saliency, l.map_size());
+    maps_.surprise = plane(l.surprise, l.map_size());
+    if (!options_.keep_features) return;
+    const int pairs = static_cast<int>(l.pairs.size());
+    for (int k = 0; k < l.feature_count; ++k) {
+        const auto [c, s] = l.pairs[k % pairs];
+        maps_.features.push_back({feature_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.sizes[c])});
+    }
+}
+
+cv::Mat VulkanEngine::plane(uint32_t offset, cv::Size size) const {
+    return cv::Mat(size, CV_32F, arena_->host_float(offset));
+}
+
+// What stays the same from frame to frame, uploaded with every frame where the arena is staged.
+void VulkanEngine::write_constants() {
+    const FrameLayout& l = *layout_;
+    uint32_t* host = arena_->host();
+    const int pairs = static_cast<int>(l.pairs.size());
+    for (int k = 0; k < l.feature_count; ++k) {
+        uint32_t* entry = host + l.feature_table + k * entry_words;
+        const int level = l.pairs[k % pairs].center;
+        std::fill_n(entry, entry_words, 0u);
+        entry[entry_raw] = l.features[k];
+        entry[entry_normalised] = l.normalised[k];
+        entry[entry_width] = static_cast<uint32_t>(l.sizes[level].width);
+        entry[entry_height] = static_cast<uint32_t>(l.sizes[level].height);
+        entry[entry_level] = static_cast<uint32_t>(level);
+    }
+    const cpu::GaborKernels kernels = cpu::make_gabor_kernels(config_.gabor);
+    float* out = arena_->host_float(l.kernels);
+    for (int theta = 0; theta < l.orientations; ++theta)
+        for (const cv::Mat& kernel : {kernels.even[theta], kernels.odd[theta]})
+            out = std::copy(kernel.begin<float>(), kernel.end<float>(), out);
+}
+
+void VulkanEngine::record() {
+    const FrameLayout& l = *layout_;
+    Recorder& r = *recorder_;
+    const int levels = static_cast<int>(l.sizes.size());
+    const cv::Size input = l.sizes[0];
+    r.begin();
+    arena_->record_upload(r.commands(), 0, l.upload_end);
+
+    // 1. channels: max(I), then the planes.
+    const auto pixels = static_cast<uint32_t>(input.area());
+    r.dispatch(Kernel::channels_max, ChannelsMaxParams{l.frame, pixels},
+               std::min(groups(pixels, reduction_group), max_reduction_groups));
+    r.pass_barrier();
+    r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], extent(input), config_.channels.intensity_threshold},
+               groups(input.width, tile), groups(input.height, tile));
+    r.pass_barrier();
+
+    // 2. pyr_down, level by level.
+    for (int level = 1; level < levels; ++level) {
+        const cv::Size size = l.sizes[level];
+        r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
+                   groups(size.width, tile), groups(size.height, tile));
+        r.pass_barrier();
+    }
+
+    // 3. gabor: every level at once, θ in z.
+    const auto orientations = static_cast<uint32_t>(l.orientations);
+    for (int level = l.first_gabor_level; level < levels; ++level) {
+        const cv::Size size = l.sizes[level];
+        r.dispatch(Kernel::gabor, GaborParams{l.pyramid[level], l.gabor[level], extent(size), l.kernels, config_.gabor.size},
+                   groups(size.width, tile), groups(size.height, tile), orientations);
+    }
+    r.pass_barrier();
+
+    // 4. center_surround: one dispatch per (c, s) pair, its 3 + θ maps in z.
+    const auto pairs = static_cast<uint32_t>(l.pairs.size());
+    for (uint32_t p = 0; p < pairs; ++p) {
+        const auto [c, s] = l.pairs[p];
+        const CenterSurroundParams params{l.pyramid[c], l.pyramid[s], l.gabor[c], l.gabor[s], extent(l.sizes[c]),
+                                          extent(l.sizes[s]), std::ldexp(1.0f, c - s), l.feature_table, p, pairs};
+        r.dispatch(Kernel::center_surround, params, groups(l.sizes[c].width, tile), groups(l.sizes[c].height, tile),
+                   3 + orientations);
+    }
+    r.pass_barrier();
+
+    // 5. normalize: all feature maps, one workgroup each.
+    const NormalizeParams normalize = normalize_params(config_.normalize);
+    r.dispatch(Kernel::normalize, NormalizeMapsParams{l.feature_table, normalize}, static_cast<uint32_t>(l.feature_count));
+    r.pass_barrier();
+
+    // 6. across_scale_sum: Ī, C̄ and ⊕ N(O_θ), then Ō.
+    const cv::Size map = l.map_size();
+    r.dispatch(Kernel::across_scale_sum,
+               AcrossScaleSumParams{l.feature_table, pairs, l.map_level, extent(map), l.conspicuity, l.orientation_sums},
+               groups(map.width, tile), groups(map.height, tile), 2 + orientations);
+    r.pass_barrier();
+    const uint32_t map_words = l.plane_words(l.map_level);
+    r.dispatch(Kernel::across_scale_sum_orientation,
+               AcrossScaleSumOrientationParams{l.orientation_sums, orientations, l.conspicuity + 2 * map_words, extent(map),
+                                               normalize},
+               1);
+    r.pass_barrier();
+
+    // 7. saliency.
+    const WeightsConfig& w = config_.weights;
+    const float total = w.intensity + w.color + w.orientation;
+    r.dispatch(Kernel::saliency,
+               SaliencyParams{l.conspicuity, l.saliency_scratch, l.saliency, extent(map), normalize,
+                              glm::vec3(w.intensity / total, w.color / total, w.orientation / total)},
+               1);
+    r.pass_barrier();
+
+    // 8. surprise.
+    const SurpriseConfig& s = config_.surprise;
+    r.dispatch(Kernel::surprise,
+               SurpriseParams{l.saliency, l.surprise, l.n_previous, l.alpha, l.beta, map_words, s.A, s.B, s.xi,
+                              s.formula == SurpriseFormula::as_printed ? 1u : 0u,
+                              s.memory == SurpriseMemory::accumulate ? 1u : 0u},
+               1);
+    arena_->record_download(r.commands(), l.download_begin, options_.keep_features ? l.total : l.maps_end);
+    r.end();
+}
+
+void VulkanEngine::download_all() {
+    if (!arena_->staged()) return;
+    Recorder copy(*gpu_, *arena_);
+    copy.begin();
+    arena_->record_download(copy.commands(), 0, arena_->words());
+    copy.end();
+    copy.submit_and_wait();
+}
+
+}  // namespace saccade::vulkan
+
+namespace saccade {
+
+std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options) {
+    return std::make_unique<vulkan::VulkanEngine>(config, options);
+}
+
+}  // namespace saccade

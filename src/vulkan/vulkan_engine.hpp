@@ -1,0 +1,45 @@
+#pragma once
+// The Vulkan backend: passes 1–8 of the pass table as compute shaders on one device, every plane
+// of a frame in one arena (frame_layout.hpp), all passes recorded once per frame size into one
+// command buffer that each frame submits once. The surprise beliefs stay on the device.
+#include <memory>
+
+#include "engine.hpp"
+#include "vulkan/arena.hpp"
+#include "vulkan/frame_layout.hpp"
+#include "vulkan/gpu.hpp"
+#include "vulkan/recorder.hpp"
+
+namespace saccade::vulkan {
+
+class VulkanEngine final : public Engine {
+public:
+    VulkanEngine(const Config& config, const PipelineOptions& options);
+    const Maps& process(const cv::Mat& bgr) override;
+    void reset() override;
+
+    // For the conformance tests: the last frame's planes. download_all() brings the whole arena
+    // to the host (a copy only where the arena is staged); plane() wraps one of them.
+    void download_all();
+    cv::Mat plane(uint32_t offset, cv::Size size) const;
+    const FrameLayout& layout() const { return *layout_; }
+    const Context& context() const { return gpu_->context; }
+
+private:
+    void allocate(cv::Size input);
+    void write_constants();
+    void record();
+    void upload(const cv::Mat& bgr);
+
+    Config config_;
+    PipelineOptions options_;
+    std::shared_ptr<Gpu> gpu_;
+    std::unique_ptr<FrameLayout> layout_;
+    std::unique_ptr<Arena> arena_;
+    std::unique_ptr<Recorder> recorder_;  // after arena_: destroyed before it
+    bool primed_ = false;
+    long frame_index_ = 0;
+    Maps maps_;
+};
+
+}  // namespace saccade::vulkan
