@@ -11,7 +11,9 @@ target_compile_definitions(saccade_tests PRIVATE
   SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
 add_dependencies(saccade_tests saccade_cli)
-gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache")
+# Every Vulkan test runs under the validation layer (tests/vulkan_test_support.hpp counts its messages).
+gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+  "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache;SACCADE_VK_VALIDATION=1")
 
 # The README's embedding example, built against the installed package in a temporary prefix.
 add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}

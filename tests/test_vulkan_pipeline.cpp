@@ -1,0 +1,167 @@
+// The Vulkan backend end to end through saccade::Pipeline, against the CPU backend: S and LS
+// correlate ≥ 0.999 and give the same first five attended locations; a 30-frame video; bad
+// input; frame size changes; backend selection and its errors.
+//
+// The backends are not bit for bit equal (cv::pyrDown's and cv::filter2D's SIMD summation order
+// is not the shaders'), and N(·) is discontinuous in its input: a last-bit difference between
+// two neighbours can add or remove a local maximum and move m̄, and with it a whole normalised
+// map, by up to a few per cent (seen with a frame shifted in by cv::warpAffine, whose black
+// border leaves near-flat maps). Hence correlations here, not pixel tolerances.
+#include <cstdlib>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "saccade/devices.hpp"
+#include "saccade/saccade.hpp"
+#include "test_data.hpp"
+#include "vulkan_test_support.hpp"
+
+namespace saccade {
+namespace {
+
+using test::correlation;
+
+class VulkanPipeline : public test::VulkanTest {};
+
+cv::Mat sample(const std::string& name, cv::Size size) {
+    cv::Mat image = cv::imread(test::data_file(name).string(), cv::IMREAD_COLOR), resized;
+    cv::resize(image, resized, size, 0, 0, cv::INTER_AREA);
+    return resized;
+}
+
+void expect_same_fixations(const cv::Mat& cpu_map, const cv::Mat& vulkan_map, cv::Size input) {
+    const auto cpu = attend(cpu_map, input, 5), gpu = attend(vulkan_map, input, 5);
+    ASSERT_EQ(cpu.size(), gpu.size());
+    for (std::size_t i = 0; i < cpu.size(); ++i)
+        EXPECT_EQ(cpu[i].position, gpu[i].position) << "fixation " << i << ": " << cpu[i].value << " " << gpu[i].value
+                                                    << (i + 1 < cpu.size() ? " next " + std::to_string(cpu[i + 1].value) : "");
+}
+
+TEST_F(VulkanPipeline, SaliencyAndSurpriseMatchTheCpuBackend) {
+    for (const std::string name : {"fruits.jpg", "smarties.png"})
+        for (const cv::Size size : {cv::Size(640, 480), cv::Size(641, 479), cv::Size(333, 257)}) {
+            Pipeline cpu(Config{}, Backend::cpu), gpu(Config{}, Backend::vulkan);
+            const cv::Mat image = sample(name, size);
+            // A second frame in which an object appears, so that LS is not all zero.
+            cv::Mat appeared = image.clone();
+            cv::circle(appeared, {size.width / 3, 2 * size.height / 3}, size.height / 12, {40, 220, 40}, cv::FILLED);
+            cpu.process(image);
+            gpu.process(image);
+            const Maps& a = cpu.process(appeared);
+            const Maps& b = gpu.process(appeared);
+            EXPECT_GE(correlation(a.saliency, b.saliency), 0.999) << name << " " << size;
+            EXPECT_GE(correlation(a.surprise, b.surprise), 0.999) << name << " " << size;
+            for (int f = 0; f < feature_count; ++f) EXPECT_GE(correlation(a.conspicuity[f], b.conspicuity[f]), 0.999);
+            {
+                SCOPED_TRACE(name + " S");
+                expect_same_fixations(a.saliency, b.saliency, size);
+            }
+            SCOPED_TRACE(name + " LS");
+            expect_same_fixations(a.surprise, b.surprise, size);
+        }
+}
+
+TEST_F(VulkanPipeline, SurpriseOverThirtyVideoFrames) {
+    cv::VideoCapture video(test::data_file("vtest.avi").string());
+    ASSERT_TRUE(video.isOpened());
+    Pipeline cpu(Config{}, Backend::cpu), gpu(Config{}, Backend::vulkan);
+    cv::Mat frame;
+    for (int i = 0; i < 30; ++i) {
+        ASSERT_TRUE(video.read(frame));
+        const Maps& a = cpu.process(frame);
+        const Maps& b = gpu.process(frame);
+        EXPECT_EQ(b.frame_index, i);
+        if (i == 0) {
+            EXPECT_EQ(cv::countNonZero(b.surprise), 0);
+            continue;
+        }
+        EXPECT_GE(correlation(a.surprise, b.surprise), 0.999) << "frame " << i;
+        EXPECT_GE(correlation(a.saliency, b.saliency), 0.999) << "frame " << i;
+    }
+}
+
+TEST_F(VulkanPipeline, KeepFeaturesDownloadsTheFeatureMaps) {
+    Pipeline cpu(Config{}, Backend::cpu, {.keep_features = true}), gpu(Config{}, Backend::vulkan, {.keep_features = true});
+    const cv::Mat image = sample("fruits.jpg", {640, 480});
+    const Maps& a = cpu.process(image);
+    const Maps& b = gpu.process(image);
+    ASSERT_EQ(a.features.size(), 42u);
+    ASSERT_EQ(b.features.size(), a.features.size());
+    for (std::size_t k = 0; k < a.features.size(); ++k) {
+        EXPECT_EQ(a.features[k].name, b.features[k].name);
+        EXPECT_EQ(a.features[k].center, b.features[k].center);
+        EXPECT_EQ(a.features[k].surround, b.features[k].surround);
+        EXPECT_GE(correlation(a.features[k].map, b.features[k].map), 0.999) << a.features[k].name;
+    }
+}
+
+TEST_F(VulkanPipeline, FrameSizeChangeReallocatesAndRestartsTheBeliefs) {
+    Pipeline cpu(Config{}, Backend::cpu), gpu(Config{}, Backend::vulkan);
+    for (const cv::Size size : {cv::Size(640, 480), cv::Size(333, 257), cv::Size(333, 257), cv::Size(641, 479)}) {
+        const cv::Mat image = sample("smarties.png", size);
+        const Maps& a = cpu.process(image);
+        const Maps& b = gpu.process(image);
+        EXPECT_EQ(b.input_size, size);
+        EXPECT_EQ(b.saliency.size(), a.saliency.size());
+        EXPECT_EQ(b.frame_index, a.frame_index);
+        EXPECT_GE(correlation(a.saliency, b.saliency), 0.999) << size;
+        EXPECT_GE(correlation(a.surprise, b.surprise), 0.999) << size;
+    }
+}
+
+TEST_F(VulkanPipeline, ResetForgetsTheBeliefs) {
+    Pipeline gpu(Config{}, Backend::vulkan);
+    const cv::Mat image = sample("fruits.jpg", {333, 257});
+    gpu.process(image);
+    EXPECT_GT(cv::countNonZero(gpu.process(image).surprise), 0);
+    gpu.reset();
+    const Maps& maps = gpu.process(image);
+    EXPECT_EQ(maps.frame_index, 0);
+    EXPECT_EQ(cv::countNonZero(maps.surprise), 0);
+}
+
+TEST_F(VulkanPipeline, BadInputThrows) {
+    Pipeline gpu(Config{}, Backend::vulkan);
+    EXPECT_THROW(gpu.process(cv::Mat()), Error);
+    EXPECT_THROW(gpu.process(cv::Mat(100, 100, CV_8UC3, cv::Scalar::all(0))), Error);
+    EXPECT_THROW(gpu.process(cv::Mat(480, 640, CV_32FC3, cv::Scalar::all(0))), Error);
+    EXPECT_NO_THROW(gpu.process(sample("fruits.jpg", {333, 257})));  // still works afterwards
+}
+
+TEST_F(VulkanPipeline, AutomaticTakesTheVulkanDevice) {
+    Pipeline pipeline(Config{}, Backend::automatic);
+    EXPECT_EQ(pipeline.backend(), Backend::vulkan);
+    EXPECT_EQ(pipeline.notice(), "");
+    EXPECT_EQ(Pipeline(Config{}, Backend::cpu).backend(), Backend::cpu);
+}
+
+TEST_F(VulkanPipeline, ListsTheDevicesWithOneDefault) {
+    const auto devices = list_vulkan_devices();
+    ASSERT_FALSE(devices.empty());
+    EXPECT_EQ(std::count_if(devices.begin(), devices.end(), [](const DeviceInfo& d) { return d.chosen_by_default; }), 1);
+    for (const DeviceInfo& device : devices) {
+        EXPECT_FALSE(device.name.empty());
+        EXPECT_GT(device.max_workgroup_invocations, 0u);
+    }
+}
+
+TEST_F(VulkanPipeline, NoUsableDeviceIsAnErrorForVulkanAndANoticeForAutomatic) {
+    const int missing = static_cast<int>(list_vulkan_devices().size());
+    EXPECT_THROW(Pipeline(Config{}, Backend::vulkan, {.device = missing}), Error);
+    setenv("SACCADE_VK_DEVICE", std::to_string(missing).c_str(), 1);
+    try {
+        Pipeline(Config{}, Backend::vulkan);
+        ADD_FAILURE() << "no error for SACCADE_VK_DEVICE=" << missing;
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("SACCADE_VK_DEVICE"), std::string::npos) << error.what();
+    }
+    Pipeline fallback(Config{}, Backend::automatic);
+    unsetenv("SACCADE_VK_DEVICE");
+    EXPECT_EQ(fallback.backend(), Backend::cpu);
+    EXPECT_NE(fallback.notice().find("CPU"), std::string::npos) << fallback.notice();
+}
+
+}  // namespace
+}  // namespace saccade
