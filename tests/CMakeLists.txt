@@ -12,8 +12,10 @@ target_compile_definitions(saccade_tests PRIVATE
   SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
 add_dependencies(saccade_tests saccade_cli)
 # Every Vulkan test runs under the validation layer (tests/vulkan_test_support.hpp counts its messages).
-gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
-  "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache;SACCADE_VK_VALIDATION=1")
+# (A second variable through ENVIRONMENT_MODIFICATION: gtest_discover_tests splits a list.)
+gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES
+  ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache"
+  ENVIRONMENT_MODIFICATION "SACCADE_VK_VALIDATION=set:1")
 
 # The README's embedding example, built against the installed package in a temporary prefix.
 add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
