@@ -6,6 +6,7 @@ find_package(spdlog REQUIRED)
 add_executable(saccade_cli
   main.cpp
   saliency_command.cpp
+  devices_command.cpp
   input_file.cpp
   heatmap.cpp
 )

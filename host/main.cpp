@@ -9,6 +9,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "devices_command.hpp"
 #include "saliency_command.hpp"
 
 namespace {
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     CLI::App app{"saccade: where a camera looks next (Itti-Koch saliency and Bayesian local surprise)."};
     app.require_subcommand(1);
     saccade::cli::add_saliency_command(app);
+    saccade::cli::add_devices_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -35,6 +35,7 @@ struct SaliencyOptions {
     std::vector<std::string> inputs;
     std::string out;
     std::string backend = "cpu";
+    int device = -1;
     std::string config_file;
     int fixations = 5;
     int every = 1;
@@ -132,7 +133,9 @@ class SaliencyRun {
 public:
     explicit SaliencyRun(const SaliencyOptions& options)
         : options_(options), config_(load_configuration(options.config_file)),
-          pipeline_(config_, parse_backend(options.backend)) {}
+          pipeline_(config_, parse_backend(options.backend), {.device = options.device}) {
+        if (!pipeline_.notice().empty()) spdlog::warn("{}", pipeline_.notice());
+    }
 
     void process(const std::string& input) {
         try {
@@ -229,6 +232,11 @@ void add_saliency_command(CLI::App& app) {
     command->add_option("--backend", options->backend, "where the passes run: cpu, vulkan or auto")
         ->type_name("NAME")
         ->capture_default_str();
+    command->add_option("--device", options->device,
+                        "the Vulkan device for --backend vulkan or auto, an index from `saccade devices` "
+                        "(default: SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device)")
+        ->type_name("N")
+        ->check(at_least(0));
     command->add_option("--config", options->config_file, "a YAML configuration file (default: the built-in defaults)")
         ->type_name("FILE");
     command->add_option("--fixations", options->fixations, "how many fixations to attend on each saliency map (K >= 0)")

@@ -282,6 +282,29 @@ TEST_F(ProgramTest, RefusesAnUnknownBackend) {
     expect_failure(saliency({saccade::test::data_file("fruits.jpg")}, "--backend abacus"), "abacus");
 }
 
+TEST_F(ProgramTest, VulkanBackendWritesTheSameRecordAsTheCpu) {
+    const fs::path input = saccade::test::data_file("fruits.jpg");
+    const ProgramResult cpu = saliency({input}, "--backend cpu");
+    const ProgramResult gpu = saliency({input}, "--backend vulkan --device 0");
+    ASSERT_EQ(gpu.status, 0) << gpu.err;
+    ASSERT_EQ(cpu.records().size(), 1u);
+    ASSERT_EQ(gpu.records().size(), 1u);
+    EXPECT_EQ(cpu.records()[0]["fixations"].size(), gpu.records()[0]["fixations"].size());
+    EXPECT_EQ(cpu.records()[0]["fixations"][0]["x"], gpu.records()[0]["fixations"][0]["x"]);
+    EXPECT_EQ(cpu.records()[0]["fixations"][0]["y"], gpu.records()[0]["fixations"][0]["y"]);
+}
+
+TEST_F(ProgramTest, RefusesAVulkanDeviceThatDoesNotExist) {
+    expect_failure(saliency({saccade::test::data_file("fruits.jpg")}, "--backend vulkan --device 99"), "--device 99");
+}
+
+TEST_F(ProgramTest, ListsTheVulkanDevices) {
+    const ProgramResult result = run("devices");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.out.find("0*"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("compute queue: yes"), std::string::npos) << result.out;
+}
+
 TEST_F(ProgramTest, RefusesAnOutputFolderThatCannotBeCreated) {
     const ProgramResult result =
         run("saliency " + quoted(saccade::test::data_file("fruits.jpg")) + " --out /proc/forbidden");
@@ -331,7 +354,7 @@ TEST_F(ProgramTest, HelpNamesTheSubcommands) {
 TEST_F(ProgramTest, SaliencyHelpExplainsEveryOption) {
     const ProgramResult result = run("saliency --help");
     EXPECT_EQ(result.status, 0) << result.err;
-    for (const char* option : {"INPUT", "--out", "--backend", "--config", "--fixations", "--every"})
+    for (const char* option : {"INPUT", "--out", "--backend", "--device", "--config", "--fixations", "--every"})
         EXPECT_NE(result.out.find(option), std::string::npos) << option << " in:\n" << result.out;
 }
 

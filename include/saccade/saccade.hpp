@@ -2,6 +2,7 @@
 // The public API of saccade: include this one header.
 #include "saccade/attend.hpp"
 #include "saccade/config.hpp"
+#include "saccade/devices.hpp"
 #include "saccade/error.hpp"
 #include "saccade/maps.hpp"
 #include "saccade/pipeline.hpp"
