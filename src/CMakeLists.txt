@@ -44,6 +44,7 @@ add_library(saccade SHARED
   vulkan/gpu.cpp
   vulkan/arena.cpp
   vulkan/recorder.cpp
+  vulkan/pass_timer.cpp
   vulkan/frame_layout.cpp
   vulkan/vulkan_engine.cpp
 )

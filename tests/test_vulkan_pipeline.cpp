@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "pass_table.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
@@ -120,6 +121,17 @@ TEST_F(VulkanPipeline, ResetForgetsTheBeliefs) {
     const Maps& maps = gpu.process(image);
     EXPECT_EQ(maps.frame_index, 0);
     EXPECT_EQ(cv::countNonZero(maps.surprise), 0);
+}
+
+TEST_F(VulkanPipeline, ReportsTheDeviceTimeOfEveryPass) {
+    Pipeline gpu(Config{}, Backend::vulkan), cpu(Config{}, Backend::cpu);
+    const Maps& maps = gpu.process(sample("fruits.jpg", {333, 257}));
+    ASSERT_EQ(maps.pass_times.size(), all_passes.size());  // lavapipe has timestamps
+    for (std::size_t i = 0; i < all_passes.size(); ++i) {
+        EXPECT_EQ(maps.pass_times[i].pass, pass_name(all_passes[i]));
+        EXPECT_GE(maps.pass_times[i].ms, 0.0);
+    }
+    EXPECT_TRUE(cpu.process(sample("fruits.jpg", {333, 257})).pass_times.empty());
 }
 
 TEST_F(VulkanPipeline, BadInputThrows) {

@@ -20,6 +20,12 @@ struct FeatureMap {
     cv::Mat map;       // CV_32F
 };
 
+// The device time of one pass of the pass table for the last frame (Vulkan timestamp queries).
+struct PassTime {
+    std::string pass;  // the pass table's name: "channels", "pyr_down", ...
+    double ms = 0;
+};
+
 // What one frame produces. All maps are CV_32F at the map level (default 4: 1/16 of the input
 // side). The buffers are owned by the pipeline and overwritten by the next frame: clone what
 // you keep.
@@ -31,6 +37,9 @@ struct Maps {
     cv::Size input_size;                             // the frame these maps come from
     int map_level = 0;
     long frame_index = 0;                            // counts from 0 since construction or reset()
+    // Per-pass device times, in pass-table order: Vulkan backend on a device with timestamps
+    // only; empty otherwise.
+    std::vector<PassTime> pass_times;
 
     const cv::Mat& operator[](Feature f) const { return conspicuity[static_cast<int>(f)]; }
     // Where a map pixel lies in input pixel coordinates: pixel i of level l is the frame's i·2^l.

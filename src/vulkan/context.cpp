@@ -102,12 +102,19 @@ std::vector<VkPhysicalDevice> Instance::physical_devices() const {
     return devices;
 }
 
-int compute_queue_family(VkPhysicalDevice device) {
+namespace {
+std::vector<VkQueueFamilyProperties> queue_families(VkPhysicalDevice device) {
     uint32_t count = 0;
     vk.vkGetPhysicalDeviceQueueFamilyProperties(device, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
     vk.vkGetPhysicalDeviceQueueFamilyProperties(device, &count, families.data());
-    for (uint32_t i = 0; i < count; ++i)
+    return families;
+}
+}  // namespace
+
+int compute_queue_family(VkPhysicalDevice device) {
+    const auto families = queue_families(device);
+    for (std::size_t i = 0; i < families.size(); ++i)
         if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) return static_cast<int>(i);
     return -1;
 }
@@ -160,6 +167,8 @@ Context::Context(int requested_device) {
         throw Error(std::string("Vulkan device ") + properties_.deviceName + " supports only Vulkan 1.0; 1.1 is needed");
     vk.vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
     queue_family_ = static_cast<uint32_t>(compute_queue_family(physical_));
+    if (queue_families(physical_)[queue_family_].timestampValidBits > 0)
+        timestamp_period_ns_ = properties_.limits.timestampPeriod;
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
     queue.queueFamilyIndex = queue_family_;

@@ -49,6 +49,8 @@ public:
     const VkPhysicalDeviceMemoryProperties& memory() const { return memory_; }
     int index() const { return index_; }
     uint32_t queue_family() const { return queue_family_; }
+    // Nanoseconds per timestamp tick; 0 where the compute queue has no timestamps.
+    double timestamp_period_ns() const { return timestamp_period_ns_; }
     // Submits one command buffer and waits for it; serialised, since engines share the queue.
     void submit_and_wait(VkCommandBuffer commands, VkFence fence) const;
 
@@ -59,6 +61,7 @@ private:
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memory_{};
     uint32_t queue_family_ = 0;
+    double timestamp_period_ns_ = 0;
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
     mutable std::mutex queue_mutex_;

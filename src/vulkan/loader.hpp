@@ -62,7 +62,12 @@ namespace saccade::vulkan {
     X(vkDestroyFence)                  \
     X(vkResetFences)                   \
     X(vkWaitForFences)                 \
-    X(vkQueueSubmit)
+    X(vkQueueSubmit)                   \
+    X(vkCreateQueryPool)               \
+    X(vkDestroyQueryPool)              \
+    X(vkCmdResetQueryPool)             \
+    X(vkCmdWriteTimestamp)             \
+    X(vkGetQueryPoolResults)
 
 struct Functions {
 #define SACCADE_VK_DECLARE(name) PFN_##name name = nullptr;

@@ -30,7 +30,7 @@ std::string feature_name(int channel, int orientations) {
 }  // namespace
 
 VulkanEngine::VulkanEngine(const Config& config, const PipelineOptions& options)
-    : config_(config), options_(options), gpu_(shared_gpu(options.device)) {}
+    : config_(config), options_(options), gpu_(shared_gpu(options.device)), timer_(gpu_->context) {}
 
 void VulkanEngine::reset() {
     primed_ = false;
@@ -41,6 +41,7 @@ const Maps& VulkanEngine::process(const cv::Mat& bgr) {
     if (!layout_ || bgr.size() != maps_.input_size) allocate(bgr.size());
     upload(bgr);
     recorder_->submit_and_wait();
+    timer_.read(maps_.pass_times);
     primed_ = true;
     maps_.frame_index = frame_index_++;
     return maps_;
@@ -113,6 +114,7 @@ void VulkanEngine::record() {
     const cv::Size input = l.sizes[0];
     r.begin();
     arena_->record_upload(r.commands(), 0, l.upload_end);
+    timer_.record_start(r.commands());
 
     // 1. channels: max(I), then the planes.
     const auto pixels = static_cast<uint32_t>(input.area());
@@ -123,6 +125,8 @@ void VulkanEngine::record() {
                groups(input.width, tile), groups(input.height, tile));
     r.pass_barrier();
 
+    timer_.record_end_of(r.commands(), Pass::channels);
+
     // 2. pyr_down, level by level.
     for (int level = 1; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
@@ -130,6 +134,8 @@ void VulkanEngine::record() {
                    groups(size.width, tile), groups(size.height, tile));
         r.pass_barrier();
     }
+
+    timer_.record_end_of(r.commands(), Pass::pyr_down);
 
     // 3. gabor: every level at once, θ in z.
     const auto orientations = static_cast<uint32_t>(l.orientations);
@@ -139,6 +145,8 @@ void VulkanEngine::record() {
                    groups(size.width, tile), groups(size.height, tile), orientations);
     }
     r.pass_barrier();
+
+    timer_.record_end_of(r.commands(), Pass::gabor);
 
     // 4. center_surround: one dispatch per (c, s) pair, its 3 + θ maps in z.
     const auto pairs = static_cast<uint32_t>(l.pairs.size());
@@ -151,10 +159,14 @@ void VulkanEngine::record() {
     }
     r.pass_barrier();
 
+    timer_.record_end_of(r.commands(), Pass::center_surround);
+
     // 5. normalize: all feature maps, one workgroup each.
     const NormalizeParams normalize = normalize_params(config_.normalize);
     r.dispatch(Kernel::normalize, NormalizeMapsParams{l.feature_table, normalize}, static_cast<uint32_t>(l.feature_count));
     r.pass_barrier();
+
+    timer_.record_end_of(r.commands(), Pass::normalize);
 
     // 6. across_scale_sum: Ī, C̄ and ⊕ N(O_θ), then Ō.
     const cv::Size map = l.map_size();
@@ -169,6 +181,8 @@ void VulkanEngine::record() {
                1);
     r.pass_barrier();
 
+    timer_.record_end_of(r.commands(), Pass::across_scale_sum);
+
     // 7. saliency.
     const WeightsConfig& w = config_.weights;
     const float total = w.intensity + w.color + w.orientation;
@@ -178,6 +192,8 @@ void VulkanEngine::record() {
                1);
     r.pass_barrier();
 
+    timer_.record_end_of(r.commands(), Pass::saliency);
+
     // 8. surprise.
     const SurpriseConfig& s = config_.surprise;
     r.dispatch(Kernel::surprise,
@@ -185,6 +201,7 @@ void VulkanEngine::record() {
                               s.formula == SurpriseFormula::as_printed ? 1u : 0u,
                               s.memory == SurpriseMemory::accumulate ? 1u : 0u},
                1);
+    timer_.record_end_of(r.commands(), Pass::surprise);
     arena_->record_download(r.commands(), l.download_begin, options_.keep_features ? l.total : l.maps_end);
     r.end();
 }

@@ -8,6 +8,7 @@
 #include "vulkan/arena.hpp"
 #include "vulkan/frame_layout.hpp"
 #include "vulkan/gpu.hpp"
+#include "vulkan/pass_timer.hpp"
 #include "vulkan/recorder.hpp"
 
 namespace saccade::vulkan {
@@ -37,6 +38,7 @@ private:
     std::unique_ptr<FrameLayout> layout_;
     std::unique_ptr<Arena> arena_;
     std::unique_ptr<Recorder> recorder_;  // after arena_: destroyed before it
+    PassTimer timer_;
     bool primed_ = false;
     long frame_index_ = 0;
     Maps maps_;
