@@ -27,6 +27,7 @@ add_library(saccade SHARED
   attend.cpp
   frame_input.cpp
   pipeline.cpp
+  pipeline_batch.cpp
   cpu/channels.cpp
   cpu/pyr_down.cpp
   cpu/gabor.cpp

@@ -1,6 +1,8 @@
 #pragma once
 // What a backend implements behind saccade::Pipeline: passes 1–8 on one 8-bit BGR frame.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -21,5 +23,17 @@ public:
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options);
 // Throws saccade::Error when no Vulkan device is usable.
 std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options);
+// The engine for a requested backend: Backend::automatic takes Vulkan where a device works and
+// else the CPU, with the reason in `notice`.
+struct ChosenEngine {
+    std::unique_ptr<Engine> engine;
+    Backend backend = Backend::cpu;  // cpu or vulkan
+    std::string notice;
+};
+ChosenEngine make_engine(const Config& config, Backend requested, const PipelineOptions& options);
+
+// One frame for each engine, all made by make_vulkan_engine with the same device: every
+// engine's commands go to the device in one submission.
+std::vector<const Maps*> process_vulkan_batch(const std::vector<Engine*>& engines, const std::vector<cv::Mat>& frames);
 
 }  // namespace saccade

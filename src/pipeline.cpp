@@ -22,27 +22,30 @@ Backend parse_backend(const std::string& name) {
     throw Error("unknown backend '" + name + "': cpu, vulkan or auto expected");
 }
 
+ChosenEngine make_engine(const Config& config, Backend requested, const PipelineOptions& options) {
+    ChosenEngine chosen;
+    if (requested == Backend::automatic) {
+        try {
+            chosen.engine = make_vulkan_engine(config, options);
+            chosen.backend = Backend::vulkan;
+        } catch (const Error& error) {
+            chosen.notice = std::string("no usable Vulkan device, using the CPU backend (") + error.what() + ")";
+        }
+    } else if (requested == Backend::vulkan) {
+        chosen.engine = make_vulkan_engine(config, options);
+        chosen.backend = Backend::vulkan;
+    }
+    if (!chosen.engine) chosen.engine = make_cpu_engine(config, options);
+    return chosen;
+}
+
 class Pipeline::Implementation {
 public:
-    Implementation(const Config& config, Backend requested, const PipelineOptions& options) : config(config) {
-        if (requested == Backend::automatic) {
-            try {
-                engine = make_vulkan_engine(config, options);
-                backend = Backend::vulkan;
-            } catch (const Error& error) {
-                notice = std::string("no usable Vulkan device, using the CPU backend (") + error.what() + ")";
-            }
-        } else if (requested == Backend::vulkan) {
-            engine = make_vulkan_engine(config, options);
-            backend = Backend::vulkan;
-        }
-        if (!engine) engine = make_cpu_engine(config, options);
-    }
+    Implementation(const Config& config, Backend requested, const PipelineOptions& options)
+        : config(config), chosen(make_engine(config, requested, options)) {}
 
     Config config;
-    Backend backend = Backend::cpu;
-    std::string notice;
-    std::unique_ptr<Engine> engine;
+    ChosenEngine chosen;
     cv::Mat converted;
 };
 
@@ -56,12 +59,12 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 const Maps& Pipeline::process(const cv::Mat& frame) {
-    return impl_->engine->process(as_bgr8(frame, impl_->config, impl_->converted));
+    return impl_->chosen.engine->process(as_bgr8(frame, impl_->config, impl_->converted));
 }
 
-void Pipeline::reset() { impl_->engine->reset(); }
-Backend Pipeline::backend() const { return impl_->backend; }
-const std::string& Pipeline::notice() const { return impl_->notice; }
+void Pipeline::reset() { impl_->chosen.engine->reset(); }
+Backend Pipeline::backend() const { return impl_->chosen.backend; }
+const std::string& Pipeline::notice() const { return impl_->chosen.notice; }
 const Config& Pipeline::config() const { return impl_->config; }
 
 }  // namespace saccade

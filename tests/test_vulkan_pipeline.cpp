@@ -123,6 +123,41 @@ TEST_F(VulkanPipeline, ResetForgetsTheBeliefs) {
     EXPECT_EQ(cv::countNonZero(maps.surprise), 0);
 }
 
+// Two streams with their own beliefs in one submission give exactly what two pipelines give.
+TEST_F(VulkanPipeline, TwoStreamsInOneBatchEqualTwoSingleRuns) {
+    PipelineBatch batch(Config{}, 2, Backend::vulkan);
+    EXPECT_EQ(batch.backend(), Backend::vulkan);
+    Pipeline first(Config{}, Backend::vulkan), second(Config{}, Backend::vulkan);
+    cv::VideoCapture video(test::data_file("vtest.avi").string());
+    const cv::Mat still = sample("fruits.jpg", {333, 257});
+    cv::Mat frame;
+    for (int i = 0; i < 4; ++i) {
+        ASSERT_TRUE(video.read(frame));
+        const std::vector<const Maps*> maps = batch.process({frame, still});
+        ASSERT_EQ(maps.size(), 2u);
+        const Maps& a = first.process(frame);
+        const Maps& b = second.process(still);
+        EXPECT_EQ(maps[0]->frame_index, a.frame_index);
+        EXPECT_EQ(cv::norm(maps[0]->saliency, a.saliency, cv::NORM_INF), 0.0) << "frame " << i;
+        EXPECT_EQ(cv::norm(maps[0]->surprise, a.surprise, cv::NORM_INF), 0.0) << "frame " << i;
+        EXPECT_EQ(cv::norm(maps[1]->saliency, b.saliency, cv::NORM_INF), 0.0) << "frame " << i;
+        EXPECT_EQ(cv::norm(maps[1]->surprise, b.surprise, cv::NORM_INF), 0.0) << "frame " << i;
+    }
+}
+
+TEST_F(VulkanPipeline, BatchRefusesAWrongFrameCountAndBadFrames) {
+    PipelineBatch batch(Config{}, 2, Backend::vulkan);
+    const cv::Mat still = sample("fruits.jpg", {333, 257});
+    EXPECT_THROW(batch.process({still}), Error);
+    try {
+        batch.process({still, cv::Mat()});
+        ADD_FAILURE() << "no error for an empty frame";
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("stream 1"), std::string::npos) << error.what();
+    }
+    EXPECT_THROW(PipelineBatch(Config{}, 0, Backend::vulkan), Error);
+}
+
 TEST_F(VulkanPipeline, ReportsTheDeviceTimeOfEveryPass) {
     Pipeline gpu(Config{}, Backend::vulkan), cpu(Config{}, Backend::cpu);
     const Maps& maps = gpu.process(sample("fruits.jpg", {333, 257}));

@@ -1,6 +1,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -40,6 +41,30 @@ public:
     // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
     const std::string& notice() const;
     const Config& config() const;
+
+    class Implementation;
+
+private:
+    std::unique_ptr<Implementation> impl_;
+};
+
+// Several camera streams, each with its own surprise beliefs, one frame per stream in each call.
+// On the Vulkan backend the streams' frames go to the device in one submission.
+class PipelineBatch {
+public:
+    PipelineBatch(const Config& config, int streams, Backend backend = Backend::cpu, PipelineOptions options = {});
+    ~PipelineBatch();
+    PipelineBatch(PipelineBatch&&) noexcept;
+    PipelineBatch& operator=(PipelineBatch&&) noexcept;
+
+    // frames[i] is stream i's next frame (as Pipeline::process takes it; the streams' sizes may
+    // differ). Returns stream i's maps at [i], owned by the batch until the next call. Throws
+    // saccade::Error for a wrong number of frames or a bad frame, naming the stream.
+    std::vector<const Maps*> process(const std::vector<cv::Mat>& frames);
+    void reset();  // every stream
+    int streams() const;
+    Backend backend() const;
+    const std::string& notice() const;
 
     class Implementation;
 

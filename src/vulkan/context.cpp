@@ -179,18 +179,27 @@ Context::Context(int requested_device) {
     info.pQueueCreateInfos = &queue;
     check(vk.vkCreateDevice(physical_, &info, nullptr, &device_), std::string("creating the device ") + properties_.deviceName);
     vk.vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+    VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    const VkResult result = vk.vkCreateFence(device_, &fence, nullptr, &fence_);
+    if (result != VK_SUCCESS) {
+        vk.vkDestroyDevice(device_, nullptr);
+        check(result, "creating a fence");
+    }
 }
 
-Context::~Context() { vk.vkDestroyDevice(device_, nullptr); }
+Context::~Context() {
+    vk.vkDestroyFence(device_, fence_, nullptr);
+    vk.vkDestroyDevice(device_, nullptr);
+}
 
-void Context::submit_and_wait(VkCommandBuffer commands, VkFence fence) const {
+void Context::submit_and_wait(const std::vector<VkCommandBuffer>& commands) const {
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &commands;
+    submit.commandBufferCount = static_cast<uint32_t>(commands.size());
+    submit.pCommandBuffers = commands.data();
     const std::lock_guard lock(queue_mutex_);
-    check(vk.vkResetFences(device_, 1, &fence), "resetting a fence");
-    check(vk.vkQueueSubmit(queue_, 1, &submit, fence), "submitting a frame");
-    check(vk.vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX), "waiting for a frame");
+    check(vk.vkResetFences(device_, 1, &fence_), "resetting a fence");
+    check(vk.vkQueueSubmit(queue_, 1, &submit, fence_), "submitting a frame");
+    check(vk.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "waiting for a frame");
 }
 
 }  // namespace saccade::vulkan

@@ -51,8 +51,9 @@ public:
     uint32_t queue_family() const { return queue_family_; }
     // Nanoseconds per timestamp tick; 0 where the compute queue has no timestamps.
     double timestamp_period_ns() const { return timestamp_period_ns_; }
-    // Submits one command buffer and waits for it; serialised, since engines share the queue.
-    void submit_and_wait(VkCommandBuffer commands, VkFence fence) const;
+    // Submits command buffers in one submission and waits for them; serialised, since engines
+    // share the queue.
+    void submit_and_wait(const std::vector<VkCommandBuffer>& commands) const;
 
 private:
     Instance instance_;
@@ -64,6 +65,7 @@ private:
     double timestamp_period_ns_ = 0;
     VkDevice device_ = VK_NULL_HANDLE;
     VkQueue queue_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
     mutable std::mutex queue_mutex_;
 };
 

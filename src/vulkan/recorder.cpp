@@ -32,12 +32,9 @@ Recorder::Recorder(const Gpu& gpu, const Arena& arena) : gpu_(gpu), device_(gpu.
     allocate.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     allocate.commandBufferCount = 1;
     check(vk.vkAllocateCommandBuffers(device_, &allocate, &commands_), "allocating a command buffer");
-    VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    check(vk.vkCreateFence(device_, &fence, nullptr, &fence_), "creating a fence");
 }
 
 Recorder::~Recorder() {
-    vk.vkDestroyFence(device_, fence_, nullptr);
     vk.vkDestroyCommandPool(device_, pool_, nullptr);  // frees the command buffer
     vk.vkDestroyDescriptorPool(device_, descriptor_pool_, nullptr);
 }
@@ -67,6 +64,6 @@ void Recorder::pass_barrier() {
 
 void Recorder::end() { check(vk.vkEndCommandBuffer(commands_), "ending a command buffer"); }
 
-void Recorder::submit_and_wait() { gpu_.context.submit_and_wait(commands_, fence_); }
+void Recorder::submit_and_wait() { gpu_.context.submit_and_wait({commands_}); }
 
 }  // namespace saccade::vulkan

@@ -1,7 +1,7 @@
 #pragma once
 // One command buffer over one arena, recorded once and submitted as often as needed: the
-// descriptor set that binds the arena, the dispatches with their push constants, the barriers
-// between passes and a fence to wait on.
+// descriptor set that binds the arena, the dispatches with their push constants and the
+// barriers between passes.
 #include <cstdint>
 
 #include "vulkan/arena.hpp"
@@ -39,7 +39,6 @@ private:
     VkDescriptorSet set_ = VK_NULL_HANDLE;
     VkCommandPool pool_ = VK_NULL_HANDLE;
     VkCommandBuffer commands_ = VK_NULL_HANDLE;
-    VkFence fence_ = VK_NULL_HANDLE;
 };
 
 // Workgroups of `size` invocations that cover `items`.

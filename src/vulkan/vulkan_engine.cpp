@@ -38,9 +38,17 @@ void VulkanEngine::reset() {
 }
 
 const Maps& VulkanEngine::process(const cv::Mat& bgr) {
+    stage(bgr);
+    recorder_->submit_and_wait();
+    return collect();
+}
+
+void VulkanEngine::stage(const cv::Mat& bgr) {
     if (!layout_ || bgr.size() != maps_.input_size) allocate(bgr.size());
     upload(bgr);
-    recorder_->submit_and_wait();
+}
+
+const Maps& VulkanEngine::collect() {
     timer_.read(maps_.pass_times);
     primed_ = true;
     maps_.frame_index = frame_index_++;
@@ -218,6 +226,21 @@ void VulkanEngine::download_all() {
 }  // namespace saccade::vulkan
 
 namespace saccade {
+
+std::vector<const Maps*> process_vulkan_batch(const std::vector<Engine*>& engines, const std::vector<cv::Mat>& frames) {
+    std::vector<vulkan::VulkanEngine*> streams;
+    std::vector<VkCommandBuffer> commands;
+    for (std::size_t i = 0; i < engines.size(); ++i) {
+        streams.push_back(static_cast<vulkan::VulkanEngine*>(engines[i]));
+        streams.back()->stage(frames[i]);
+        commands.push_back(streams.back()->commands());
+    }
+    std::vector<const Maps*> maps;
+    if (streams.empty()) return maps;
+    streams.front()->gpu().context.submit_and_wait(commands);
+    for (vulkan::VulkanEngine* stream : streams) maps.push_back(&stream->collect());
+    return maps;
+}
 
 std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options) {
     return std::make_unique<vulkan::VulkanEngine>(config, options);

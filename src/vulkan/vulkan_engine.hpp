@@ -19,6 +19,14 @@ public:
     const Maps& process(const cv::Mat& bgr) override;
     void reset() override;
 
+    // process() in two halves around the submission, for a batch of engines on one device that
+    // goes to it in one submission: stage() uploads the frame, collect() finishes the frame
+    // after the device has run commands().
+    void stage(const cv::Mat& bgr);
+    VkCommandBuffer commands() const { return recorder_->commands(); }
+    const Maps& collect();
+    const Gpu& gpu() const { return *gpu_; }
+
     // For the conformance tests: the last frame's planes. download_all() brings the whole arena
     // to the host (a copy only where the arena is staged); plane() wraps one of them.
     void download_all();

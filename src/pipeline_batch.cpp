@@ -1,0 +1,66 @@
+#include "engine.hpp"
+#include "frame_input.hpp"
+#include "saccade/error.hpp"
+#include "saccade/pipeline.hpp"
+
+namespace saccade {
+
+class PipelineBatch::Implementation {
+public:
+    Implementation(const Config& config, int streams, Backend requested, const PipelineOptions& options)
+        : config(config) {
+        if (streams < 1) throw Error("PipelineBatch: at least one stream expected, got " + std::to_string(streams));
+        ChosenEngine first = make_engine(config, requested, options);
+        backend = first.backend;
+        notice = first.notice;
+        engines.push_back(std::move(first.engine));
+        for (int i = 1; i < streams; ++i) engines.push_back(make_engine(config, backend, options).engine);
+        converted.resize(streams);
+        inputs.resize(streams);
+    }
+
+    Config config;
+    Backend backend;
+    std::string notice;
+    std::vector<std::unique_ptr<Engine>> engines;
+    std::vector<cv::Mat> converted, inputs;
+};
+
+PipelineBatch::PipelineBatch(const Config& config, int streams, Backend backend, PipelineOptions options) {
+    validate(config);
+    impl_ = std::make_unique<Implementation>(config, streams, backend, options);
+}
+
+PipelineBatch::~PipelineBatch() = default;
+PipelineBatch::PipelineBatch(PipelineBatch&&) noexcept = default;
+PipelineBatch& PipelineBatch::operator=(PipelineBatch&&) noexcept = default;
+
+std::vector<const Maps*> PipelineBatch::process(const std::vector<cv::Mat>& frames) {
+    Implementation& batch = *impl_;
+    if (frames.size() != batch.engines.size())
+        throw Error("PipelineBatch: " + std::to_string(frames.size()) + " frames for " +
+                    std::to_string(batch.engines.size()) + " streams");
+    // Every frame is checked before any stream runs, so that a bad one leaves all beliefs as they were.
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        try {
+            batch.inputs[i] = as_bgr8(frames[i], batch.config, batch.converted[i]);
+        } catch (const Error& error) {
+            throw Error("stream " + std::to_string(i) + ": " + error.what());
+        }
+    }
+    std::vector<Engine*> engines;
+    for (const auto& engine : batch.engines) engines.push_back(engine.get());
+    if (batch.backend == Backend::vulkan) return process_vulkan_batch(engines, batch.inputs);
+    std::vector<const Maps*> maps;
+    for (std::size_t i = 0; i < engines.size(); ++i) maps.push_back(&engines[i]->process(batch.inputs[i]));
+    return maps;
+}
+
+void PipelineBatch::reset() {
+    for (const auto& engine : impl_->engines) engine->reset();
+}
+int PipelineBatch::streams() const { return static_cast<int>(impl_->engines.size()); }
+Backend PipelineBatch::backend() const { return impl_->backend; }
+const std::string& PipelineBatch::notice() const { return impl_->notice; }
+
+}  // namespace saccade
