@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "pipeline_checks.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
 
@@ -122,13 +123,7 @@ TEST(Pipeline, SurpriseIsHigherForAnOnsetThanForAStaticScene) {
 
 TEST(Pipeline, ResetClearsTheBeliefs) {
     Pipeline pipeline(Config{});
-    const cv::Mat frame = sample_image();
-    pipeline.process(frame);
-    EXPECT_GT(cv::countNonZero(pipeline.process(frame).surprise), 0);
-    pipeline.reset();
-    const Maps& maps = pipeline.process(frame);
-    EXPECT_EQ(maps.frame_index, 0);
-    EXPECT_EQ(cv::countNonZero(maps.surprise), 0);
+    test::expect_reset_forgets_the_beliefs(pipeline, sample_image());
 }
 
 TEST(Pipeline, SurpriseOverAVideoSequence) {

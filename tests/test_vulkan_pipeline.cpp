@@ -14,6 +14,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "pass_table.hpp"
+#include "pipeline_checks.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
@@ -114,13 +115,7 @@ TEST_F(VulkanPipeline, FrameSizeChangeReallocatesAndRestartsTheBeliefs) {
 
 TEST_F(VulkanPipeline, ResetForgetsTheBeliefs) {
     Pipeline gpu(Config{}, Backend::vulkan);
-    const cv::Mat image = sample("fruits.jpg", {333, 257});
-    gpu.process(image);
-    EXPECT_GT(cv::countNonZero(gpu.process(image).surprise), 0);
-    gpu.reset();
-    const Maps& maps = gpu.process(image);
-    EXPECT_EQ(maps.frame_index, 0);
-    EXPECT_EQ(cv::countNonZero(maps.surprise), 0);
+    test::expect_reset_forgets_the_beliefs(gpu, sample("fruits.jpg", {333, 257}));
 }
 
 // Two streams with their own beliefs in one submission give exactly what two pipelines give.

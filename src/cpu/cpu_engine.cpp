@@ -5,27 +5,11 @@
 
 #include "cpu/passes.hpp"
 #include "engine.hpp"
+#include "feature_maps.hpp"
 
 namespace saccade {
 
 namespace {
-
-constexpr std::array<const char*, 3> colour_channel_names{"I", "RG", "BY"};
-
-struct CenterSurroundPair {
-    int center, surround;
-};
-
-std::vector<CenterSurroundPair> center_surround_pairs(const FeatureMapsConfig& config) {
-    std::vector<CenterSurroundPair> pairs;
-    for (int c : config.centers)
-        for (int delta : config.deltas) pairs.push_back({c, c + delta});
-    return pairs;
-}
-
-std::string orientation_name(int theta, int orientations) {
-    return "O" + std::to_string(180 * theta / orientations);
-}
 
 class CpuEngine final : public Engine {
 public:
@@ -68,7 +52,7 @@ private:
             for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch)
                 features_[ch * pairs_.size() + p] = {colour_channel_names[ch], pairs_[p].center, pairs_[p].surround, {}};
             for (int theta = 0; theta < orientations; ++theta)
-                features_[colour_maps + theta * pairs_.size() + p] = {orientation_name(theta, orientations),
+                features_[colour_maps + theta * pairs_.size() + p] = {feature_map_name(3 + theta, orientations),
                                                                        pairs_[p].center, pairs_[p].surround, {}};
         }
         orientation_sums_.assign(orientations, {});

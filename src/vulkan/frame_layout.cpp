@@ -4,13 +4,6 @@
 
 namespace saccade::vulkan {
 
-std::vector<CenterSurroundPair> center_surround_pairs(const FeatureMapsConfig& config) {
-    std::vector<CenterSurroundPair> pairs;
-    for (int c : config.centers)
-        for (int delta : config.deltas) pairs.push_back({c, c + delta});
-    return pairs;
-}
-
 FrameLayout::FrameLayout(const Config& config, cv::Size input)
     : pairs(center_surround_pairs(config.feature_maps)),
       orientations(config.gabor.orientations),

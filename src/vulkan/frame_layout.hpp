@@ -8,6 +8,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "feature_maps.hpp"
 #include "saccade/config.hpp"
 
 namespace saccade::vulkan {
@@ -16,11 +17,6 @@ namespace saccade::vulkan {
 inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;
 inline constexpr uint32_t entry_words = 8;
 enum EntryField : uint32_t { entry_raw, entry_normalised, entry_width, entry_height, entry_level };
-
-struct CenterSurroundPair {
-    int center, surround;
-};
-std::vector<CenterSurroundPair> center_surround_pairs(const FeatureMapsConfig& config);
 
 struct FrameLayout {
     FrameLayout(const Config& config, cv::Size input);

@@ -14,17 +14,10 @@ constexpr uint32_t tile = 16;              // 2-D passes: 16 × 16 workgroups
 constexpr uint32_t reduction_group = 256;  // 1-D passes
 constexpr uint32_t max_reduction_groups = 64;
 
-constexpr std::array<const char*, 3> colour_channel_names{"I", "RG", "BY"};
-
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
 NormalizeParams normalize_params(const NormalizeConfig& config) {
     return {config.M, config.local_max_threshold, config.flat_range};
-}
-
-std::string feature_name(int channel, int orientations) {
-    if (channel < 3) return colour_channel_names[channel];
-    return "O" + std::to_string(180 * (channel - 3) / orientations);
 }
 
 }  // namespace
@@ -85,7 +78,7 @@ void VulkanEngine::allocate(cv::Size input) {
     const int pairs = static_cast<int>(l.pairs.size());
     for (int k = 0; k < l.feature_count; ++k) {
         const auto [c, s] = l.pairs[k % pairs];
-        maps_.features.push_back({feature_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.sizes[c])});
+        maps_.features.push_back({feature_map_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.sizes[c])});
     }
 }
 
