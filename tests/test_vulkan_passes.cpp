@@ -225,7 +225,10 @@ INSTANTIATE_TEST_SUITE_P(Modes, VulkanSurprise,
                          testing::Values(SurpriseCase{SurpriseMemory::paper, SurpriseFormula::exact},
                                          SurpriseCase{SurpriseMemory::paper, SurpriseFormula::as_printed},
                                          SurpriseCase{SurpriseMemory::accumulate, SurpriseFormula::exact},
-                                         SurpriseCase{SurpriseMemory::accumulate, SurpriseFormula::as_printed}));
+                                         SurpriseCase{SurpriseMemory::accumulate, SurpriseFormula::as_printed}),
+                         [](const testing::TestParamInfo<SurpriseCase>& info) {
+                             return to_string(info.param.memory) + "_" + to_string(info.param.formula);
+                         });
 
 }  // namespace
 }  // namespace saccade

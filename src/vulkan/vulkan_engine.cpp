@@ -60,11 +60,18 @@ void VulkanEngine::upload(const cv::Mat& bgr) {
 void VulkanEngine::allocate(cv::Size input) {
     recorder_.reset();
     arena_.reset();
-    layout_ = std::make_unique<FrameLayout>(config_, input);
-    arena_ = std::make_unique<Arena>(gpu_->context, layout_->total);
-    recorder_ = std::make_unique<Recorder>(*gpu_, *arena_);
-    write_constants();
-    record();
+    try {
+        layout_ = std::make_unique<FrameLayout>(config_, input);
+        arena_ = std::make_unique<Arena>(gpu_->context, layout_->total);
+        recorder_ = std::make_unique<Recorder>(*gpu_, *arena_);
+        write_constants();
+        record();
+    } catch (...) {  // no half-made frame size: the next frame allocates again
+        recorder_.reset();
+        arena_.reset();
+        layout_.reset();
+        throw;
+    }
     primed_ = false;
     frame_index_ = 0;
     const FrameLayout& l = *layout_;
