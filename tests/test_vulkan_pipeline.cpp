@@ -18,6 +18,7 @@
 #include "saccade/devices.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
+#include "vulkan/vulkan_engine.hpp"
 #include "vulkan_test_support.hpp"
 
 namespace saccade {
@@ -151,6 +152,28 @@ TEST_F(VulkanPipeline, BatchRefusesAWrongFrameCountAndBadFrames) {
         EXPECT_NE(std::string(error.what()).find("stream 1"), std::string::npos) << error.what();
     }
     EXPECT_THROW(PipelineBatch(Config{}, 0, Backend::vulkan), Error);
+}
+
+// The staged path of discrete GPUs (device-local arena, host-visible mirror, copies) gives
+// exactly the maps of the directly mapped arena.
+TEST_F(VulkanPipeline, StagedArenaGivesTheSameMaps) {
+    vulkan::VulkanEngine direct(Config{}, {.keep_features = true}), staged(Config{}, {.keep_features = true});
+    cv::VideoCapture video(test::data_file("vtest.avi").string());
+    cv::Mat frame;
+    for (int i = 0; i < 3 && video.read(frame); ++i) {
+        const Maps& a = direct.process(frame);
+        setenv("SACCADE_VK_STAGING", "1", 1);  // read when the arena is allocated, at the first frame
+        const Maps& b = staged.process(frame);
+        unsetenv("SACCADE_VK_STAGING");
+        EXPECT_FALSE(direct.staged());  // lavapipe's memory is unified
+        EXPECT_TRUE(staged.staged());
+        EXPECT_EQ(cv::norm(a.saliency, b.saliency, cv::NORM_INF), 0.0) << "frame " << i;
+        EXPECT_EQ(cv::norm(a.surprise, b.surprise, cv::NORM_INF), 0.0) << "frame " << i;
+        for (int f = 0; f < feature_count; ++f) EXPECT_EQ(cv::norm(a.conspicuity[f], b.conspicuity[f], cv::NORM_INF), 0.0);
+        ASSERT_EQ(a.features.size(), b.features.size());
+        for (std::size_t k = 0; k < a.features.size(); ++k)
+            EXPECT_EQ(cv::norm(a.features[k].map, b.features[k].map, cv::NORM_INF), 0.0) << a.features[k].name;
+    }
 }
 
 TEST_F(VulkanPipeline, ReportsTheDeviceTimeOfEveryPass) {

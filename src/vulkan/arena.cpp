@@ -1,6 +1,8 @@
 #include "vulkan/arena.hpp"
 
+#include <cstdlib>
 #include <optional>
+#include <string_view>
 
 #include "saccade/error.hpp"
 
@@ -15,6 +17,13 @@ std::optional<uint32_t> find_memory_type(const VkPhysicalDeviceMemoryProperties&
     for (uint32_t i = 0; i < memory.memoryTypeCount; ++i)
         if ((allowed & (1u << i)) && (memory.memoryTypes[i].propertyFlags & flags) == flags) return i;
     return std::nullopt;
+}
+
+// SACCADE_VK_STAGING=1 takes the staged path even on unified memory, so that the path of discrete
+// GPUs is tested on lavapipe too.
+bool staging_forced() {
+    const char* value = std::getenv("SACCADE_VK_STAGING");
+    return value && std::string_view(value) == "1";
 }
 
 // Unified memory: every device-local type can be mapped, so a staging copy would only copy.
@@ -81,7 +90,7 @@ Arena::Arena(const Context& context, uint32_t words) : device_(context.device())
                     std::to_string(context.properties().limits.maxStorageBufferRange));
     const VkBufferUsageFlags usage =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    if (unified_memory(context.memory())) {
+    if (unified_memory(context.memory()) && !staging_forced()) {
         const BufferMemory arena = create_buffer(context, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, host_flags);
         buffer_ = arena.buffer;
         memory_ = arena.memory;

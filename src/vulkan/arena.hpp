@@ -2,7 +2,7 @@
 // The one storage buffer that holds every plane of a frame (see frame_layout.hpp), allocated once
 // per frame size. Device-local memory; where that memory is also host-visible (lavapipe,
 // integrated GPUs: unified memory) the host reads and writes it directly, else a host-visible
-// staging mirror carries the upload and the downloads.
+// staging mirror carries the upload and the downloads (SACCADE_VK_STAGING=1 forces the mirror).
 #include <cstdint>
 
 #include "vulkan/context.hpp"

@@ -32,6 +32,7 @@ public:
     void download_all();
     cv::Mat plane(uint32_t offset, cv::Size size) const;
     const FrameLayout& layout() const { return *layout_; }
+    bool staged() const { return arena_ && arena_->staged(); }
     const Context& context() const { return gpu_->context; }
 
 private:
