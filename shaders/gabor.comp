@@ -1,9 +1,11 @@
 #version 450
-// gabor: orientation energy sqrt(even² + odd²) on one intensity level, θ = gl_GlobalInvocationID.z.
-// Correlation (the kernel not flipped) with reflect-101 borders, as cv::filter2D; the kernels
-// are src/cpu/gabor.cpp's make_gabor_kernels, uploaded by the host. Each workgroup first copies
-// its tile of the level (with the kernel's apron) and the kernel pair into shared memory: every
-// level pixel is then read from the storage buffer about twice instead of side² times.
+// gabor: orientation energy sqrt(even² + odd²) on one intensity level, four orientations per
+// invocation (θ = 4·gl_GlobalInvocationID.z + lane, as vec4: four channels cost about one).
+// Correlation (the kernel not flipped) with reflect-101 borders, as cv::filter2D, each θ's
+// products summed in the kernel's row-major order; the kernels are src/cpu/gabor.cpp's
+// make_gabor_kernels, uploaded by the host. Each workgroup first copies its tile of the level,
+// with the kernel's apron, into shared memory: every level pixel is then read from the storage
+// buffer about twice instead of side² times.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 
@@ -16,40 +18,37 @@ layout(push_constant) uniform Params {
     uint src;      // the I plane of the level
     uint dst;      // one plane per orientation
     uvec2 size;
-    uint kernels;  // per θ: the even then the odd kernel, side × side each, row-major
+    uint kernels;  // per group of four θ, per tap (row-major): the four even, then the four odd weights
     int side;
+    uint orientations;
 } pc;
 
-// 46² + 2 · 31² floats: 16 152 bytes, under the 16 384 every device has.
-shared float level_tile[max_span * max_span];
-shared float even_kernel[max_side * max_side];
-shared float odd_kernel[max_side * max_side];
+shared float level_tile[max_span * max_span];  // 8 464 bytes
+
+vec4 weights(uint at) { return vec4(ld(at), ld(at + 1u), ld(at + 2u), ld(at + 3u)); }
 
 void main() {
     const ivec2 size = ivec2(pc.size);
     const int half_side = pc.side / 2, span = tile + pc.side - 1;
     const ivec2 origin = ivec2(gl_WorkGroupID.xy) * tile - half_side;
-    const uint l = gl_LocalInvocationIndex, theta = gl_GlobalInvocationID.z, taps = uint(pc.side * pc.side);
-    for (uint i = l; i < uint(span * span); i += uint(tile * tile)) {
+    for (uint i = gl_LocalInvocationIndex; i < uint(span * span); i += uint(tile * tile)) {
         const int ty = int(i) / span, tx = int(i) % span;
         level_tile[i] = ld(pc.src + uint(reflect101(origin.y + ty, size.y) * size.x + reflect101(origin.x + tx, size.x)));
-    }
-    const uint even = pc.kernels + 2u * theta * taps;
-    for (uint i = l; i < taps; i += uint(tile * tile)) {
-        even_kernel[i] = ld(even + i);
-        odd_kernel[i] = ld(even + taps + i);
     }
     barrier();
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy), local = ivec2(gl_LocalInvocationID.xy);
     if (p.x >= size.x || p.y >= size.y) return;
-    precise float e = 0.0, o = 0.0;
+    const uint group = gl_GlobalInvocationID.z, taps = uint(pc.side * pc.side);
+    uint at = pc.kernels + group * taps * 8u;
+    precise vec4 e = vec4(0.0), o = vec4(0.0);
     for (int ky = 0; ky < pc.side; ++ky)
-        for (int kx = 0; kx < pc.side; ++kx) {
+        for (int kx = 0; kx < pc.side; ++kx, at += 8u) {
             const float v = level_tile[(local.y + ky) * span + local.x + kx];
-            const int k = ky * pc.side + kx;
-            e += even_kernel[k] * v;
-            o += odd_kernel[k] * v;
+            e += weights(at) * v;
+            o += weights(at + 4u) * v;
         }
-    precise float energy = sqrt(e * e + o * o);
-    st(pc.dst + theta * uint(size.x * size.y) + uint(p.y * size.x + p.x), energy);
+    precise vec4 energy = sqrt(e * e + o * o);
+    const uint n = uint(size.x * size.y), pixel = uint(p.y * size.x + p.x);
+    for (uint lane = 0u; lane < 4u && 4u * group + lane < pc.orientations; ++lane)
+        st(pc.dst + (4u * group + lane) * n + pixel, energy[lane]);
 }

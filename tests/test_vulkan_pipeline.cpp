@@ -100,6 +100,22 @@ TEST_F(VulkanPipeline, KeepFeaturesDownloadsTheFeatureMaps) {
     }
 }
 
+// Not the default four orientations: the Gabor pass works on θ in fours, the last group padded.
+TEST_F(VulkanPipeline, SixOrientationsMatchTheCpuBackend) {
+    Config config;
+    config.gabor.orientations = 6;
+    Pipeline cpu(config, Backend::cpu, {.keep_features = true}), gpu(config, Backend::vulkan, {.keep_features = true});
+    const cv::Mat image = sample("smarties.png", {333, 257});
+    const Maps& a = cpu.process(image);
+    const Maps& b = gpu.process(image);
+    ASSERT_EQ(b.features.size(), 6u * 9u);
+    for (std::size_t k = 0; k < a.features.size(); ++k) {
+        EXPECT_EQ(a.features[k].name, b.features[k].name);
+        EXPECT_GE(correlation(a.features[k].map, b.features[k].map), 0.999) << a.features[k].name;
+    }
+    EXPECT_GE(correlation(a.saliency, b.saliency), 0.999);
+}
+
 TEST_F(VulkanPipeline, FrameSizeChangeReallocatesAndRestartsTheBeliefs) {
     Pipeline cpu(Config{}, Backend::cpu), gpu(Config{}, Backend::vulkan);
     for (const cv::Size size : {cv::Size(640, 480), cv::Size(333, 257), cv::Size(333, 257), cv::Size(641, 479)}) {

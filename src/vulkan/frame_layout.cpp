@@ -19,7 +19,8 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
         return at;
     };
     feature_table = take(entry_words * feature_count);
-    kernels = take(2 * orientations * config.gabor.size * config.gabor.size);
+    orientation_groups = (orientations + 3) / 4;
+    kernels = take(8 * orientation_groups * config.gabor.size * config.gabor.size);
     frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
     upload_end = next;
 

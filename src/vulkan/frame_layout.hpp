@@ -29,7 +29,8 @@ struct FrameLayout {
     std::vector<cv::Size> sizes;  // per pyramid level
 
     uint32_t feature_table = 0;  // entry_words per feature map
-    uint32_t kernels = 0;        // per θ: even then odd, side² each
+    int orientation_groups = 0;  // θ in fours: the Gabor pass works on vec4s
+    uint32_t kernels = 0;        // per group of four θ, per tap: four even then four odd weights
     uint32_t frame = 0;          // BGR8, four bytes a word
     uint32_t upload_end = 0;
 

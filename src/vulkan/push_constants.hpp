@@ -38,8 +38,10 @@ struct GaborParams {  // shaders/gabor.comp
     alignas(8) glm::uvec2 size;
     uint32_t kernels;
     int32_t side;
+    uint32_t orientations;
 };
-static_assert(offsetof(GaborParams, size) == 8 && offsetof(GaborParams, kernels) == 16 && offsetof(GaborParams, side) == 20);
+static_assert(offsetof(GaborParams, size) == 8 && offsetof(GaborParams, kernels) == 16 && offsetof(GaborParams, side) == 20 &&
+              offsetof(GaborParams, orientations) == 24);
 
 struct CenterSurroundParams {  // shaders/center_surround.comp
     uint32_t center_colour, surround_colour, center_orientation, surround_orientation;

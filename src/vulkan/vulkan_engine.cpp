@@ -108,11 +108,17 @@ void VulkanEngine::write_constants() {
         entry[entry_height] = static_cast<uint32_t>(l.sizes[level].height);
         entry[entry_level] = static_cast<uint32_t>(level);
     }
+    // Interleaved for the shader's vec4s; orientations past the last are zero weights.
     const cpu::GaborKernels kernels = cpu::make_gabor_kernels(config_.gabor);
+    const int taps = config_.gabor.size * config_.gabor.size;
     float* out = arena_->host_float(l.kernels);
-    for (int theta = 0; theta < l.orientations; ++theta)
-        for (const cv::Mat& kernel : {kernels.even[theta], kernels.odd[theta]})
-            out = std::copy(kernel.begin<float>(), kernel.end<float>(), out);
+    for (int group = 0; group < l.orientation_groups; ++group)
+        for (int tap = 0; tap < taps; ++tap)
+            for (const std::vector<cv::Mat>* pair : {&kernels.even, &kernels.odd})
+                for (int lane = 0; lane < 4; ++lane) {
+                    const int theta = 4 * group + lane;
+                    *out++ = theta < l.orientations ? (*pair)[theta].at<float>(tap) : 0.0f;
+                }
 }
 
 void VulkanEngine::record() {
@@ -145,12 +151,13 @@ void VulkanEngine::record() {
 
     timer_.record_end_of(r.commands(), Pass::pyr_down);
 
-    // 3. gabor: every level at once, θ in z.
+    // 3. gabor: every level at once, θ in fours in z.
     const auto orientations = static_cast<uint32_t>(l.orientations);
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
-        r.dispatch(Kernel::gabor, GaborParams{l.pyramid[level], l.gabor[level], extent(size), l.kernels, config_.gabor.size},
-                   groups(size.width, tile), groups(size.height, tile), orientations);
+        r.dispatch(Kernel::gabor,
+                   GaborParams{l.pyramid[level], l.gabor[level], extent(size), l.kernels, config_.gabor.size, orientations},
+                   groups(size.width, tile), groups(size.height, tile), static_cast<uint32_t>(l.orientation_groups));
     }
     r.pass_barrier();
 
