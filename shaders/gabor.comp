@@ -3,9 +3,10 @@
 // invocation (θ = 4·gl_GlobalInvocationID.z + lane, as vec4: four channels cost about one).
 // Correlation (the kernel not flipped) with reflect-101 borders, as cv::filter2D, each θ's
 // products summed in the kernel's row-major order; the kernels are src/cpu/gabor.cpp's
-// make_gabor_kernels, uploaded by the host. Each workgroup first copies its tile of the level,
-// with the kernel's apron, into shared memory: every level pixel is then read from the storage
-// buffer about twice instead of side² times.
+// make_gabor_kernels, uploaded by the host. Each workgroup copies its tile of the level, with
+// the kernel's apron, and the weights, a chunk of kernel rows at a time, into shared memory:
+// every level pixel and weight is then read from the storage buffer a few times per workgroup
+// instead of once per invocation and tap.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 
@@ -23,7 +24,10 @@ layout(push_constant) uniform Params {
     uint orientations;
 } pc;
 
-shared float level_tile[max_span * max_span];  // 8 464 bytes
+// 8 464 + 2 · 16 · 247 = 16 368 bytes: under the 16 384 every device has.
+shared float level_tile[max_span * max_span];
+const int max_chunk_taps = 247;
+shared vec4 even_chunk[max_chunk_taps], odd_chunk[max_chunk_taps];
 
 vec4 weights(uint at) { return vec4(ld(at), ld(at + 1u), ld(at + 2u), ld(at + 3u)); }
 
@@ -35,18 +39,33 @@ void main() {
         const int ty = int(i) / span, tx = int(i) % span;
         level_tile[i] = ld(pc.src + uint(reflect101(origin.y + ty, size.y) * size.x + reflect101(origin.x + tx, size.x)));
     }
-    barrier();
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy), local = ivec2(gl_LocalInvocationID.xy);
-    if (p.x >= size.x || p.y >= size.y) return;
+    const bool inside = p.x < size.x && p.y < size.y;  // all invocations take part in the barriers
     const uint group = gl_GlobalInvocationID.z, taps = uint(pc.side * pc.side);
-    uint at = pc.kernels + group * taps * 8u;
+    const int rows_per_chunk = max_chunk_taps / pc.side;
     precise vec4 e = vec4(0.0), o = vec4(0.0);
-    for (int ky = 0; ky < pc.side; ++ky)
-        for (int kx = 0; kx < pc.side; ++kx, at += 8u) {
-            const float v = level_tile[(local.y + ky) * span + local.x + kx];
-            e += weights(at) * v;
-            o += weights(at + 4u) * v;
+    for (int first_row = 0; first_row < pc.side; first_row += rows_per_chunk) {
+        const int rows = min(rows_per_chunk, pc.side - first_row);
+        const uint chunk_taps = uint(rows * pc.side);
+        barrier();  // the tile is written, the previous chunk consumed
+        for (uint i = gl_LocalInvocationIndex; i < chunk_taps; i += uint(tile * tile)) {
+            const uint at = pc.kernels + (group * taps + uint(first_row * pc.side) + i) * 8u;
+            even_chunk[i] = weights(at);
+            odd_chunk[i] = weights(at + 4u);
         }
+        barrier();
+        if (!inside) continue;
+        int k = 0;
+        for (int ky = 0; ky < rows; ++ky) {
+            const int row = (local.y + first_row + ky) * span + local.x;
+            for (int kx = 0; kx < pc.side; ++kx, ++k) {
+                const float v = level_tile[row + kx];
+                e += even_chunk[k] * v;
+                o += odd_chunk[k] * v;
+            }
+        }
+    }
+    if (!inside) return;
     precise vec4 energy = sqrt(e * e + o * o);
     const uint n = uint(size.x * size.y), pixel = uint(p.y * size.x + p.x);
     for (uint lane = 0u; lane < 4u && 4u * group + lane < pc.orientations; ++lane)
