@@ -100,20 +100,33 @@ TEST_F(VulkanPipeline, KeepFeaturesDownloadsTheFeatureMaps) {
     }
 }
 
-// Not the default four orientations: the Gabor pass works on θ in fours, the last group padded.
-TEST_F(VulkanPipeline, SixOrientationsMatchTheCpuBackend) {
-    Config config;
-    config.gabor.orientations = 6;
+void expect_same_feature_maps(const Config& config) {
     Pipeline cpu(config, Backend::cpu, {.keep_features = true}), gpu(config, Backend::vulkan, {.keep_features = true});
     const cv::Mat image = sample("smarties.png", {333, 257});
     const Maps& a = cpu.process(image);
     const Maps& b = gpu.process(image);
-    ASSERT_EQ(b.features.size(), 6u * 9u);
+    ASSERT_EQ(b.features.size(), a.features.size());
     for (std::size_t k = 0; k < a.features.size(); ++k) {
         EXPECT_EQ(a.features[k].name, b.features[k].name);
         EXPECT_GE(correlation(a.features[k].map, b.features[k].map), 0.999) << a.features[k].name;
     }
     EXPECT_GE(correlation(a.saliency, b.saliency), 0.999);
+}
+
+// Not the default four orientations: the Gabor pass works on θ in fours, the last group padded.
+TEST_F(VulkanPipeline, SixOrientationsMatchTheCpuBackend) {
+    Config config;
+    config.gabor.orientations = 6;
+    expect_same_feature_maps(config);
+}
+
+// The largest Gabor kernel: its weights reach shared memory in several chunks of rows.
+TEST_F(VulkanPipeline, LargestGaborKernelMatchesTheCpuBackend) {
+    Config config;
+    config.gabor.size = 31;
+    config.gabor.sigma = 6;
+    config.gabor.wavelength = 12;
+    expect_same_feature_maps(config);
 }
 
 TEST_F(VulkanPipeline, FrameSizeChangeReallocatesAndRestartsTheBeliefs) {
