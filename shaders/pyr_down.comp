@@ -17,12 +17,16 @@ void main() {
     const ivec2 ss = ivec2(pc.src_size), ds = ivec2(pc.dst_size);
     if (p.x >= ds.x || p.y >= ds.y) return;
     int cols[5];
-    for (int k = 0; k < 5; ++k) cols[k] = reflect101(2 * p.x + k - 2, ss.x);
+    uint row_starts[5];
+    for (int k = 0; k < 5; ++k) {
+        cols[k] = reflect101(2 * p.x + k - 2, ss.x);
+        row_starts[k] = uint(reflect101(2 * p.y + k - 2, ss.y) * ss.x);
+    }
     for (uint c = 0u; c < 3u; ++c) {
         const uint plane = pc.src + c * uint(ss.x * ss.y);
         float rows[5];
         for (int k = 0; k < 5; ++k) {
-            const uint row = plane + uint(reflect101(2 * p.y + k - 2, ss.y) * ss.x);
+            const uint row = plane + row_starts[k];
             precise float r = ld(row + cols[2]) * 6.0 + (ld(row + cols[1]) + ld(row + cols[3])) * 4.0 + ld(row + cols[0]) +
                               ld(row + cols[4]);
             rows[k] = r;
