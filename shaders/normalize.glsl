@@ -1,7 +1,8 @@
 // N(·) of src/cpu/normalize.cpp by one workgroup of normalize_group_size invocations, with the
 // reductions (min, max, the sum, count and largest of the local maxima) in shared memory.
 // Include after common.glsl; the including shader declares local_size_x = normalize_group_size.
-const uint normalize_group_size = 256u;
+const int normalize_group_side = 16;  // the group also works as a 16 × 16 square
+const uint normalize_group_size = uint(normalize_group_side * normalize_group_side);
 
 // NormalizeConfig (src/vulkan/push_constants.hpp mirrors it).
 struct NormalizeParams {
@@ -94,14 +95,17 @@ void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams 
     const float threshold = params.local_max_threshold * M;
     float sum = 0.0, largest = 0.0;
     uint count = 0u;
-    for (uint i = l; i < n; i += normalize_group_size) {
-        const float v = ld(src + i);
-        precise float value = (v - lo) * scale;
-        if (value < threshold || !is_local_max(src, int(width), int(height), int(i % width), int(i / width), v)) continue;
-        sum += value;
-        largest = max(largest, value);
-        ++count;
-    }
+    // The group as a square over the map, so that no pixel needs a division for its x and y.
+    const int side = normalize_group_side, w = int(width), h = int(height);
+    for (int y = int(l) / side; y < h; y += side)
+        for (int x = int(l) % side; x < w; x += side) {
+            const float v = ld(src + uint(y * w + x));
+            precise float value = (v - lo) * scale;
+            if (value < threshold || !is_local_max(src, w, h, x, y, v)) continue;
+            sum += value;
+            largest = max(largest, value);
+            ++count;
+        }
     reduce_maxima(sum, largest, count);
     const float m_bar = count > 1u ? (sum - largest) / float(count - 1u) : 0.0;
     precise float factor = (M - m_bar) * (M - m_bar);
