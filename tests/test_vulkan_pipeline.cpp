@@ -224,6 +224,23 @@ TEST_F(VulkanPipeline, BadInputThrows) {
     EXPECT_NO_THROW(gpu.process(sample("fruits.jpg", {333, 257})));  // still works afterwards
 }
 
+// A frame whose planes exceed the device's largest storage buffer is an error that says so, and
+// the pipeline still works for the next frame.
+TEST_F(VulkanPipeline, AFrameTooLargeForTheDeviceIsAnError) {
+    vulkan::VulkanEngine engine(Config{}, {});
+    const uint64_t limit = engine.context().properties().limits.maxStorageBufferRange;
+    cv::Size size(4000, 3000);
+    while (uint64_t{vulkan::FrameLayout(Config{}, size).total} * 4 <= limit) size *= 2;
+    ASSERT_LE(size.area(), 16000 * 12000) << "the device's storage buffers are too large to exceed here";
+    try {
+        engine.process(cv::Mat(size, CV_8UC3, cv::Scalar::all(90)));
+        ADD_FAILURE() << "no error for a frame of " << size;
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("storage buffer"), std::string::npos) << error.what();
+    }
+    EXPECT_NO_THROW(engine.process(sample("fruits.jpg", {333, 257})));
+}
+
 TEST_F(VulkanPipeline, AutomaticTakesTheVulkanDevice) {
     Pipeline pipeline(Config{}, Backend::automatic);
     EXPECT_EQ(pipeline.backend(), Backend::vulkan);
