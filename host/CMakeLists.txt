@@ -41,6 +41,7 @@ add_executable(saccade_cli
   run_command.cpp
   demo_command.cpp
   saliency_command.cpp
+  devices_command.cpp
   input_file.cpp
   heatmap.cpp
 )

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "demo_command.hpp"
+#include "devices_command.hpp"
 #include "run_command.hpp"
 #include "saliency_command.hpp"
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     saccade::cli::add_saliency_command(app);
     saccade::cli::add_run_command(app);
     saccade::cli::add_demo_command(app);
+    saccade::cli::add_devices_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

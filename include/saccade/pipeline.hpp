@@ -1,6 +1,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -15,12 +16,17 @@ Backend parse_backend(const std::string& name);  // "cpu", "vulkan", "auto"
 
 struct PipelineOptions {
     bool keep_features = false;  // also return the 42 feature maps
+    // The Vulkan device (an index of list_vulkan_devices()); −1: the environment variable
+    // SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device.
+    int device = -1;
 };
 
 // The bottom-up part for one camera stream: passes 1–8 of the pass table on each frame, with the
 // surprise beliefs kept from frame to frame.
 class Pipeline {
 public:
+    // Backend::vulkan throws saccade::Error when no Vulkan device is usable (no loader, no driver,
+    // no compute queue); Backend::automatic then takes the CPU and says why in notice().
     explicit Pipeline(const Config& config, Backend backend = Backend::cpu, PipelineOptions options = {});
     ~Pipeline();
     Pipeline(Pipeline&&) noexcept;
@@ -31,8 +37,34 @@ public:
     // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
     const Maps& process(const cv::Mat& frame);
     void reset();  // forget the surprise beliefs: the next frame is a first frame
-    Backend backend() const;
+    Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
+    // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
+    const std::string& notice() const;
     const Config& config() const;
+
+    class Implementation;
+
+private:
+    std::unique_ptr<Implementation> impl_;
+};
+
+// Several camera streams, each with its own surprise beliefs, one frame per stream in each call.
+// On the Vulkan backend the streams' frames go to the device in one submission.
+class PipelineBatch {
+public:
+    PipelineBatch(const Config& config, int streams, Backend backend = Backend::cpu, PipelineOptions options = {});
+    ~PipelineBatch();
+    PipelineBatch(PipelineBatch&&) noexcept;
+    PipelineBatch& operator=(PipelineBatch&&) noexcept;
+
+    // frames[i] is stream i's next frame (as Pipeline::process takes it; the streams' sizes may
+    // differ). Returns stream i's maps at [i], owned by the batch until the next call. Throws
+    // saccade::Error for a wrong number of frames or a bad frame, naming the stream.
+    std::vector<const Maps*> process(const std::vector<cv::Mat>& frames);
+    void reset();  // every stream
+    int streams() const;
+    Backend backend() const;
+    const std::string& notice() const;
 
     class Implementation;
 
