@@ -208,3 +208,33 @@ TEST(Saliency, IsTheWeightedMeanOfTheNormalisedConspicuityMaps) {
 
 }  // namespace
 }  // namespace saccade
+
+namespace saccade {
+namespace {
+
+// gabor() filters in separable form; it must equal the 2-D correlation with the kernels, borders
+// (reflect-101) and all, on every level size down to 1×1.
+TEST(Gabor, SeparableFormEqualsTheTwoDimensionalKernels) {
+    cv::RNG random(7);
+    for (const int size : {3, 9, 15})
+        for (const int orientations : {4, 6}) {
+            const GaborConfig config{.orientations = orientations, .size = size, .sigma = size / 4.5f, .wavelength = 6};
+            const auto kernels = cpu::make_gabor_kernels(config);
+            for (const cv::Size image_size : {cv::Size(160, 120), cv::Size(5, 3), cv::Size(2, 1), cv::Size(1, 1)}) {
+                cv::Mat image(image_size, CV_32F);
+                random.fill(image, cv::RNG::UNIFORM, 0, 1);
+                for (int theta = 0; theta < orientations; ++theta) {
+                    cv::Mat energy, scratch, even, odd, reference;
+                    cpu::gabor(image, kernels, theta, energy, scratch);
+                    cv::filter2D(image, even, CV_32F, kernels.even[theta], cv::Point(-1, -1), 0, cv::BORDER_REFLECT_101);
+                    cv::filter2D(image, odd, CV_32F, kernels.odd[theta], cv::Point(-1, -1), 0, cv::BORDER_REFLECT_101);
+                    cv::magnitude(even, odd, reference);
+                    EXPECT_LT(cv::norm(energy, reference, cv::NORM_INF), 1e-6)
+                        << "size " << size << ", θ " << theta << "/" << orientations << ", image " << image_size;
+                }
+            }
+        }
+}
+
+}  // namespace
+}  // namespace saccade

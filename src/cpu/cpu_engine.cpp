@@ -72,6 +72,8 @@ private:
                                                                        pairs_[p].center, pairs_[p].surround, {}};
         }
         orientation_sums_.assign(orientations, {});
+        make_sum_inputs();
+        make_jobs();
         beliefs_ = {};
         frame_index_ = 0;
         maps_ = {};
@@ -82,43 +84,70 @@ private:
     int first_center() const { return config_.feature_maps.centers.front(); }
 
     // Passes 1–3: channels at level 0, the (I, RG, BY) pyramid, Gabor energy on the levels that
-    // center–surround reads.
+    // center–surround reads; with the Gabor maps, the colour half of passes 4–5, which reads only
+    // the pyramid too: one pool region for both, the largest jobs first.
     void build_pyramids(const cv::Mat& bgr) {
         cpu::channels(bgr, config_.channels, pyramid_[0]);
         for (std::size_t level = 1; level < pyramid_.size(); ++level) cpu::pyr_down(pyramid_[level - 1], pyramid_[level]);
         for (std::size_t level = first_center(); level < pyramid_.size(); ++level)
             cv::extractChannel(pyramid_[level], intensity_[level], 0);
-        const int levels = static_cast<int>(pyramid_.size()) - first_center();
         const int orientations = config_.gabor.orientations;
-        cv::parallel_for_(cv::Range(0, orientations * levels), [&](const cv::Range& range) {
+        cv::parallel_for_(cv::Range(0, static_cast<int>(pyramid_jobs_.size())), [&](const cv::Range& range) {
             for (int job = range.start; job < range.end; ++job) {
-                const int theta = job % orientations, level = first_center() + job / orientations;
-                cpu::gabor(intensity_[level], kernels_, theta, orientation_[theta][level], gabor_scratch_[job]);
+                const auto [colour, index, level] = pyramid_jobs_[job];
+                if (colour) {
+                    colour_features(index);
+                } else {
+                    const int theta = index;
+                    cpu::gabor(intensity_[level], kernels_, theta, orientation_[theta][level],
+                               gabor_scratch_[(level - first_center()) * orientations + theta]);
+                }
             }
         });
     }
 
-    // Passes 4–5: the 42 center–surround maps and their N(·).
+    // Passes 4–5 for pair p of the colour channels: |(I,RG,BY)(c) ⊖ (I,RG,BY)(s)|, split into the
+    // I, RG and BY feature maps, and their N(·).
+    void colour_features(int p) {
+        const auto [c, s] = pairs_[p];
+        cpu::center_surround(pyramid_[c], pyramid_[s], s - c, colour_differences_[p], feature_scratch_[p]);
+        for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch) {
+            const std::size_t k = ch * pairs_.size() + p;
+            cv::extractChannel(colour_differences_[p], features_[k].map, static_cast<int>(ch));
+            cpu::normalize(features_[k].map, config_.normalize, normalised_[k]);
+        }
+    }
+
+    // Passes 4–5 for the orientations: the 24 center–surround maps of the Gabor energy and their
+    // N(·), the largest (lowest center level) first.
     void feature_maps() {
-        cv::parallel_for_(cv::Range(0, static_cast<int>(pairs_.size())), [&](const cv::Range& range) {
-            for (int p = range.start; p < range.end; ++p) {
-                const auto [c, s] = pairs_[p];
-                cpu::center_surround(pyramid_[c], pyramid_[s], s - c, colour_differences_[p], feature_scratch_[p]);
-                for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch)
-                    cv::extractChannel(colour_differences_[p], features_[ch * pairs_.size() + p].map, static_cast<int>(ch));
-            }
-        });
         const std::size_t colour_maps = pairs_.size() * colour_channel_names.size();
-        cv::parallel_for_(cv::Range(0, static_cast<int>(features_.size())), [&](const cv::Range& range) {
-            for (int k = range.start; k < range.end; ++k) {
-                if (static_cast<std::size_t>(k) >= colour_maps) {
-                    const int theta = static_cast<int>((k - colour_maps) / pairs_.size());
-                    const auto [c, s] = pairs_[(k - colour_maps) % pairs_.size()];
-                    cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, features_[k].map, feature_scratch_[k]);
-                }
+        cv::parallel_for_(cv::Range(0, static_cast<int>(orientation_jobs_.size())), [&](const cv::Range& range) {
+            for (int job = range.start; job < range.end; ++job) {
+                const std::size_t k = orientation_jobs_[job];
+                const int theta = static_cast<int>((k - colour_maps) / pairs_.size());
+                const auto [c, s] = pairs_[(k - colour_maps) % pairs_.size()];
+                cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, features_[k].map, feature_scratch_[k]);
                 cpu::normalize(features_[k].map, config_.normalize, normalised_[k]);
             }
         });
+    }
+
+    // The job lists of the two regions above, made once: by level, the largest maps first.
+    void make_jobs() {
+        const int orientations = config_.gabor.orientations;
+        const std::size_t colour_maps = pairs_.size() * colour_channel_names.size();
+        pyramid_jobs_.clear();
+        orientation_jobs_.clear();
+        for (int level = first_center(); level < static_cast<int>(pyramid_.size()); ++level) {
+            for (int theta = 0; theta < orientations; ++theta) pyramid_jobs_.push_back({false, theta, level});
+            for (std::size_t p = 0; p < pairs_.size(); ++p) {
+                if (pairs_[p].center != level) continue;
+                pyramid_jobs_.push_back({true, static_cast<int>(p), level});
+                for (int theta = 0; theta < orientations; ++theta)
+                    orientation_jobs_.push_back(colour_maps + theta * pairs_.size() + p);
+            }
+        }
     }
 
     std::vector<cpu::LevelMap> normalised_range(std::size_t first, std::size_t count) const {
@@ -127,21 +156,41 @@ private:
         return maps;
     }
 
-    // Pass 6: Ī = ⊕ N(I), C̄ = ⊕ [N(RG) + N(BY)], Ō = Σ_θ N(⊕ N(O_θ)).
+    // The inputs of each ⊕ of pass 6, made once per frame size: C̄ first (the largest sum), then
+    // one per orientation, then Ī.
+    void make_sum_inputs() {
+        const std::size_t n = pairs_.size();
+        const int orientations = config_.gabor.orientations;
+        sum_inputs_.assign(2 + orientations, {});
+        sum_scratch_.assign(sum_inputs_.size(), {});
+        sum_inputs_[0] = normalised_range(n, 2 * n);
+        for (int theta = 0; theta < orientations; ++theta) sum_inputs_[1 + theta] = normalised_range(3 * n + theta * n, n);
+        sum_inputs_[1 + orientations] = normalised_range(0, n);
+    }
+
+    // Pass 6: Ī = ⊕ N(I), C̄ = ⊕ [N(RG) + N(BY)], Ō = Σ_θ N(⊕ N(O_θ)). The sums are independent:
+    // one job each; Ō adds the orientations in order afterwards.
     void conspicuity_maps() {
         const int level = config_.feature_maps.map_level;
         const cv::Size size = pyramid_[level].size();
-        const std::size_t n = pairs_.size();
-        cpu::across_scale_sum(normalised_range(0, n), level, size, maps_.conspicuity[0], scratch_);
-        cpu::across_scale_sum(normalised_range(n, 2 * n), level, size, maps_.conspicuity[1], scratch_);
+        const int orientations = config_.gabor.orientations;
+        cv::parallel_for_(cv::Range(0, static_cast<int>(sum_inputs_.size())), [&](const cv::Range& range) {
+            for (int job = range.start; job < range.end; ++job) {
+                if (job == 0) {
+                    cpu::across_scale_sum(sum_inputs_[job], level, size, maps_.conspicuity[1], sum_scratch_[job]);
+                } else if (job <= orientations) {
+                    cv::Mat& sum = orientation_sums_[job - 1];
+                    cpu::across_scale_sum(sum_inputs_[job], level, size, sum, sum_scratch_[job]);
+                    cpu::normalize(sum, config_.normalize, sum);
+                } else {
+                    cpu::across_scale_sum(sum_inputs_[job], level, size, maps_.conspicuity[0], sum_scratch_[job]);
+                }
+            }
+        });
         cv::Mat& O = maps_.conspicuity[2];
         O.create(size, CV_32F);
         O.setTo(0);
-        for (int theta = 0; theta < config_.gabor.orientations; ++theta) {
-            cpu::across_scale_sum(normalised_range(3 * n + theta * n, n), level, size, orientation_sums_[theta], scratch_);
-            cpu::normalize(orientation_sums_[theta], config_.normalize, orientation_sums_[theta]);
-            O += orientation_sums_[theta];
-        }
+        for (int theta = 0; theta < orientations; ++theta) O += orientation_sums_[theta];
         if (options_.keep_features) maps_.features = features_;
     }
 
@@ -159,6 +208,14 @@ private:
     std::vector<cv::Mat> normalised_;                // N(·) of each
     std::vector<cv::Mat> feature_scratch_;
     std::vector<cv::Mat> orientation_sums_;
+    struct PyramidJob {
+        bool colour;  // colour_features(index), else Gabor at orientation index
+        int index, level;
+    };
+    std::vector<PyramidJob> pyramid_jobs_;
+    std::vector<std::size_t> orientation_jobs_;  // indices into features_
+    std::vector<std::vector<cpu::LevelMap>> sum_inputs_;  // [job] the maps of one ⊕ of pass 6
+    std::vector<cv::Mat> sum_scratch_;                    // [job]
     cv::Mat scratch_;
     cpu::SurpriseState beliefs_;
     Maps maps_;

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "cpu/passes.hpp"
 
@@ -21,26 +22,66 @@ Tap tap(int i, float scale, int source_size) {
     return {i0, std::min(i0 + 1, source_size - 1), s - static_cast<float>(i0)};
 }
 
+// Per worker thread, kept from frame to frame (they only grow, to the largest level seen): the
+// column taps, and source rows already interpolated along x.
+struct RowCache {
+    std::vector<Tap> columns;
+    std::vector<float> rows[2];
+    int row_of[2] = {-1, -1};  // the source row each buffer holds
+};
+
+// Source row `y` interpolated along x: the `top` (or `bottom`) of the bilinear formula.
+template <int CN>
+void interpolate_row(const float* row, const Tap* columns, int width, int cn, float* out) {
+    if constexpr (CN > 0) cn = CN;
+    for (int x = 0; x < width; ++x) {
+        const Tap t = columns[x];
+        const float* a = row + t.i0 * cn;
+        const float* b = row + t.i1 * cn;
+        for (int c = 0; c < cn; ++c) out[x * cn + c] = a[c] + t.w1 * (b[c] - a[c]);
+    }
+}
+
+template <int CN>
+void interpolate(const cv::Mat& src, float scale, cv::Size size, cv::Mat& dst) {
+    thread_local RowCache cache;
+    const int cn = src.channels();
+    const int n = size.width * cn;
+    cache.columns.resize(size.width);
+    for (int x = 0; x < size.width; ++x) cache.columns[x] = tap(x, scale, src.cols);
+    for (auto& row : cache.rows) row.resize(n);
+    cache.row_of[0] = cache.row_of[1] = -1;
+    // Horizontal first, once per source row, then vertical: top + w·(bottom − top) with top and
+    // bottom the rows along x, the same arithmetic as pixel by pixel.
+    auto row = [&](int y) -> const float* {
+        for (int k = 0; k < 2; ++k)
+            if (cache.row_of[k] == y) return cache.rows[k].data();
+        // Replace the buffer that holds the lower row: y only grows.
+        const int k = cache.row_of[0] < cache.row_of[1] ? 0 : 1;
+        interpolate_row<CN>(src.ptr<float>(y), cache.columns.data(), size.width, cn, cache.rows[k].data());
+        cache.row_of[k] = y;
+        return cache.rows[k].data();
+    };
+    for (int y = 0; y < size.height; ++y) {
+        const Tap ty = tap(y, scale, src.rows);
+        const float* top = row(ty.i0);
+        const float* bottom = row(ty.i1);
+        float* out = dst.ptr<float>(y);
+        const float w = ty.w1;
+        for (int i = 0; i < n; ++i) out[i] = top[i] + w * (bottom[i] - top[i]);
+    }
+}
+
 }  // namespace
 
 void interpolate_level(const cv::Mat& src, int levels_up, cv::Size size, cv::Mat& dst) {
     CV_Assert(src.depth() == CV_32F);
     dst.create(size, src.type());
-    const int cn = src.channels();
     const float scale = std::ldexp(1.0f, -levels_up);  // source pixels per destination pixel
-    for (int y = 0; y < size.height; ++y) {
-        const Tap ty = tap(y, scale, src.rows);
-        const float* row0 = src.ptr<float>(ty.i0);
-        const float* row1 = src.ptr<float>(ty.i1);
-        float* out = dst.ptr<float>(y);
-        for (int x = 0; x < size.width; ++x) {
-            const Tap tx = tap(x, scale, src.cols);
-            for (int c = 0; c < cn; ++c) {
-                const float top = row0[tx.i0 * cn + c] + tx.w1 * (row0[tx.i1 * cn + c] - row0[tx.i0 * cn + c]);
-                const float bottom = row1[tx.i0 * cn + c] + tx.w1 * (row1[tx.i1 * cn + c] - row1[tx.i0 * cn + c]);
-                out[x * cn + c] = top + ty.w1 * (bottom - top);
-            }
-        }
+    switch (src.channels()) {
+        case 1: interpolate<1>(src, scale, size, dst); break;
+        case 3: interpolate<3>(src, scale, size, dst); break;
+        default: interpolate<0>(src, scale, size, dst); break;
     }
 }
 

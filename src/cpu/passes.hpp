@@ -24,6 +24,16 @@ cv::Size pyr_down_size(cv::Size size);
 // intensity level. The kernels are made once by make_gabor_kernels.
 struct GaborKernels {
     std::vector<cv::Mat> even, odd;  // one CV_32F kernel pair per orientation
+    // The same pairs in separable form, which gabor() filters with (equal up to float rounding):
+    // even + i·odd = [v(y)·u(x) − c_θ·g(y)·g(x)] / Σ envelope, with g the 1-D Gaussian,
+    // u(x) = g(x)·exp(i·k·cos θ·x), v(y) = g(y)·exp(i·k·sin θ·y) and c_θ the DC correction.
+    // Taps for the offsets 0 … size/2: the cosine parts and g are even in the offset, the sine
+    // parts odd. The column taps carry the 1 / Σ envelope.
+    struct Separable {
+        std::vector<float> row_cos, row_sin, col_cos, col_sin, col_dc;
+    };
+    std::vector<Separable> separable;  // one per orientation
+    std::vector<float> envelope;       // g: the row taps of the DC term
 };
 GaborKernels make_gabor_kernels(const GaborConfig& config);
 void gabor(const cv::Mat& intensity, const GaborKernels& kernels, int theta, cv::Mat& energy, cv::Mat& scratch);
