@@ -30,7 +30,9 @@ add_library(saccade_host STATIC
 )
 target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
-target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic)
+# Designated initializers that leave members at their defaults are the point of the plain structs:
+# GCC 12 would warn about each.
+target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # The `saccade` program.
 add_executable(saccade_cli
@@ -48,5 +50,5 @@ add_executable(saccade_cli
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_cli PRIVATE saccade saccade_host opencv_imgcodecs opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
-target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
