@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <opencv2/core/utils/logger.hpp>
+#include <spdlog/spdlog.h>
 
 namespace saccade::cli {
 
@@ -42,5 +43,20 @@ cv::VideoCapture open_video(const std::string& path) { return open_quietly(path)
 cv::VideoCapture open_camera(int index) { return open_quietly(index); }
 
 CLI::Validator at_least(int minimum) { return CLI::Range(minimum, std::numeric_limits<int>::max()).description(""); }
+
+void add_backend_options(CLI::App& command, BackendOptions& options) {
+    command.add_option("--backend", options.backend, "where the passes run: cpu, vulkan or auto")
+        ->type_name("NAME")
+        ->capture_default_str();
+    command.add_option("--device", options.device,
+                       "the Vulkan device for --backend vulkan or auto, an index from `saccade devices` "
+                       "(default: SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device)")
+        ->type_name("N")
+        ->check(at_least(0));
+}
+
+void report_notice(const std::string& notice) {
+    if (!notice.empty()) spdlog::warn("{}", notice);
+}
 
 }  // namespace saccade::cli

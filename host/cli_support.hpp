@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "saccade/pipeline.hpp"
+
 namespace saccade::cli {
 
 // "name: frame 120/795 …" on stderr, rewritten in place; only on a terminal, where a person
@@ -33,5 +35,16 @@ cv::VideoCapture open_camera(int index);
 
 // An integer option's lower bound, without CLI11's INT_MAX upper bound in the help.
 CLI::Validator at_least(int minimum);
+
+// --backend and --device, as every subcommand that runs the passes has them.
+struct BackendOptions {
+    std::string backend = "cpu";
+    int device = -1;  // −1: SACCADE_VK_DEVICE, else the preferred device
+    Backend parsed() const { return parse_backend(backend); }
+    PipelineOptions pipeline_options() const { return {.device = device}; }
+};
+void add_backend_options(CLI::App& command, BackendOptions& options);
+// Says on stderr, in one line, why `auto` fell back to the CPU, if it did.
+void report_notice(const std::string& notice);
 
 }  // namespace saccade::cli

@@ -17,7 +17,7 @@ namespace {
 struct DemoOptions {
     int experiment = 2;
     std::string out = "saccade-out";
-    std::string backend = "cpu";
+    BackendOptions backend;
     unsigned seed = 1;
     int frames = 600;
     bool quiet = false;
@@ -25,7 +25,8 @@ struct DemoOptions {
 
 void run_demo(const DemoOptions& options) {
     Experiment experiment({.experiment = options.experiment, .seed = options.seed, .max_frames = options.frames,
-                           .backend = parse_backend(options.backend)});
+                           .backend = options.backend.parsed(), .pipeline_options = options.backend.pipeline_options()});
+    report_notice(experiment.pipeline_notice());
     RunOutputs outputs(options.out, HostConfig{}.switching.uncertainty_threshold, experiment.fps());
     ProgressLine progress("experiment " + std::to_string(options.experiment), options.frames, options.quiet);
     try {
@@ -56,9 +57,7 @@ void add_demo_command(CLI::App& app) {
     command->add_option("--out", options->out, "the folder to write into (created if missing)")
         ->type_name("DIR")
         ->capture_default_str();
-    command->add_option("--backend", options->backend, "where the passes run: cpu, vulkan or auto")
-        ->type_name("NAME")
-        ->capture_default_str();
+    add_backend_options(*command, options->backend);
     command->add_option("--seed", options->seed, "places the world's distractors")->type_name("S")->capture_default_str();
     command->add_option("--frames", options->frames, "the most frames to run (the experiment may end sooner)")
         ->type_name("N")

@@ -18,7 +18,8 @@ namespace saccade::cli {
 namespace {
 
 struct RunOptions {
-    std::string input, task, out, backend = "cpu", config_file;
+    std::string input, task, out, config_file;
+    BackendOptions backend;
     long max_frames = 0;  // 0: all
     bool quiet = false;
 };
@@ -34,12 +35,14 @@ public:
     explicit Run(const RunOptions& options)
         : options_(options),
           task_(load_task(options.task)),
-          pipeline_(options.config_file.empty() ? Config{} : load_config(options.config_file), parse_backend(options.backend)),
+          pipeline_(options.config_file.empty() ? Config{} : load_config(options.config_file), options.backend.parsed(),
+                    options.backend.pipeline_options()),
           controller_(task_.host, make_task(task_, options.task)),
           source_(options.input),
           outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {}
 
     void go() {
+        report_notice(pipeline_.notice());
         try {
             loop();
             if (!stopped_early_) source_.check_complete();
@@ -113,9 +116,7 @@ void add_run_command(CLI::App& app) {
         ->type_name("TASK.yaml")
         ->required();
     command->add_option("--out", options->out, "the folder to write into (created if missing)")->type_name("DIR")->required();
-    command->add_option("--backend", options->backend, "where the passes run: cpu, vulkan or auto")
-        ->type_name("NAME")
-        ->capture_default_str();
+    add_backend_options(*command, options->backend);
     command->add_option("--config", options->config_file, "a YAML configuration of the passes (default: built-in)")
         ->type_name("FILE");
     command->add_option("--max-frames", options->max_frames, "stop after N frames (0: all)")

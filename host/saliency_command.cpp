@@ -32,8 +32,7 @@ using Json = nlohmann::ordered_json;  // keeps the keys in the documented order
 struct SaliencyOptions {
     std::vector<std::string> inputs;
     std::string out;
-    std::string backend = "cpu";
-    int device = -1;
+    BackendOptions backend;
     std::string config_file;
     int fixations = 5;
     int every = 1;
@@ -94,8 +93,8 @@ class SaliencyRun {
 public:
     explicit SaliencyRun(const SaliencyOptions& options)
         : options_(options), config_(load_configuration(options.config_file)),
-          pipeline_(config_, parse_backend(options.backend), {.device = options.device}) {
-        if (!pipeline_.notice().empty()) spdlog::warn("{}", pipeline_.notice());
+          pipeline_(config_, options.backend.parsed(), options.backend.pipeline_options()) {
+        report_notice(pipeline_.notice());
     }
 
     void process(const std::string& input) {
@@ -184,14 +183,7 @@ void add_saliency_command(CLI::App& app) {
     command->add_option("--out", options->out, "the folder to write the maps into (created if missing)")
         ->type_name("DIR")
         ->required();
-    command->add_option("--backend", options->backend, "where the passes run: cpu, vulkan or auto")
-        ->type_name("NAME")
-        ->capture_default_str();
-    command->add_option("--device", options->device,
-                        "the Vulkan device for --backend vulkan or auto, an index from `saccade devices` "
-                        "(default: SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device)")
-        ->type_name("N")
-        ->check(at_least(0));
+    add_backend_options(*command, options->backend);
     command->add_option("--config", options->config_file, "a YAML configuration file (default: the built-in defaults)")
         ->type_name("FILE");
     command->add_option("--fixations", options->fixations, "how many fixations to attend on each saliency map (K >= 0)")

@@ -1,5 +1,6 @@
 // `saccade run`: the attention controller over Megamind.avi with the face task, its outputs and
 // their agreement, and the errors of task files and broken videos.
+#include <algorithm>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -68,6 +69,22 @@ TEST_F(RunTest, FindsTheFaceInMegamindAndEveryStateChangeHasItsTransition) {
     for (cv::Mat frame; annotated.read(frame);) ++frames;
     EXPECT_EQ(frames, 80);
     EXPECT_TRUE(fs::file_size(out() / "timeline.png") > 0 && fs::file_size(out() / "contact_sheet.png") > 0);
+}
+
+std::vector<std::string> states_of(const std::vector<json>& lines) {
+    std::vector<std::string> states;
+    for (const json& line : lines) states.push_back(line["state"]);
+    return states;
+}
+
+TEST_F(RunTest, TheVulkanBackendGoesThroughTheSameStatesAsTheCpu) {
+    const fs::path video = data_file("Megamind.avi");
+    ASSERT_EQ(run_task(video, face_task, "--max-frames 40 --quiet").status, 0);
+    const auto on_cpu = states_of(timeline());
+    const ProgramResult vulkan = run_task(video, face_task, "--max-frames 40 --quiet --backend vulkan");
+    ASSERT_EQ(vulkan.status, 0) << vulkan.err;
+    EXPECT_EQ(states_of(timeline()), on_cpu);
+    EXPECT_NE(std::find(on_cpu.begin(), on_cpu.end(), "TD_s"), on_cpu.end()) << "the face is found";
 }
 
 TEST_F(RunTest, ATaskFileErrorNamesTheKey) {

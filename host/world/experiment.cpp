@@ -57,7 +57,7 @@ ExperimentConfig checked(const ExperimentConfig& config) {
 Experiment::Experiment(const ExperimentConfig& config)
     : config_(checked(config)),
       world_(WorldConfig{.seed = config.seed}),
-      pipeline_(Config{}, config.backend),
+      pipeline_(Config{}, config.backend, config.pipeline_options),
       controller_(signs_host_config(config.host), signs_task(world_, camera_, config.experiment)) {}
 
 std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const {

@@ -26,6 +26,7 @@ struct ExperimentConfig {
     int max_frames = 600;      // the run ends here at the latest
     double fps = 10;           // simulated frames per second
     Backend backend = Backend::cpu;
+    PipelineOptions pipeline_options;
     HostConfig host;
     MotionLimits limits;
     double approach_distance = 1.0;  // metres in front of a sign where the operation ends
@@ -43,6 +44,7 @@ public:
     const std::vector<std::string>& targets_reached() const { return reached_; }
     const AttentionController& controller() const { return controller_; }
     double fps() const { return config_.fps; }
+    const std::string& pipeline_notice() const { return pipeline_.notice(); }
 
 private:
     void react(const Decision& decision, bool operation_done);
