@@ -1,5 +1,6 @@
 #include "attention_controller.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <utility>
 
@@ -65,7 +66,23 @@ double AttentionController::track(const Detection& detection) {
     return tracker_.observe(measurement(detection));
 }
 
+AttentionController::AttentionController(const HostConfig& config, std::vector<TaskTarget> task, Pipeline pipeline)
+    : AttentionController(config, std::move(task)) {
+    pipeline_.emplace(std::move(pipeline));
+}
+
+Decision AttentionController::step(const cv::Mat& frame, const FrameContext& context) {
+    if (!pipeline_) throw Error("attention controller: step(frame) needs a controller made with its pipeline");
+    const auto start = std::chrono::steady_clock::now();
+    const Maps& maps = pipeline_->process(frame);
+    const double maps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    Decision decision = step(frame, maps, context);
+    decision.ms["maps"] = maps_ms;
+    return decision;
+}
+
 Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const FrameContext& context) {
+    const auto start = std::chrono::steady_clock::now();
     if (frame.size() != maps.input_size)
         throw Error("attention controller: the frame is not the one the maps come from");
     FrameInput input;
@@ -76,6 +93,7 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     if (context.view_moved) selector_.view_moved();
 
     Decision decision;
+    decision.frame = machine_.frame();
     std::optional<Detection> next_target;  // the task's next target, in the current one's window
     const State state = machine_.state();
     if (state == State::BU_e || state == State::BU_s) {
@@ -113,6 +131,11 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     }
     selector_.decay();
     decision.state = machine_.state();
+    if (tracker_.tracking()) {
+        const Eigen::VectorXd& mean = tracker_.belief().mean;
+        decision.estimate = mean.head(mean.size() / 2);  // [position; velocity]: the position
+    }
+    decision.ms["host"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return decision;
 }
 

@@ -1,17 +1,20 @@
 #pragma once
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include "detection/detector.hpp"
 #include "foa.hpp"
 #include "host_config.hpp"
 #include "saccade/maps.hpp"
+#include "saccade/pipeline.hpp"
 #include "state_machine.hpp"
 #include "tracker.hpp"
 
@@ -34,13 +37,19 @@ struct FrameContext {
 
 // What the controller decided for a frame.
 struct Decision {
+    long frame = 0;                          // counting from 0, the controller's steps
     State state = State::BU_e;               // after this frame's transitions
+    Mode mode() const { return mode_of(state); }
     std::optional<cv::Rect> foa;             // the region attended, input pixels
     std::optional<Detection> detection;      // the current target found in the FOA
     // The observation uncertainty of that detection, bits: +∞ for the first of a track, NaN
     // without a detection.
     double uncertainty_bits = std::numeric_limits<double>::quiet_NaN();
+    // The current target's estimated position from its track: x, y, scale in pixels in the
+    // image plane, or x, y, z in metres in the camera frame; none without a track.
+    std::optional<Eigen::VectorXd> estimate;
     std::vector<TransitionEvent> transitions;
+    std::map<std::string, double> ms;        // milliseconds of the stages: "maps" (when the controller ran them), "host"
 };
 
 // The host on top of the maps: per frame it picks the FOA for the attention state (bottom-up: the
@@ -52,9 +61,16 @@ class AttentionController {
 public:
     // Throws saccade::Error for an invalid configuration or a target without a detector.
     explicit AttentionController(const HostConfig& config, std::vector<TaskTarget> task = {});
+    // The same, owning the pipeline that makes the maps of each frame.
+    AttentionController(const HostConfig& config, std::vector<TaskTarget> task, Pipeline pipeline);
 
-    // One frame: `frame` (BGR8) is what the detectors search, `maps` its maps from the pipeline.
+    // One frame through the owned pipeline and then the host. Throws saccade::Error without one.
+    Decision step(const cv::Mat& frame, const FrameContext& context = {});
+    // One frame: `frame` (BGR8) is what the detectors search, `maps` its maps (from a pipeline of
+    // the caller's, perhaps edited: the simulated world darkens directions it has inspected).
     Decision step(const cv::Mat& frame, const Maps& maps, const FrameContext& context = {});
+    // The owned pipeline's notice (why `auto` fell back to the CPU), empty without one.
+    std::string pipeline_notice() const { return pipeline_ ? pipeline_->notice() : std::string(); }
 
     const StateMachine& machine() const { return machine_; }
     const std::vector<TaskTarget>& task() const { return task_; }
@@ -70,6 +86,7 @@ private:
     FoaSelector selector_;
     Tracker tracker_;
     std::optional<cv::Rect> last_box_;  // the current target's last detection
+    std::optional<Pipeline> pipeline_;
 };
 
 }  // namespace saccade

@@ -35,14 +35,14 @@ public:
     explicit Run(const RunOptions& options)
         : options_(options),
           task_(load_task(options.task)),
-          pipeline_(options.config_file.empty() ? Config{} : load_config(options.config_file), options.backend.parsed(),
-                    options.backend.pipeline_options()),
-          controller_(task_.host, make_task(task_, options.task)),
+          controller_(task_.host, make_task(task_, options.task),
+                      Pipeline(options.config_file.empty() ? Config{} : load_config(options.config_file),
+                               options.backend.parsed(), options.backend.pipeline_options())),
           source_(options.input),
           outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {}
 
     void go() {
-        report_notice(pipeline_.notice());
+        report_notice(controller_.pipeline_notice());
         try {
             loop();
             if (!stopped_early_) source_.check_complete();
@@ -64,14 +64,11 @@ private:
             auto t = std::chrono::steady_clock::now();
             if (!source_.read(frame)) break;
             const double decode_ms = milliseconds_since(t);
-            t = std::chrono::steady_clock::now();
-            const Maps& maps = pipeline_.process(frame);
-            const double maps_ms = milliseconds_since(t);
-            t = std::chrono::steady_clock::now();
             const FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
-            const Decision decision = controller_.step(frame, maps, context);
+            const Decision decision = controller_.step(frame, context);
             FrameRecord record = to_record(decision, i, controller_);
-            record.ms = {{"decode", decode_ms}, {"maps", maps_ms}, {"host", milliseconds_since(t)}};
+            record.ms = decision.ms;
+            record.ms["decode"] = decode_ms;
             note_progress(decision, context);
             outputs_.add(record, frame);
             const double fps = (i + 1) / (milliseconds_since(started) / 1000.0);
@@ -88,7 +85,6 @@ private:
 
     const RunOptions& options_;
     TaskFile task_;
-    Pipeline pipeline_;
     AttentionController controller_;
     FrameSource source_;
     RunOutputs outputs_;

@@ -9,6 +9,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detection/aruco_detector.hpp"
+#include "detection/cascade_detector.hpp"
+#include "test_data.hpp"
+#include <opencv2/videoio.hpp>
 #include "attention_controller.hpp"
 #include "saccade/error.hpp"
 #include "saccade/pipeline.hpp"
@@ -195,6 +198,39 @@ TEST(HostController, FindsTheMarkerOnThePipelinesSurpriseMap) {
     ASSERT_TRUE(d.foa);
     EXPECT_TRUE(d.foa->contains(centre_7));
     EXPECT_EQ(names(d.transitions), "bt");
+}
+
+}  // namespace
+}  // namespace saccade
+
+namespace saccade {
+namespace {
+
+TEST(HostController, OwnsItsPipelineAndReportsFrameStagesAndTheEstimate) {
+    cv::VideoCapture video(test::data_file("Megamind.avi").string());
+    const auto face = std::make_shared<CascadeDetector>(CascadeDetectorConfig{
+        .cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml", .min_size = 80});
+    AttentionController controller(HostConfig{}, {{"face", face, 0}}, Pipeline(Config{}));
+    cv::Mat frame;
+    int estimated = 0, near = 0;
+    for (long i = 0; i < 30 && video.read(frame); ++i) {
+        const Decision d = controller.step(frame);
+        EXPECT_EQ(d.frame, i);
+        EXPECT_EQ(d.mode(), mode_of(d.state));
+        EXPECT_TRUE(d.ms.contains("maps") && d.ms.contains("host"));
+        if (d.detection && d.estimate) {
+            // The image-plane track: x, y and scale of the box, near its centre but where the
+            // face jumps (the filter then lags a frame or two).
+            ASSERT_EQ(d.estimate->size(), 3);
+            const cv::Point2d centre = (d.detection->box.tl() + d.detection->box.br()) * 0.5;
+            near += cv::norm(cv::Point2d((*d.estimate)[0], (*d.estimate)[1]) - centre) < 0.25 * d.detection->box.width;
+            ++estimated;
+        }
+    }
+    EXPECT_GT(estimated, 10) << "the face was hardly tracked";
+    EXPECT_GE(near, 0.8 * estimated);
+    AttentionController without_pipeline(HostConfig{}, {{"face", face, 0}});
+    EXPECT_THROW(without_pipeline.step(frame), Error);
 }
 
 }  // namespace
