@@ -29,18 +29,15 @@ void run_demo(const DemoOptions& options) {
     report_notice(experiment.pipeline_notice());
     RunOutputs outputs(options.out, HostConfig{}.switching.uncertainty_threshold, experiment.fps());
     ProgressLine progress("experiment " + std::to_string(options.experiment), options.frames, options.quiet);
-    try {
-        bool going = true;
-        while (going) {
-            going = experiment.step();
-            outputs.add(experiment.record(), experiment.frame());
-            progress.show(experiment.record().frame + 1, to_string(experiment.record().state));
-        }
-    } catch (...) {
-        outputs.finish(experiment.targets_reached());
-        throw;
-    }
-    outputs.finish(experiment.targets_reached());
+    outputs.record(
+        [&] {
+            for (bool going = true; going;) {
+                going = experiment.step();
+                outputs.add(experiment.record(), experiment.frame());
+                progress.show(experiment.record().frame + 1, to_string(experiment.record().state));
+            }
+        },
+        [&] { return experiment.targets_reached(); });
 }
 
 }  // namespace

@@ -43,14 +43,12 @@ public:
 
     void go() {
         report_notice(controller_.pipeline_notice());
-        try {
-            loop();
-            if (!stopped_early_) source_.check_complete();
-        } catch (...) {
-            outputs_.finish(reached_);  // what was written stays complete and readable
-            throw;
-        }
-        outputs_.finish(reached_);
+        outputs_.record(
+            [&] {
+                loop();
+                if (!stopped_early_) source_.check_complete();
+            },
+            [&] { return reached_; });
     }
 
 private:

@@ -22,6 +22,18 @@ public:
     void add(const FrameRecord& record, const cv::Mat& frame);
     // Writes the summary, the timeline plot and the contact sheet, and closes the video.
     void finish(const std::vector<std::string>& targets_reached);
+    // Runs `frames` (which adds the frames) and then finish(reached()), also when `frames` throws:
+    // what was written is then complete and readable, and the error goes on.
+    template <class Frames, class Reached>
+    void record(Frames frames, Reached reached) {
+        try {
+            frames();
+        } catch (...) {
+            finish(reached());
+            throw;
+        }
+        finish(reached());
+    }
     const std::filesystem::path& video_path() const { return video_path_; }
 
 private:

@@ -26,7 +26,10 @@ inline constexpr std::array<const char*, 3> colour_channel_names{"I", "RG", "BY"
 // "I", "RG", "BY", then "O0", "O45", … for channel 3 + θ.
 inline std::string feature_map_name(int channel, int orientations) {
     if (channel < 3) return colour_channel_names[channel];
-    return "O" + std::to_string(180 * (channel - 3) / orientations);
+    // Appended rather than "O" + to_string(…): GCC 12 at -O3 warns falsely (-Wrestrict) on the latter.
+    std::string name = "O";
+    name += std::to_string(180 * (channel - 3) / orientations);
+    return name;
 }
 
 }  // namespace saccade
