@@ -4,6 +4,7 @@
 #include <map>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "program_fixture.hpp"
@@ -108,6 +109,28 @@ TEST_F(RunTest, ATaskFileErrorNamesTheKey) {
     expect_failure(run_task("camera:99", face_task), "camera 99 cannot be opened");
     expect_failure(run_task("camera:x", face_task), "a camera is camera:N");
     expect_failure(run_task(temp("nothing.avi"), face_task), "nothing.avi");
+}
+
+TEST_F(RunTest, AFolderOfImagesIsASequenceInNameOrder) {
+    const fs::path folder = temp("frames");
+    fs::create_directories(folder);
+    cv::VideoCapture source(data_file("Megamind.avi").string());
+    cv::Mat frame;
+    for (int i = 0; i < 12 && source.read(frame); ++i) cv::imwrite((folder / cv::format("f%03d.png", i)).string(), frame);
+    write_text(folder / "notes.txt", "not an image: skipped");
+    const ProgramResult result = run_task(folder, face_task, "--quiet");
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto lines = timeline();
+    ASSERT_EQ(lines.size(), 12u);
+    for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_EQ(lines[i]["frame"], static_cast<long>(i));
+    fs::create_directories(temp("empty"));
+    expect_failure(run_task(temp("empty"), face_task), "the folder holds no images");
+}
+
+TEST_F(RunTest, AnOutputFolderThatCannotBeWrittenIsRefused) {
+    expect_failure(run("run --input " + quoted(data_file("Megamind.avi")) + " --task " + quoted(face_task) + " --out /proc/saccade"),
+                   "cannot create the output folder /proc/saccade");
+    expect_failure(run("demo --frames 2 --out /proc/saccade"), "cannot create the output folder /proc/saccade");
 }
 
 TEST_F(RunTest, ATruncatedVideoStopsWithCompleteOutputsForTheFramesBefore) {
