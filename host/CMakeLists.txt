@@ -46,9 +46,19 @@ add_executable(saccade_cli
   devices_command.cpp
   input_file.cpp
   heatmap.cpp
+  bench_command.cpp
+  bench/bench_frames.cpp
+  bench/timing_row.cpp
+  bench/machine_info.cpp
+  bench/bench_report.cpp
+  bench/pipeline_rows.cpp
+  bench/detection_rows.cpp
+  bench/peer_rows.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_cli PRIVATE saccade saccade_host opencv_imgcodecs opencv_videoio CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade saccade_host opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+# `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
+target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "bench_command.hpp"
 #include "demo_command.hpp"
 #include "devices_command.hpp"
 #include "run_command.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     saccade::cli::add_run_command(app);
     saccade::cli::add_demo_command(app);
     saccade::cli::add_devices_command(app);
+    saccade::cli::add_bench_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& error) {

@@ -1,0 +1,113 @@
+#include "bench_command.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <regex>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include "bench/bench_frames.hpp"
+#include "bench/bench_report.hpp"
+#include "bench/detection_rows.hpp"
+#include "bench/peer_rows.hpp"
+#include "bench/pipeline_rows.hpp"
+#include "cli_support.hpp"
+#include "saccade/config.hpp"
+#include "saccade/error.hpp"
+
+namespace saccade::cli {
+
+namespace {
+
+// Enough for lavapipe to compile its pipelines and OpenCV's motion saliency to settle.
+constexpr int warmup_frames = 3;
+
+struct BenchOptions {
+    std::string size = "640x480";
+    int frames = 50;
+    std::string backend = "cpu";
+    std::string json, input;
+};
+
+// "WxH", each side large enough for the pass table's pyramid.
+cv::Size parse_size(const std::string& text) {
+    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch match;
+    if (!std::regex_match(text, match, pattern))
+        throw Error(fmt::format("--size: expected WIDTHxHEIGHT such as 640x480, got '{}'", text));
+    const cv::Size size(std::stoi(match[1]), std::stoi(match[2]));
+    const int min_side = Config{}.min_frame_side();
+    if (std::min(size.width, size.height) < min_side)
+        throw Error(fmt::format("--size {}: each side must be at least {} pixels (the pyramid's levels)", text, min_side));
+    return size;
+}
+
+// The sample video scripts/setup fetches: SACCADE_DATA, as for the tests, else the build's data folder.
+std::filesystem::path default_input() {
+    const char* env = std::getenv("SACCADE_DATA");
+    return std::filesystem::path(env ? env : SACCADE_DATA_DIR) / "vtest.avi";
+}
+
+std::vector<Backend> backends_of(const std::string& choice) {
+    if (choice == "all") return {Backend::cpu, Backend::vulkan};
+    return {parse_backend(choice)};
+}
+
+void bench(const BenchOptions& options) {
+    const cv::Size size = parse_size(options.size);
+    const std::string size_text = fmt::format("{}x{}", size.width, size.height);
+    const std::filesystem::path input = options.input.empty() ? default_input() : std::filesystem::path(options.input);
+    const BenchFrames frames = read_bench_frames(input, size, warmup_frames + options.frames);
+
+    const std::vector<Backend> backends = backends_of(options.backend);
+    ProgressLine progress("bench", static_cast<long>(backends.size()) + 2);
+    std::vector<TimingRow> rows{summarise("capture", "cpu", size_text,
+                                          {frames.decode_ms.begin() + warmup_frames, frames.decode_ms.end()})};
+    for (std::size_t i = 0; i < backends.size(); ++i) {
+        progress.show(static_cast<long>(i), to_string(backends[i]));
+        try {
+            for (TimingRow& row : pipeline_rows(backends[i], frames.frames, warmup_frames, size_text)) rows.push_back(std::move(row));
+        } catch (const Error& error) {
+            // Without a device the CPU rows still stand; the skip is said, not silent.
+            if (backends[i] != Backend::vulkan) throw;
+            spdlog::warn("no vulkan rows: {}", error.what());
+        }
+    }
+    progress.show(static_cast<long>(backends.size()), "detection");
+    for (TimingRow& row : detection_rows(frames.frames, warmup_frames, size_text)) rows.push_back(std::move(row));
+    progress.show(static_cast<long>(backends.size()) + 1, "opencv saliency");
+    std::vector<TimingRow> peers = peer_rows(frames.frames, warmup_frames, size_text);
+    add_ratios(peers, rows);
+    rows.insert(rows.end(), peers.begin(), peers.end());
+
+    const MachineInfo machine = describe_machine();
+    print_table(rows, machine, std::cout);
+    if (!options.json.empty()) write_json(rows, machine, options.json);
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app) {
+    auto options = std::make_shared<BenchOptions>();
+    CLI::App* command = app.add_subcommand("bench", "Time the attention pipeline, the searches and OpenCV's saliency on real frames");
+    command->footer(
+        "Rows: capture (decode), maps (saliency and surprise, upload and download included) per backend, "
+        "pass <name> (device time, Vulkan), controller step, search 1|3 target(s) in FOA|whole image (Haar cascades; "
+        "found: share of frames with a detection), opencv peers (vs_cpu, vs_vulkan: their median over saccade's maps "
+        "median). Median, min and max over N frames after a warm-up of 3.");
+    command->add_option("--size", options->size, "the frame size the video is scaled to")->type_name("WxH")->capture_default_str();
+    command->add_option("--frames", options->frames, "frames timed per row")->type_name("N")->check(at_least(1))->capture_default_str();
+    command->add_option("--backend", options->backend, "cpu, vulkan or all (vulkan rows are skipped, with a warning, without a device)")
+        ->type_name("NAME")
+        ->check(CLI::IsMember({"cpu", "vulkan", "all"}))
+        ->capture_default_str();
+    command->add_option("--json", options->json, "also write the machine and the rows as JSON")->type_name("FILE");
+    command->add_option("--input", options->input, "the video (default: vtest.avi of the sample data)")->type_name("VIDEO");
+    command->callback([options] { bench(*options); });
+}
+
+}  // namespace saccade::cli
