@@ -51,7 +51,8 @@ std::vector<TimingRow> pipeline_rows(Backend backend, const std::vector<cv::Mat>
     const std::string name = to_string(backend);
     Pipeline pipeline(Config{}, backend);
     PassSeries passes;
-    int frame = 0;
+    int frame = 0;  // the pass times of the warm-up frames hold the pipelines' compilation: left out
+    // Copying eight pass times is inside the timed call; it costs well under a microsecond.
     const std::vector<double> maps_ms = time_frames(frames, warmup, [&](const cv::Mat& image) {
         const Maps& maps = pipeline.process(image);
         if (frame++ >= warmup) passes.add(maps.pass_times);
