@@ -1,5 +1,6 @@
 #include "bench_command.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "bench/detection_rows.hpp"
 #include "bench/peer_rows.hpp"
 #include "bench/pipeline_rows.hpp"
+#include "bench/scaling_rows.hpp"
 #include "cli_support.hpp"
 #include "saccade/config.hpp"
 #include "saccade/error.hpp"
@@ -31,6 +33,7 @@ struct BenchOptions {
     int frames = 50;
     std::string backend = "cpu";
     std::string json, input;
+    bool scaling = false;
 };
 
 // "WxH", each side large enough for the pass table's pyramid.
@@ -71,6 +74,9 @@ void bench(const BenchOptions& options) {
         progress.show(static_cast<long>(i), to_string(backends[i]));
         try {
             for (TimingRow& row : pipeline_rows(backends[i], frames.frames, warmup_frames, size_text)) rows.push_back(std::move(row));
+            if (options.scaling)
+                for (TimingRow& row : scaling_rows(backends[i], input, frames.frames, warmup_frames, size_text))
+                    rows.push_back(std::move(row));
         } catch (const Error& error) {
             // Without a device the CPU rows still stand; the skip is said, not silent.
             if (backends[i] != Backend::vulkan) throw;
@@ -106,6 +112,8 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::IsMember({"cpu", "vulkan", "all"}))
         ->capture_default_str();
     command->add_option("--json", options->json, "also write the machine and the rows as JSON")->type_name("FILE");
+    command->add_flag("--scaling", options->scaling,
+                      "also time the maps at 640x480, 1280x720 and 1920x1080 and batches of 1, 2, 4 and 8 streams (each backend)");
     command->add_option("--input", options->input, "the video (default: vtest.avi of the sample data)")->type_name("VIDEO");
     command->callback([options] { bench(*options); });
 }

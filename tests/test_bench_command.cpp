@@ -47,6 +47,19 @@ TEST_F(BenchCommandTest, JsonHasEveryRowWithPositiveTimes) {
     for (const std::string& task : expected) EXPECT_TRUE(tasks.contains(task)) << task;
 }
 
+TEST_F(BenchCommandTest, ScalingAddsARowPerSizeAndPerBatch) {
+    const ProgramResult result =
+        run("bench --frames 1 --backend cpu --scaling --input " + quoted(data_file("vtest.avi")) + " --json " + quoted(temp("bench.json")));
+    ASSERT_EQ(result.status, 0) << result.err;
+    const json report = json::parse(read_text(temp("bench.json")));
+    std::set<std::string> rows;
+    for (const json& row : report["rows"])
+        rows.insert(row["task"].get<std::string>() + "/" + row["size"].get<std::string>());
+    for (const char* row : {"scaling maps/640x480", "scaling maps/1280x720", "scaling maps/1920x1080", "batch of 1 streams/640x480",
+                            "batch of 2 streams/640x480", "batch of 4 streams/640x480", "batch of 8 streams/640x480"})
+        EXPECT_TRUE(rows.contains(row)) << row;
+}
+
 TEST_F(BenchCommandTest, RefusesASizeTooSmallForThePyramid) {
     expect_failure(run("bench --frames 1 --size 10x10"), "--size 10x10");
 }
