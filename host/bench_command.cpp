@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <regex>
 
@@ -55,6 +56,10 @@ std::filesystem::path default_input() {
     return std::filesystem::path(env ? env : SACCADE_DATA_DIR) / "vtest.avi";
 }
 
+void append(std::vector<TimingRow>& rows, std::vector<TimingRow> more) {
+    rows.insert(rows.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+}
+
 std::vector<Backend> backends_of(const std::string& choice) {
     if (choice == "all") return {Backend::cpu, Backend::vulkan};
     return {parse_backend(choice)};
@@ -73,10 +78,8 @@ void bench(const BenchOptions& options) {
     for (std::size_t i = 0; i < backends.size(); ++i) {
         progress.show(static_cast<long>(i), to_string(backends[i]));
         try {
-            for (TimingRow& row : pipeline_rows(backends[i], frames.frames, warmup_frames, size_text)) rows.push_back(std::move(row));
-            if (options.scaling)
-                for (TimingRow& row : scaling_rows(backends[i], input, frames.frames, warmup_frames, size_text))
-                    rows.push_back(std::move(row));
+            append(rows, pipeline_rows(backends[i], frames.frames, warmup_frames, size_text));
+            if (options.scaling) append(rows, scaling_rows(backends[i], input, frames.frames, warmup_frames, size_text));
         } catch (const Error& error) {
             // Without a device the CPU rows still stand; the skip is said, not silent.
             if (backends[i] != Backend::vulkan) throw;
@@ -84,11 +87,11 @@ void bench(const BenchOptions& options) {
         }
     }
     progress.show(static_cast<long>(backends.size()), "detection");
-    for (TimingRow& row : detection_rows(frames.frames, warmup_frames, size_text)) rows.push_back(std::move(row));
+    append(rows, detection_rows(frames.frames, warmup_frames, size_text));
     progress.show(static_cast<long>(backends.size()) + 1, "opencv saliency");
     std::vector<TimingRow> peers = peer_rows(frames.frames, warmup_frames, size_text);
     add_ratios(peers, rows);
-    rows.insert(rows.end(), peers.begin(), peers.end());
+    append(rows, std::move(peers));
 
     const MachineInfo machine = describe_machine();
     print_table(rows, machine, std::cout);
