@@ -34,17 +34,20 @@ inline void write_text(const fs::path& file, const std::string& text) { std::ofs
 // For the shell: single quotes (the paths here contain none).
 inline std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
+// One JSON object per line (the program's stdout, timeline.jsonl).
+inline std::vector<json> json_lines(const std::string& text) {
+    std::vector<json> lines;
+    std::istringstream stream(text);
+    for (std::string line; std::getline(stream, line);) lines.push_back(json::parse(line));
+    return lines;
+}
+
 struct ProgramResult {
     int status = -1;
     std::string out;
     std::string err;
 
-    std::vector<json> records() const {
-        std::vector<json> lines;
-        std::istringstream stream(out);
-        for (std::string line; std::getline(stream, line);) lines.push_back(json::parse(line));
-        return lines;
-    }
+    std::vector<json> records() const { return json_lines(out); }
     // The program's own message comes last, after any warnings of the decoders.
     std::string last_error_line() const {
         std::istringstream stream(err);

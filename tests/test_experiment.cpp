@@ -92,9 +92,7 @@ class DemoTest : public test::ProgramFixture {};
 TEST_F(DemoTest, WritesAVideoWithTheTimelinesFramesAndASummaryThatAgrees) {
     const test::ProgramResult result = run("demo --experiment 1 --frames 40 --quiet --out " + test::quoted(out()));
     ASSERT_EQ(result.status, 0) << result.err;
-    std::vector<test::json> lines;
-    std::istringstream stream(test::read_text(out() / "timeline.jsonl"));
-    for (std::string line; std::getline(stream, line);) lines.push_back(test::json::parse(line));
+    const std::vector<test::json> lines = test::json_lines(test::read_text(out() / "timeline.jsonl"));
     ASSERT_EQ(lines.size(), 40u);
     const test::json summary = test::json::parse(test::read_text(out() / "summary.json"));
     EXPECT_EQ(summary["frames"], 40);

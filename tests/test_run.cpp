@@ -21,12 +21,7 @@ protected:
     ProgramResult run_task(const fs::path& input, const fs::path& task, const std::string& options = "") const {
         return run("run --input " + quoted(input) + " --task " + quoted(task) + " --out " + quoted(out()) + " " + options);
     }
-    std::vector<json> timeline() const {
-        std::vector<json> lines;
-        std::istringstream stream(read_text(out() / "timeline.jsonl"));
-        for (std::string line; std::getline(stream, line);) lines.push_back(json::parse(line));
-        return lines;
-    }
+    std::vector<json> timeline() const { return json_lines(read_text(out() / "timeline.jsonl")); }
 };
 
 // The transitions of the paper's Fig. 2, from and to.

@@ -100,8 +100,9 @@ bool Experiment::step() {
     const bool operation_done = operating_ && !base_.busy();
     const Decision decision = controller_.step(frame_, maps, {.view_moved = moved_, .operation_done = operation_done});
     record_ = to_record(decision, frame_index_, controller_);
-    record_.ms = {{"render", milliseconds(started, rendered)}, {"maps", milliseconds(rendered, maps_done)},
-                  {"host", milliseconds(maps_done, std::chrono::steady_clock::now())}};
+    record_.ms = decision.ms;  // "host", as the controller measured it
+    record_.ms["render"] = milliseconds(started, rendered);
+    record_.ms["maps"] = milliseconds(rendered, maps_done);
 
     react(decision, operation_done);
     const bool head_moved = head_.step(robot_, 1 / config_.fps, config_.limits);
