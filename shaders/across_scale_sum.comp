@@ -24,9 +24,9 @@ void main() {
     precise float sum = 0.0;
     for (uint k = first; k < first + count; ++k) {
         const uint entry = pc.feature_table + k * entry_words;
-        const uint map = words[entry + entry_normalised];
-        const ivec2 size = ivec2(words[entry + entry_width], words[entry + entry_height]);
-        const int level = int(words[entry + entry_level]);
+        const uint map = ldu(entry + entry_normalised);
+        const ivec2 size = ivec2(ldu(entry + entry_width), ldu(entry + entry_height));
+        const int level = int(ldu(entry + entry_level));
         sum += level == pc.map_level ? ld(map + uint(p.y * size.x + p.x))
                                      : interpolate(map, size, ldexp(1.0, pc.map_level - level), p);
     }

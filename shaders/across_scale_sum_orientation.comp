@@ -21,7 +21,7 @@ void main() {
     }
     for (uint i = gl_LocalInvocationIndex; i < n; i += normalize_group_size) {
         precise float sum = 0.0;
-        for (uint theta = 0u; theta < pc.orientations; ++theta) sum += ld(pc.orientation_sums + theta * n + i);
+        for (uint theta = 0u; theta < pc.orientations; ++theta) sum += ld_coherent(pc.orientation_sums + theta * n + i);
         st(pc.out_plane + i, sum);
     }
 }

@@ -21,7 +21,7 @@ void main() {
     const uint z = gl_GlobalInvocationID.z;
     const uint center = z < 3u ? pc.center_colour + z * uint(cs.x * cs.y) : pc.center_orientation + (z - 3u) * uint(cs.x * cs.y);
     const uint surround = z < 3u ? pc.surround_colour + z * uint(ss.x * ss.y) : pc.surround_orientation + (z - 3u) * uint(ss.x * ss.y);
-    const uint out_map = words[pc.feature_table + (z * pc.pairs + pc.pair) * entry_words + entry_raw];
+    const uint out_map = ldu(pc.feature_table + (z * pc.pairs + pc.pair) * entry_words + entry_raw);
     const uint i = uint(p.y * cs.x + p.x);
     st(out_map + i, abs(ld(center + i) - interpolate(surround, ss, pc.scale, p)));
 }

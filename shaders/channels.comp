@@ -16,7 +16,7 @@ void main() {
     const uvec2 p = gl_GlobalInvocationID.xy;
     if (p.x >= pc.size.x || p.y >= pc.size.y) return;
     const uint i = p.y * pc.size.x + p.x, n = pc.size.x * pc.size.y;
-    const float threshold = pc.intensity_threshold * float(words[max_sum_word]) / (3.0 * 255.0);
+    const float threshold = pc.intensity_threshold * float(ldu(max_sum_word)) / (3.0 * 255.0);
     const float scale = 1.0 / 255.0;
     const uvec3 bgr = frame_pixel(pc.frame, i);
     precise float b = float(bgr.x) * scale, g = float(bgr.y) * scale, r = float(bgr.z) * scale;

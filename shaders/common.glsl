@@ -2,6 +2,12 @@
 // frame, addressed in 32-bit words; offsets come from the push constants and the feature table.
 // Every plane is float32 except the frame's BGR8 bytes and the header words.
 layout(std430, set = 0, binding = 0) coherent buffer Arena { uint words[]; };
+// The same arena as a texel buffer of words, for reading. Mesa 22.3's lavapipe loads a storage
+// buffer one invocation at a time, but fetches texels for all invocations at once (DESIGN.md:
+// 1.4× faster); GPUs read it through their texture caches. A texel fetch need not see what the
+// same dispatch wrote: data written by other invocations of this dispatch is read with
+// ld_coherent.
+layout(set = 0, binding = 1) uniform usamplerBuffer arena_words;
 
 // The header at the start of the arena (mirrored by src/vulkan/frame_layout.hpp).
 const uint max_sum_word = 0u;  // max(r + g + b) over the frame, 8-bit units (atomicMax)
@@ -11,7 +17,9 @@ const uint primed_word = 1u;   // 1 when a previous frame's beliefs exist
 const uint entry_words = 8u;
 const uint entry_raw = 0u, entry_normalised = 1u, entry_width = 2u, entry_height = 3u, entry_level = 4u;
 
-float ld(uint i) { return uintBitsToFloat(words[i]); }
+uint ldu(uint i) { return texelFetch(arena_words, int(i)).x; }
+float ld(uint i) { return uintBitsToFloat(ldu(i)); }
+float ld_coherent(uint i) { return uintBitsToFloat(words[i]); }
 void st(uint i, float v) { words[i] = floatBitsToUint(v); }
 
 // OpenCV's BORDER_REFLECT_101 (borderInterpolate), repeated for kernels wider than the level.

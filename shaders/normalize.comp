@@ -13,6 +13,6 @@ layout(push_constant) uniform Params {
 
 void main() {
     const uint entry = pc.feature_table + gl_WorkGroupID.x * entry_words;
-    normalize_map(words[entry + entry_raw], words[entry + entry_normalised], words[entry + entry_width],
-                  words[entry + entry_height], pc.normalize);
+    normalize_map(ldu(entry + entry_raw), ldu(entry + entry_normalised), ldu(entry + entry_width),
+                  ldu(entry + entry_height), pc.normalize);
 }

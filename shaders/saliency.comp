@@ -23,7 +23,7 @@ void main() {
     for (uint i = gl_LocalInvocationIndex; i < n; i += normalize_group_size) {
         precise float s = 0.0;
         for (uint f = 0u; f < 3u; ++f)
-            if (pc.weights[f] != 0.0) s = ld(pc.scratch + f * n + i) * pc.weights[f] + s;
+            if (pc.weights[f] != 0.0) s = ld_coherent(pc.scratch + f * n + i) * pc.weights[f] + s;
         st(pc.out_plane + i, s);
     }
 }

@@ -29,7 +29,7 @@ void main() {
     for (uint i = l; i < pc.pixels; i += normalize_group_size) hi = max(hi, ld(pc.saliency + i));
     hi = reduce_min_max(0.0, hi).y;
     const float inv = hi > 0.0 ? 1.0 / hi : 0.0;
-    const bool primed = words[primed_word] != 0u;
+    const bool primed = ldu(primed_word) != 0u;
     for (uint i = l; i < pc.pixels; i += normalize_group_size) {
         precise float n = ld(pc.saliency + i) * inv;
         if (!primed) {  // eq. 2: the first belief; nothing to compare with

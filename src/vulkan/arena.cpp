@@ -84,30 +84,46 @@ void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags src_stage, Vk
 
 Arena::Arena(const Context& context, uint32_t words) : device_(context.device()), words_(words) {
     const VkDeviceSize bytes = VkDeviceSize{words} * 4;
-    if (bytes > context.properties().limits.maxStorageBufferRange)
+    const VkPhysicalDeviceLimits& limits = context.properties().limits;
+    if (bytes > limits.maxStorageBufferRange)
         throw Error("the frame needs a storage buffer of " + std::to_string(bytes) + " bytes; the Vulkan device " +
-                    context.properties().deviceName + " allows " +
-                    std::to_string(context.properties().limits.maxStorageBufferRange));
-    const VkBufferUsageFlags usage =
-        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    if (unified_memory(context.memory()) && !staging_forced()) {
-        const BufferMemory arena = create_buffer(context, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, host_flags);
-        buffer_ = arena.buffer;
-        memory_ = arena.memory;
-        host_ = map(context, memory_);
-        return;
-    }
-    const BufferMemory arena = create_buffer(context, bytes, usage, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+                    context.properties().deviceName + " allows " + std::to_string(limits.maxStorageBufferRange));
+    if (words > limits.maxTexelBufferElements)
+        throw Error("the frame needs a texel buffer of " + std::to_string(words) + " words; the Vulkan device " +
+                    context.properties().deviceName + " allows " + std::to_string(limits.maxTexelBufferElements));
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
+                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    const bool unified = unified_memory(context.memory()) && !staging_forced();
+    const BufferMemory arena = unified ? create_buffer(context, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, host_flags)
+                                       : create_buffer(context, bytes, usage, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     buffer_ = arena.buffer;
     memory_ = arena.memory;
-    const BufferMemory staging = create_buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                               VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host_flags);
-    staging_ = staging.buffer;
-    staging_memory_ = staging.memory;
-    host_ = map(context, staging_memory_);
+    try {
+        if (unified) {
+            host_ = map(context, memory_);
+        } else {
+            const BufferMemory staging = create_buffer(
+                context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host_flags);
+            staging_ = staging.buffer;
+            staging_memory_ = staging.memory;
+            host_ = map(context, staging_memory_);
+        }
+        VkBufferViewCreateInfo view{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+        view.buffer = buffer_;
+        view.format = VK_FORMAT_R32_UINT;
+        view.range = VK_WHOLE_SIZE;
+        check(vk.vkCreateBufferView(device_, &view, nullptr, &words_view_), "creating the arena's texel-buffer view");
+    } catch (...) {
+        release();
+        throw;
+    }
 }
 
-Arena::~Arena() {
+Arena::~Arena() { release(); }
+
+void Arena::release() {
+    if (words_view_) vk.vkDestroyBufferView(device_, words_view_, nullptr);
     vk.vkDestroyBuffer(device_, buffer_, nullptr);
     vk.vkFreeMemory(device_, memory_, nullptr);  // unmaps
     if (staging_) {

@@ -3,6 +3,8 @@
 // per frame size. Device-local memory; where that memory is also host-visible (lavapipe,
 // integrated GPUs: unified memory) the host reads and writes it directly, else a host-visible
 // staging mirror carries the upload and the downloads (SACCADE_VK_STAGING=1 forces the mirror).
+// The shaders write the arena as a storage buffer and read it through a texel-buffer view of the
+// same memory (shaders/common.glsl says why).
 #include <cstdint>
 
 #include "vulkan/context.hpp"
@@ -17,6 +19,8 @@ public:
     Arena& operator=(const Arena&) = delete;
 
     VkBuffer buffer() const { return buffer_; }
+    // The whole arena as a uniform texel buffer of 32-bit words (VK_FORMAT_R32_UINT).
+    VkBufferView words_view() const { return words_view_; }
     uint32_t words() const { return words_; }
     // What the host reads and writes: the arena itself or its staging mirror.
     uint32_t* host() const { return host_; }
@@ -28,10 +32,13 @@ public:
     void record_download(VkCommandBuffer commands, uint32_t begin, uint32_t end) const;
 
 private:
+    void release();  // everything made so far, also when the constructor fails part-way
+
     VkDevice device_;
     uint32_t words_;
     VkBuffer buffer_ = VK_NULL_HANDLE, staging_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE, staging_memory_ = VK_NULL_HANDLE;
+    VkBufferView words_view_ = VK_NULL_HANDLE;
     uint32_t* host_ = nullptr;
 };
 

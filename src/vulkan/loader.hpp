@@ -29,6 +29,8 @@ namespace saccade::vulkan {
     X(vkGetDeviceQueue)                \
     X(vkCreateBuffer)                  \
     X(vkDestroyBuffer)                 \
+    X(vkCreateBufferView)              \
+    X(vkDestroyBufferView)             \
     X(vkGetBufferMemoryRequirements)   \
     X(vkAllocateMemory)                \
     X(vkFreeMemory)                    \
