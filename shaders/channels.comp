@@ -1,5 +1,5 @@
 #version 450
-// channels, stage 2: BGR8 → the I, RG, BY planes of pyramid level 0 (src/cpu/channels.cpp).
+// channels, stage 2: BGR8 → (I, RG, BY) of pyramid level 0 as vec4s (src/cpu/channels.cpp).
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 #include "frame.glsl"
@@ -7,7 +7,7 @@
 layout(local_size_x = 16, local_size_y = 16) in;
 layout(push_constant) uniform Params {
     uint frame;  // word offset of the BGR8 bytes
-    uint out_planes;  // I, then RG, then BY, each width × height
+    uint out_plane;  // vec4s (I, RG, BY, 0), width × height
     uvec2 size;
     float intensity_threshold;
 } pc;
@@ -15,7 +15,7 @@ layout(push_constant) uniform Params {
 void main() {
     const uvec2 p = gl_GlobalInvocationID.xy;
     if (p.x >= pc.size.x || p.y >= pc.size.y) return;
-    const uint i = p.y * pc.size.x + p.x, n = pc.size.x * pc.size.y;
+    const uint i = p.y * pc.size.x + p.x;
     const float threshold = pc.intensity_threshold * float(ldu(max_sum_word)) / (3.0 * 255.0);
     const float scale = 1.0 / 255.0;
     const uvec3 bgr = frame_pixel(pc.frame, i);
@@ -28,7 +28,6 @@ void main() {
     precise float G = max(0.0, gn - (rn + bn) * 0.5);
     precise float B = max(0.0, bn - (rn + gn) * 0.5);
     precise float Y = max(0.0, (rn + gn) * 0.5 - abs(rn - gn) * 0.5 - bn);
-    st(pc.out_planes + i, I);
-    st(pc.out_planes + n + i, R - G);
-    st(pc.out_planes + 2u * n + i, B - Y);
+    precise float RG = R - G, BY = B - Y;
+    st4(pc.out_plane + 4u * i, vec4(I, RG, BY, 0.0));
 }

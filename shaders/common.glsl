@@ -1,13 +1,16 @@
 // Shared by every pass shader: the one storage buffer (the arena) that holds every plane of a
 // frame, addressed in 32-bit words; offsets come from the push constants and the feature table.
 // Every plane is float32 except the frame's BGR8 bytes and the header words.
+// The arena is bound four times (src/vulkan/kernels.hpp): storage buffers for writing, texel
+// buffers for reading, each of words and of vec4s (four words at a time, at word offsets that are
+// multiples of 4). Mesa 22.3's lavapipe loads and stores a storage buffer one invocation at a
+// time, but fetches texels for all invocations at once (DESIGN.md: 1.4× faster, 2.3× as vec4);
+// GPUs read texel buffers through their texture caches. A texel fetch need not see what the same
+// dispatch wrote: data written by other invocations of this dispatch is read with ld_coherent.
 layout(std430, set = 0, binding = 0) coherent buffer Arena { uint words[]; };
-// The same arena as a texel buffer of words, for reading. Mesa 22.3's lavapipe loads a storage
-// buffer one invocation at a time, but fetches texels for all invocations at once (DESIGN.md:
-// 1.4× faster); GPUs read it through their texture caches. A texel fetch need not see what the
-// same dispatch wrote: data written by other invocations of this dispatch is read with
-// ld_coherent.
 layout(set = 0, binding = 1) uniform usamplerBuffer arena_words;
+layout(std430, set = 0, binding = 2) buffer ArenaQuads { uvec4 quads[]; };
+layout(set = 0, binding = 3) uniform usamplerBuffer arena_quads;
 
 // The header at the start of the arena (mirrored by src/vulkan/frame_layout.hpp).
 const uint max_sum_word = 0u;  // max(r + g + b) over the frame, 8-bit units (atomicMax)
@@ -21,6 +24,8 @@ uint ldu(uint i) { return texelFetch(arena_words, int(i)).x; }
 float ld(uint i) { return uintBitsToFloat(ldu(i)); }
 float ld_coherent(uint i) { return uintBitsToFloat(words[i]); }
 void st(uint i, float v) { words[i] = floatBitsToUint(v); }
+vec4 ld4(uint i) { return uintBitsToFloat(texelFetch(arena_quads, int(i / 4u))); }
+void st4(uint i, vec4 v) { quads[i / 4u] = floatBitsToUint(v); }
 
 // OpenCV's BORDER_REFLECT_101 (borderInterpolate), repeated for kernels wider than the level.
 int reflect101(int p, int n) {
@@ -32,15 +37,16 @@ int reflect101(int p, int n) {
 // interpolate_level of src/cpu/interpolate.cpp for one destination pixel: pixel i samples the
 // source at i·scale (scale = 2^−levels_up), clamped to the last pixel, bilinear. `precise`
 // keeps the compiler from fusing into FMAs, so that the result is the CPU's bit for bit.
-float interpolate(uint src, ivec2 size, float scale, ivec2 p) {
+// `stride` words per pixel: 1 for a plane, 4 for a channel of a vec4 plane.
+float interpolate(uint src, uint stride, ivec2 size, float scale, ivec2 p) {
     precise float sx = min(float(p.x) * scale, float(size.x - 1));
     precise float sy = min(float(p.y) * scale, float(size.y - 1));
     const int x0 = int(sx), y0 = int(sy);
     const int x1 = min(x0 + 1, size.x - 1), y1 = min(y0 + 1, size.y - 1);
     precise float wx = sx - float(x0);
     precise float wy = sy - float(y0);
-    const float a = ld(src + uint(y0 * size.x + x0)), b = ld(src + uint(y0 * size.x + x1));
-    const float c = ld(src + uint(y1 * size.x + x0)), d = ld(src + uint(y1 * size.x + x1));
+    const float a = ld(src + stride * uint(y0 * size.x + x0)), b = ld(src + stride * uint(y0 * size.x + x1));
+    const float c = ld(src + stride * uint(y1 * size.x + x0)), d = ld(src + stride * uint(y1 * size.x + x1));
     precise float top = a + wx * (b - a);
     precise float bottom = c + wx * (d - c);
     precise float v = top + wy * (bottom - top);

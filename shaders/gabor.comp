@@ -16,7 +16,7 @@ const int max_span = tile + max_side - 1;
 
 layout(local_size_x = tile, local_size_y = tile) in;
 layout(push_constant) uniform Params {
-    uint src;      // the I plane of the level
+    uint src;      // the level's vec4 plane (I, RG, BY, 0): I is read
     uint dst;      // one plane per orientation
     uvec2 size;
     uint kernels;  // per group of four θ, per tap (row-major): the four even, then the four odd weights
@@ -37,7 +37,7 @@ void main() {
     const ivec2 origin = ivec2(gl_WorkGroupID.xy) * tile - half_side;
     for (uint i = gl_LocalInvocationIndex; i < uint(span * span); i += uint(tile * tile)) {
         const int ty = int(i) / span, tx = int(i) % span;
-        level_tile[i] = ld(pc.src + uint(reflect101(origin.y + ty, size.y) * size.x + reflect101(origin.x + tx, size.x)));
+        level_tile[i] = ld(pc.src + 4u * uint(reflect101(origin.y + ty, size.y) * size.x + reflect101(origin.x + tx, size.x)));
     }
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy), local = ivec2(gl_LocalInvocationID.xy);
     const bool inside = p.x < size.x && p.y < size.y;  // all invocations take part in the barriers

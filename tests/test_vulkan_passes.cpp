@@ -81,13 +81,11 @@ protected:
     const vulkan::FrameLayout& layout() const { return engine_->layout(); }
     cv::Mat plane(uint32_t offset, int level) const { return engine_->plane(offset, layout().sizes[level]); }
     // Pyramid level `level` as the CPU holds it: CV_32FC3 (I, RG, BY).
+    // A level as the CPU keeps it: (I, RG, BY), from the device's vec4s (I, RG, BY, 0).
     cv::Mat pyramid(int level) const {
-        const uint32_t n = layout().plane_words(level);
-        cv::Mat merged;
-        cv::merge(std::vector<cv::Mat>{plane(layout().pyramid[level], level), plane(layout().pyramid[level] + n, level),
-                                       plane(layout().pyramid[level] + 2 * n, level)},
-                  merged);
-        return merged;
+        cv::Mat bgr;
+        cv::cvtColor(engine_->plane(layout().pyramid[level], layout().sizes[level], CV_32FC4), bgr, cv::COLOR_BGRA2BGR);
+        return bgr;
     }
     cv::Mat gabor(int level, int theta) const { return plane(layout().gabor[level] + theta * layout().plane_words(level), level); }
     int center_of(int k) const { return layout().pairs[k % layout().pairs.size()].center; }

@@ -88,6 +88,7 @@ Arena::Arena(const Context& context, uint32_t words) : device_(context.device())
     if (bytes > limits.maxStorageBufferRange)
         throw Error("the frame needs a storage buffer of " + std::to_string(bytes) + " bytes; the Vulkan device " +
                     context.properties().deviceName + " allows " + std::to_string(limits.maxStorageBufferRange));
+    if (words % 4 != 0) throw Error("internal: the arena must hold whole vec4s, not " + std::to_string(words) + " words");
     if (words > limits.maxTexelBufferElements)
         throw Error("the frame needs a texel buffer of " + std::to_string(words) + " words; the Vulkan device " +
                     context.properties().deviceName + " allows " + std::to_string(limits.maxTexelBufferElements));
@@ -109,11 +110,8 @@ Arena::Arena(const Context& context, uint32_t words) : device_(context.device())
             staging_memory_ = staging.memory;
             host_ = map(context, staging_memory_);
         }
-        VkBufferViewCreateInfo view{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
-        view.buffer = buffer_;
-        view.format = VK_FORMAT_R32_UINT;
-        view.range = VK_WHOLE_SIZE;
-        check(vk.vkCreateBufferView(device_, &view, nullptr, &words_view_), "creating the arena's texel-buffer view");
+        words_view_ = create_view(VK_FORMAT_R32_UINT);
+        quads_view_ = create_view(VK_FORMAT_R32G32B32A32_UINT);
     } catch (...) {
         release();
         throw;
@@ -122,8 +120,19 @@ Arena::Arena(const Context& context, uint32_t words) : device_(context.device())
 
 Arena::~Arena() { release(); }
 
+VkBufferView Arena::create_view(VkFormat format) const {
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = buffer_;
+    info.format = format;
+    info.range = VK_WHOLE_SIZE;
+    VkBufferView view = VK_NULL_HANDLE;
+    check(vk.vkCreateBufferView(device_, &info, nullptr, &view), "creating a texel-buffer view of the arena");
+    return view;
+}
+
 void Arena::release() {
-    if (words_view_) vk.vkDestroyBufferView(device_, words_view_, nullptr);
+    for (VkBufferView view : {words_view_, quads_view_})
+        if (view) vk.vkDestroyBufferView(device_, view, nullptr);
     vk.vkDestroyBuffer(device_, buffer_, nullptr);
     vk.vkFreeMemory(device_, memory_, nullptr);  // unmaps
     if (staging_) {

@@ -19,8 +19,10 @@ public:
     Arena& operator=(const Arena&) = delete;
 
     VkBuffer buffer() const { return buffer_; }
-    // The whole arena as a uniform texel buffer of 32-bit words (VK_FORMAT_R32_UINT).
+    // The whole arena as uniform texel buffers: of 32-bit words (R32_UINT) and of four words at a
+    // time (R32G32B32A32_UINT; texel i holds words 4i … 4i + 3).
     VkBufferView words_view() const { return words_view_; }
+    VkBufferView quads_view() const { return quads_view_; }
     uint32_t words() const { return words_; }
     // What the host reads and writes: the arena itself or its staging mirror.
     uint32_t* host() const { return host_; }
@@ -32,13 +34,14 @@ public:
     void record_download(VkCommandBuffer commands, uint32_t begin, uint32_t end) const;
 
 private:
+    VkBufferView create_view(VkFormat format) const;
     void release();  // everything made so far, also when the constructor fails part-way
 
     VkDevice device_;
     uint32_t words_;
     VkBuffer buffer_ = VK_NULL_HANDLE, staging_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE, staging_memory_ = VK_NULL_HANDLE;
-    VkBufferView words_view_ = VK_NULL_HANDLE;
+    VkBufferView words_view_ = VK_NULL_HANDLE, quads_view_ = VK_NULL_HANDLE;
     uint32_t* host_ = nullptr;
 };
 

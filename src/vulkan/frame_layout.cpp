@@ -13,9 +13,10 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     sizes.push_back(input);
     for (int l = 1; l < config.levels(); ++l) sizes.push_back(cpu::pyr_down_size(sizes.back()));
     uint32_t next = header_words;
+    // Every plane starts on a whole vec4 (shaders/common.glsl reads and writes vec4s there).
     const auto take = [&next](uint32_t words) {
         const uint32_t at = next;
-        next += words;
+        next += (words + 3) / 4 * 4;
         return at;
     };
     feature_table = take(entry_words * feature_count);
@@ -25,7 +26,7 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     upload_end = next;
 
     const int levels = static_cast<int>(sizes.size());
-    for (int l = 0; l < levels; ++l) pyramid.push_back(take(3 * plane_words(l)));
+    for (int l = 0; l < levels; ++l) pyramid.push_back(take(4 * plane_words(l)));
     gabor.assign(levels, 0);
     for (int l = first_gabor_level; l < levels; ++l) gabor[l] = take(orientations * plane_words(l));
     const uint32_t map_words = plane_words(map_level);

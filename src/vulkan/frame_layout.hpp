@@ -14,7 +14,7 @@
 namespace saccade::vulkan {
 
 // Mirrored by shaders/common.glsl.
-inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;
+inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;  // a multiple of 4
 inline constexpr uint32_t entry_words = 8;
 enum EntryField : uint32_t { entry_raw, entry_normalised, entry_width, entry_height, entry_level };
 
@@ -34,7 +34,7 @@ struct FrameLayout {
     uint32_t frame = 0;          // BGR8, four bytes a word
     uint32_t upload_end = 0;
 
-    std::vector<uint32_t> pyramid;  // per level: I, RG, BY planes
+    std::vector<uint32_t> pyramid;  // per level: a plane of vec4s (I, RG, BY, 0)
     std::vector<uint32_t> gabor;    // per level from first_gabor_level: one plane per θ
     std::vector<uint32_t> normalised;
     uint32_t orientation_sums = 0;  // one plane per θ at the map level

@@ -39,10 +39,11 @@ std::span<const uint32_t> spirv(Kernel kernel) {
 }
 
 Kernels::Kernels(const Context& context) : device_(context.device()) {
-    // The arena, written as a storage buffer and read through its texel-buffer view (common.glsl).
-    const std::array<VkDescriptorSetLayoutBinding, 2> arena{
-        {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr},
-         {1, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr}}};
+    // The arena four times (shaders/common.glsl): storage buffers of words and of vec4s for
+    // writing, texel buffers of words and of vec4s for reading.
+    std::array<VkDescriptorSetLayoutBinding, arena_bindings.size()> arena{};
+    for (uint32_t binding = 0; binding < arena.size(); ++binding)
+        arena[binding] = {binding, arena_bindings[binding], 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     set_info.bindingCount = static_cast<uint32_t>(arena.size());
     set_info.pBindings = arena.data();

@@ -27,6 +27,14 @@ inline constexpr std::size_t kernel_count = 11;
 
 std::span<const uint32_t> spirv(Kernel kernel);
 
+// The descriptor set: the arena, bound as shaders/common.glsl declares it.
+inline constexpr std::array<VkDescriptorType, 4> arena_bindings{
+    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,        // 0: words, written (and read where coherent)
+    VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,  // 1: words, read
+    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,        // 2: vec4s, written
+    VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,  // 3: vec4s, read
+};
+
 class Kernels {
 public:
     explicit Kernels(const Context& context);

@@ -20,7 +20,7 @@ struct ChannelsMaxParams {  // shaders/channels_max.comp
 static_assert(sizeof(ChannelsMaxParams) == 8);
 
 struct ChannelsParams {  // shaders/channels.comp
-    uint32_t frame, out_planes;
+    uint32_t frame, out_plane;
     alignas(8) glm::uvec2 size;
     float intensity_threshold;
 };

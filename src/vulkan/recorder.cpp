@@ -6,7 +6,7 @@ namespace saccade::vulkan {
 
 Recorder::Recorder(const Gpu& gpu, const Arena& arena) : gpu_(gpu), device_(gpu.context.device()) {
     const std::array<VkDescriptorPoolSize, 2> sizes{
-        {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1}}};
+        {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2}, {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 2}}};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = 1;
     pool_info.poolSizeCount = static_cast<uint32_t>(sizes.size());
@@ -19,18 +19,17 @@ Recorder::Recorder(const Gpu& gpu, const Arena& arena) : gpu_(gpu), device_(gpu.
     set_info.pSetLayouts = &set_layout;
     check(vk.vkAllocateDescriptorSets(device_, &set_info, &set_), "allocating a descriptor set");
     const VkDescriptorBufferInfo buffer{arena.buffer(), 0, VK_WHOLE_SIZE};
-    const VkBufferView view = arena.words_view();
-    std::array<VkWriteDescriptorSet, 2> writes{};
+    const std::array<VkBufferView, 2> views{arena.words_view(), arena.quads_view()};
+    std::array<VkWriteDescriptorSet, arena_bindings.size()> writes{};
     for (uint32_t binding = 0; binding < writes.size(); ++binding) {
         writes[binding].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         writes[binding].dstSet = set_;
         writes[binding].dstBinding = binding;
         writes[binding].descriptorCount = 1;
+        writes[binding].descriptorType = arena_bindings[binding];
+        if (arena_bindings[binding] == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER) writes[binding].pBufferInfo = &buffer;
+        else writes[binding].pTexelBufferView = &views[binding / 2];
     }
-    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[0].pBufferInfo = &buffer;
-    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-    writes[1].pTexelBufferView = &view;
     vk.vkUpdateDescriptorSets(device_, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 
     VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

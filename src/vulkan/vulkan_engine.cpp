@@ -89,8 +89,8 @@ void VulkanEngine::allocate(cv::Size input) {
     }
 }
 
-cv::Mat VulkanEngine::plane(uint32_t offset, cv::Size size) const {
-    return cv::Mat(size, CV_32F, arena_->host_float(offset));
+cv::Mat VulkanEngine::plane(uint32_t offset, cv::Size size, int type) const {
+    return cv::Mat(size, type, arena_->host_float(offset));
 }
 
 // What stays the same from frame to frame, uploaded with every frame where the arena is staged.

@@ -28,9 +28,10 @@ public:
     const Gpu& gpu() const { return *gpu_; }
 
     // For the conformance tests: the last frame's planes. download_all() brings the whole arena
-    // to the host (a copy only where the arena is staged); plane() wraps one of them.
+    // to the host (a copy only where the arena is staged); plane() wraps one of them (CV_32FC4
+    // for the vec4 planes).
     void download_all();
-    cv::Mat plane(uint32_t offset, cv::Size size) const;
+    cv::Mat plane(uint32_t offset, cv::Size size, int type = CV_32F) const;
     const FrameLayout& layout() const { return *layout_; }
     bool staged() const { return arena_ && arena_->staged(); }
     const Context& context() const { return gpu_->context; }
