@@ -3,11 +3,12 @@
 // the arena, so that a pass is judged alone and differences do not accumulate.
 //
 // Tolerances, as max |CPU − Vulkan| over the range of the CPU map:
-//   channels, pyr_down, center_surround, across_scale_sum: 1e-6 — the same float operations
-//     in the same order (`precise` forbids fused multiply-adds), only division may round apart.
-//   gabor: 1e-5 of the larger of the map's and its input's range — 81 products per kernel summed
-//     in another order than cv::filter2D's; on the smallest levels (2×1, 2×2) the DC-free
-//     kernels leave only rounding noise of a nearly uniform input, whose own range is ~1e-7.
+//   channels, pyr_down, gabor, center_surround, across_scale_sum: 1e-6 — the same float
+//     operations in the same order (`precise` forbids fused multiply-adds), only division and
+//     square roots may round apart. Gabor: of the larger of the map's and its input's range — on
+//     the smallest levels (2×1, 2×2) the DC-free kernels leave only rounding noise of a nearly
+//     uniform input, whose own range is ~1e-7; kernels wider than 15 pixels the CPU takes as
+//     cv::filter2D's 2-D correlation, summed in another order (the _gabor6x19 cases).
 //   normalize, saliency: 1e-4 — the CPU sums the local maxima in double, the shader in float
 //     over a tree; the factor (M − m̄)² carries that rounding to every pixel.
 //   surprise: 1e-4 — lnΓ and ψ in float (Lanczos and the asymptotic series) against glibc's.
@@ -26,7 +27,7 @@ namespace {
 
 using test::relative_max_diff;
 
-constexpr double exact_tolerance = 1e-6, gabor_tolerance = 1e-5, normalize_tolerance = 1e-4, surprise_tolerance = 1e-4;
+constexpr double exact_tolerance = 1e-6, normalize_tolerance = 1e-4, surprise_tolerance = 1e-4;
 
 cv::Mat synthetic_image(cv::Size size) {
     cv::Mat image(size, CV_8UC3);
@@ -60,11 +61,15 @@ cv::Mat sample_image(const std::string& name, cv::Size size) {
 struct ConformanceCase {
     std::string image;  // "synthetic" or a sample file
     cv::Size size;
+    GaborConfig gabor{};  // other kernels: more than one group of four θ, a partial group, wide kernels
 };
 
 std::string case_name(const testing::TestParamInfo<ConformanceCase>& info) {
     std::string name = info.param.image.substr(0, info.param.image.find('.')) + "_" +
                        std::to_string(info.param.size.width) + "x" + std::to_string(info.param.size.height);
+    const GaborConfig& g = info.param.gabor;
+    if (g.orientations != GaborConfig{}.orientations || g.size != GaborConfig{}.size)
+        name += "_gabor" + std::to_string(g.orientations) + "x" + std::to_string(g.size);
     return name;
 }
 
@@ -72,6 +77,7 @@ class VulkanPasses : public test::VulkanTest, public testing::WithParamInterface
 protected:
     void SetUp() override {
         VulkanTest::SetUp();
+        config_.gabor = GetParam().gabor;
         frame_ = GetParam().image == "synthetic" ? synthetic_image(GetParam().size) : sample_image(GetParam().image, GetParam().size);
         engine_ = std::make_unique<vulkan::VulkanEngine>(config_, PipelineOptions{.keep_features = true});
         engine_->process(frame_);
@@ -80,7 +86,6 @@ protected:
 
     const vulkan::FrameLayout& layout() const { return engine_->layout(); }
     cv::Mat plane(uint32_t offset, int level) const { return engine_->plane(offset, layout().sizes[level]); }
-    // Pyramid level `level` as the CPU holds it: CV_32FC3 (I, RG, BY).
     // A level as the CPU keeps it: (I, RG, BY), from the device's vec4s (I, RG, BY, 0).
     cv::Mat pyramid(int level) const {
         cv::Mat bgr;
@@ -118,7 +123,7 @@ TEST_P(VulkanPasses, Gabor) {
             cv::extractChannel(pyramid(level), intensity, 0);
             cpu::gabor(intensity, kernels, theta, cpu, scratch);
             const double scale = std::max(test::value_range(cpu), test::value_range(intensity));
-            EXPECT_LE(cv::norm(cpu, gabor(level, theta), cv::NORM_INF), gabor_tolerance * scale)
+            EXPECT_LE(cv::norm(cpu, gabor(level, theta), cv::NORM_INF), exact_tolerance * scale)
                 << "level " << level << " θ " << theta;
         }
 }
@@ -189,7 +194,9 @@ INSTANTIATE_TEST_SUITE_P(Images, VulkanPasses,
                                          ConformanceCase{"fruits.jpg", {641, 479}}, ConformanceCase{"fruits.jpg", {333, 257}},
                                          ConformanceCase{"smarties.png", {640, 480}}, ConformanceCase{"smarties.png", {641, 479}},
                                          ConformanceCase{"smarties.png", {333, 257}}, ConformanceCase{"vtest.avi", {640, 480}},
-                                         ConformanceCase{"vtest.avi", {641, 479}}, ConformanceCase{"vtest.avi", {333, 257}}),
+                                         ConformanceCase{"vtest.avi", {641, 479}}, ConformanceCase{"vtest.avi", {333, 257}},
+                                         ConformanceCase{"fruits.jpg", {333, 257}, {6, 19, 4.0f, 9.0f}},
+                                         ConformanceCase{"smarties.png", {333, 257}, {3, 5, 1.0f, 3.0f}}),
                          case_name);
 
 // surprise over a short sequence, each mode and formula: the CPU pass fed the Vulkan S of every

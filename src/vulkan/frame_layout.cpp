@@ -21,14 +21,18 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     };
     feature_table = take(entry_words * feature_count);
     orientation_groups = (orientations + 3) / 4;
-    kernels = take(8 * orientation_groups * config.gabor.size * config.gabor.size);
+    gabor_taps = take(gabor_tap_words * orientation_groups * (config.gabor.size / 2 + 1));
     frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
     upload_end = next;
 
     const int levels = static_cast<int>(sizes.size());
     for (int l = 0; l < levels; ++l) pyramid.push_back(take(4 * plane_words(l)));
+    gabor_rows.assign(levels, 0);
     gabor.assign(levels, 0);
-    for (int l = first_gabor_level; l < levels; ++l) gabor[l] = take(orientations * plane_words(l));
+    for (int l = first_gabor_level; l < levels; ++l) {
+        gabor_rows[l] = take((8 * orientation_groups + 1) * plane_words(l));
+        gabor[l] = take(orientations * plane_words(l));
+    }
     const uint32_t map_words = plane_words(map_level);
     for (int k = 0; k < feature_count; ++k)
         normalised.push_back(take(plane_words(pairs[k % pairs.size()].center)));

@@ -1,7 +1,7 @@
 #pragma once
 // Where every plane of a frame lives in the arena, in 32-bit words: computed once per frame size.
 // The order groups what crosses to the host: first what is uploaded every frame (the header, the
-// feature table, the Gabor kernels, the BGR8 frame), last what is downloaded (Ī, C̄, Ō, S, LS,
+// feature table, the Gabor taps, the BGR8 frame), last what is downloaded (Ī, C̄, Ō, S, LS,
 // then the raw feature maps, downloaded only with keep_features).
 #include <cstdint>
 #include <vector>
@@ -17,6 +17,10 @@ namespace saccade::vulkan {
 inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;  // a multiple of 4
 inline constexpr uint32_t entry_words = 8;
 enum EntryField : uint32_t { entry_raw, entry_normalised, entry_width, entry_height, entry_level };
+// Per group of four θ and per tap offset j: row cos, row sin, column cos, column sin, column DC
+// (a vec4 each, one θ per lane), then the envelope g(j) (shaders/gabor.glsl).
+inline constexpr uint32_t gabor_tap_words = 24;
+enum GaborTap : uint32_t { tap_row_cos, tap_row_sin, tap_col_cos, tap_col_sin, tap_col_dc, tap_envelope };
 
 struct FrameLayout {
     FrameLayout(const Config& config, cv::Size input);
@@ -30,12 +34,13 @@ struct FrameLayout {
 
     uint32_t feature_table = 0;  // entry_words per feature map
     int orientation_groups = 0;  // θ in fours: the Gabor pass works on vec4s
-    uint32_t kernels = 0;        // per group of four θ, per tap: four even then four odd weights
+    uint32_t gabor_taps = 0;     // the separable taps, as shaders/gabor.glsl reads them
     uint32_t frame = 0;          // BGR8, four bytes a word
     uint32_t upload_end = 0;
 
     std::vector<uint32_t> pyramid;  // per level: a plane of vec4s (I, RG, BY, 0)
-    std::vector<uint32_t> gabor;    // per level from first_gabor_level: one plane per θ
+    std::vector<uint32_t> gabor_rows;  // per level from first_gabor_level: shaders/gabor.glsl's planes
+    std::vector<uint32_t> gabor;       // per level from first_gabor_level: one plane per θ
     std::vector<uint32_t> normalised;
     uint32_t orientation_sums = 0;  // one plane per θ at the map level
     uint32_t saliency_scratch = 0;  // three planes

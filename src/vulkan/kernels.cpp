@@ -8,7 +8,8 @@
 #include "shaders/center_surround.h"
 #include "shaders/channels.h"
 #include "shaders/channels_max.h"
-#include "shaders/gabor.h"
+#include "shaders/gabor_columns.h"
+#include "shaders/gabor_rows.h"
 #include "shaders/normalize.h"
 #include "shaders/pyr_down.h"
 #include "shaders/saliency.h"
@@ -26,7 +27,8 @@ std::span<const uint32_t> spirv(Kernel kernel) {
         case Kernel::channels_max: return spirv_channels_max;
         case Kernel::channels: return spirv_channels;
         case Kernel::pyr_down: return spirv_pyr_down;
-        case Kernel::gabor: return spirv_gabor;
+        case Kernel::gabor_rows: return spirv_gabor_rows;
+        case Kernel::gabor_columns: return spirv_gabor_columns;
         case Kernel::center_surround: return spirv_center_surround;
         case Kernel::normalize: return spirv_normalize;
         case Kernel::across_scale_sum: return spirv_across_scale_sum;

@@ -14,7 +14,8 @@ enum class Kernel {
     channels_max,
     channels,
     pyr_down,
-    gabor,
+    gabor_rows,
+    gabor_columns,
     center_surround,
     normalize,
     across_scale_sum,
@@ -23,7 +24,7 @@ enum class Kernel {
     surprise,
     special_functions_probe,
 };
-inline constexpr std::size_t kernel_count = 11;
+inline constexpr std::size_t kernel_count = 12;
 
 std::span<const uint32_t> spirv(Kernel kernel);
 

@@ -33,15 +33,25 @@ struct PyrDownParams {  // shaders/pyr_down.comp
 };
 static_assert(offsetof(PyrDownParams, src_size) == 8 && offsetof(PyrDownParams, dst_size) == 16);
 
-struct GaborParams {  // shaders/gabor.comp
-    uint32_t src, dst;
+struct GaborRowsParams {  // shaders/gabor_rows.comp
+    uint32_t src, rows;
     alignas(8) glm::uvec2 size;
-    uint32_t kernels;
-    int32_t side;
-    uint32_t orientations;
+    uint32_t taps;
+    int32_t radius;
+    uint32_t groups;
 };
-static_assert(offsetof(GaborParams, size) == 8 && offsetof(GaborParams, kernels) == 16 && offsetof(GaborParams, side) == 20 &&
-              offsetof(GaborParams, orientations) == 24);
+static_assert(offsetof(GaborRowsParams, size) == 8 && offsetof(GaborRowsParams, taps) == 16 &&
+              offsetof(GaborRowsParams, groups) == 24);
+
+struct GaborColumnsParams {  // shaders/gabor_columns.comp
+    uint32_t rows, dst;
+    alignas(8) glm::uvec2 size;
+    uint32_t taps;
+    int32_t radius;
+    uint32_t groups, orientations;
+};
+static_assert(offsetof(GaborColumnsParams, size) == 8 && offsetof(GaborColumnsParams, taps) == 16 &&
+              offsetof(GaborColumnsParams, orientations) == 28);
 
 struct CenterSurroundParams {  // shaders/center_surround.comp
     uint32_t center_colour, surround_colour, center_orientation, surround_orientation;

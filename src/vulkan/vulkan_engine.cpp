@@ -108,17 +108,22 @@ void VulkanEngine::write_constants() {
         entry[entry_height] = static_cast<uint32_t>(l.sizes[level].height);
         entry[entry_level] = static_cast<uint32_t>(level);
     }
-    // Interleaved for the shader's vec4s; orientations past the last are zero weights.
+    // The separable taps, θ in the vec4 lanes; orientations past the last get zero taps.
     const cpu::GaborKernels kernels = cpu::make_gabor_kernels(config_.gabor);
-    const int taps = config_.gabor.size * config_.gabor.size;
-    float* out = arena_->host_float(l.kernels);
+    const int radius = config_.gabor.size / 2;
+    float* taps = arena_->host_float(l.gabor_taps);
+    std::fill_n(taps, gabor_tap_words * l.orientation_groups * (radius + 1), 0.0f);
     for (int group = 0; group < l.orientation_groups; ++group)
-        for (int tap = 0; tap < taps; ++tap)
-            for (const std::vector<cv::Mat>* pair : {&kernels.even, &kernels.odd})
-                for (int lane = 0; lane < 4; ++lane) {
-                    const int theta = 4 * group + lane;
-                    *out++ = theta < l.orientations ? (*pair)[theta].at<float>(tap) : 0.0f;
-                }
+        for (int j = 0; j <= radius; ++j) {
+            float* at = taps + (group * (radius + 1) + j) * gabor_tap_words;
+            at[4 * tap_envelope] = kernels.envelope[j];
+            for (int lane = 0; lane < 4 && 4 * group + lane < l.orientations; ++lane) {
+                const cpu::GaborKernels::Separable& s = kernels.separable[4 * group + lane];
+                for (const auto [field, values] : {std::pair{tap_row_cos, &s.row_cos}, {tap_row_sin, &s.row_sin},
+                                                   {tap_col_cos, &s.col_cos}, {tap_col_sin, &s.col_sin}, {tap_col_dc, &s.col_dc}})
+                    at[4 * field + lane] = (*values)[j];
+            }
+        }
 }
 
 void VulkanEngine::record() {
@@ -151,13 +156,21 @@ void VulkanEngine::record() {
 
     timer_.record_end_of(r.commands(), Pass::pyr_down);
 
-    // 3. gabor: every level at once, θ in fours in z.
+    // 3. gabor: along the rows of every level, then along the columns; θ in fours in z.
     const auto orientations = static_cast<uint32_t>(l.orientations);
+    const auto theta_groups = static_cast<uint32_t>(l.orientation_groups);
+    const int radius = config_.gabor.size / 2;
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
-        r.dispatch(Kernel::gabor,
-                   GaborParams{l.pyramid[level], l.gabor[level], extent(size), l.kernels, config_.gabor.size, orientations},
-                   groups(size.width, tile), groups(size.height, tile), static_cast<uint32_t>(l.orientation_groups));
+        r.dispatch(Kernel::gabor_rows, GaborRowsParams{l.pyramid[level], l.gabor_rows[level], extent(size), l.gabor_taps, radius, theta_groups},
+                   groups(size.width, tile), groups(size.height, tile), theta_groups);
+    }
+    r.pass_barrier();
+    for (int level = l.first_gabor_level; level < levels; ++level) {
+        const cv::Size size = l.sizes[level];
+        r.dispatch(Kernel::gabor_columns,
+                   GaborColumnsParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups, orientations},
+                   groups(size.width, tile), groups(size.height, tile), theta_groups);
     }
     r.pass_barrier();
 

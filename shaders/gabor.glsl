@@ -1,0 +1,17 @@
+// The Gabor taps of src/cpu/gabor.cpp's separable form, as the host writes them (FrameLayout::
+// gabor_taps): per group of four θ (one per vec4 lane), per offset j = 0 … radius, six vec4s.
+// exp(i·k·(x cos θ + y sin θ)) = exp(i·k·cos θ·x) · exp(i·k·sin θ·y): a complex filter along the
+// rows, then one along the columns, less the DC term (the Gaussian alone, scaled per θ).
+const uint taps_per_offset = 24u;  // words
+const uint tap_row_cos = 0u, tap_row_sin = 4u, tap_col_cos = 8u, tap_col_sin = 12u, tap_col_dc = 16u,
+           tap_envelope = 20u;  // the envelope in .x: the same for every θ
+
+vec4 gabor_tap(uint taps, uint group, int radius, int j, uint which) {
+    return ld4(taps + (group * uint(radius + 1) + uint(j)) * taps_per_offset + which);
+}
+
+// The row-filtered planes of a level, per group of four θ: the real part a and the imaginary
+// part b of the row filter (vec4 planes), then the Gaussian-filtered d (one plane for all θ).
+uint rows_a(uint rows, uint group, uint n) { return rows + 4u * group * n; }
+uint rows_b(uint rows, uint group, uint groups, uint n) { return rows + 4u * (groups + group) * n; }
+uint rows_d(uint rows, uint groups, uint n) { return rows + 8u * groups * n; }
