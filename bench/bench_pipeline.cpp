@@ -65,7 +65,7 @@ void BM_VulkanFrame640x480(benchmark::State& state) {
     saccade::Pipeline pipeline(saccade::Config{}, saccade::Backend::vulkan);
     run_frames(state, pipeline);
 }
-BENCHMARK(BM_VulkanFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_VulkanFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
 
