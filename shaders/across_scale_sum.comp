@@ -28,7 +28,7 @@ void main() {
         const ivec2 size = ivec2(ldu(entry + entry_width), ldu(entry + entry_height));
         const int level = int(ldu(entry + entry_level));
         sum += level == pc.map_level ? ld(map + uint(p.y * size.x + p.x))
-                                     : interpolate(map, 1u, size, ldexp(1.0, pc.map_level - level), p);
+                                     : interpolate(map, size, ldexp(1.0, pc.map_level - level), p);
     }
     const uint out_plane = z < 2u ? pc.conspicuity + z * n : pc.orientation_sums + (z - 2u) * n;
     st(out_plane + uint(p.y) * pc.size.x + uint(p.x), sum);

@@ -37,18 +37,37 @@ int reflect101(int p, int n) {
 // interpolate_level of src/cpu/interpolate.cpp for one destination pixel: pixel i samples the
 // source at i·scale (scale = 2^−levels_up), clamped to the last pixel, bilinear. `precise`
 // keeps the compiler from fusing into FMAs, so that the result is the CPU's bit for bit.
-// `stride` words per pixel: 1 for a plane, 4 for a channel of a vec4 plane.
-float interpolate(uint src, uint stride, ivec2 size, float scale, ivec2 p) {
+struct Bilinear {
+    uint i00, i01, i10, i11;  // the four source pixels: row y0 or y1, column x0 or x1
+    float wx, wy;
+};
+
+Bilinear bilinear(ivec2 size, float scale, ivec2 p) {
     precise float sx = min(float(p.x) * scale, float(size.x - 1));
     precise float sy = min(float(p.y) * scale, float(size.y - 1));
     const int x0 = int(sx), y0 = int(sy);
     const int x1 = min(x0 + 1, size.x - 1), y1 = min(y0 + 1, size.y - 1);
     precise float wx = sx - float(x0);
     precise float wy = sy - float(y0);
-    const float a = ld(src + stride * uint(y0 * size.x + x0)), b = ld(src + stride * uint(y0 * size.x + x1));
-    const float c = ld(src + stride * uint(y1 * size.x + x0)), d = ld(src + stride * uint(y1 * size.x + x1));
-    precise float top = a + wx * (b - a);
-    precise float bottom = c + wx * (d - c);
-    precise float v = top + wy * (bottom - top);
+    return Bilinear(uint(y0 * size.x + x0), uint(y0 * size.x + x1), uint(y1 * size.x + x0), uint(y1 * size.x + x1), wx, wy);
+}
+
+// Of a plane of floats.
+float interpolate(uint src, ivec2 size, float scale, ivec2 p) {
+    const Bilinear b = bilinear(size, scale, p);
+    const float v00 = ld(src + b.i00), v01 = ld(src + b.i01), v10 = ld(src + b.i10), v11 = ld(src + b.i11);
+    precise float top = v00 + b.wx * (v01 - v00);
+    precise float bottom = v10 + b.wx * (v11 - v10);
+    precise float v = top + b.wy * (bottom - top);
+    return v;
+}
+
+// Of a plane of vec4s, the four channels at once.
+vec4 interpolate4(uint src, ivec2 size, float scale, ivec2 p) {
+    const Bilinear b = bilinear(size, scale, p);
+    const vec4 v00 = ld4(src + 4u * b.i00), v01 = ld4(src + 4u * b.i01), v10 = ld4(src + 4u * b.i10), v11 = ld4(src + 4u * b.i11);
+    precise vec4 top = v00 + b.wx * (v01 - v00);
+    precise vec4 bottom = v10 + b.wx * (v11 - v10);
+    precise vec4 v = top + b.wy * (bottom - top);
     return v;
 }

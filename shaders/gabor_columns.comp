@@ -11,12 +11,11 @@
 layout(local_size_x = 16, local_size_y = 16) in;
 layout(push_constant) uniform Params {
     uint rows;  // the row-filtered planes (gabor.glsl)
-    uint dst;   // one energy plane per θ
+    uint dst;   // the energies: a vec4 plane per group of four θ
     uvec2 size;
     uint taps;
     int radius;
     uint groups;
-    uint orientations;
 } pc;
 
 void main() {
@@ -41,6 +40,5 @@ void main() {
     }
     precise vec4 even = re - dc;
     precise vec4 energy = sqrt(even * even + im * im);
-    for (uint lane = 0u; lane < 4u && 4u * group + lane < pc.orientations; ++lane)
-        st(pc.dst + (4u * group + lane) * n + i, energy[lane]);
+    st4(pc.dst + 4u * (group * n + i), energy);
 }

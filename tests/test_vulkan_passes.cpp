@@ -92,7 +92,14 @@ protected:
         cv::cvtColor(engine_->plane(layout().pyramid[level], layout().sizes[level], CV_32FC4), bgr, cv::COLOR_BGRA2BGR);
         return bgr;
     }
-    cv::Mat gabor(int level, int theta) const { return plane(layout().gabor[level] + theta * layout().plane_words(level), level); }
+    // θ's energy plane, from its group's vec4 plane.
+    cv::Mat gabor(int level, int theta) const {
+        cv::Mat energy;
+        cv::extractChannel(engine_->plane(layout().gabor[level] + 4 * (theta / 4) * layout().plane_words(level),
+                                          layout().sizes[level], CV_32FC4),
+                           energy, theta % 4);
+        return energy;
+    }
     int center_of(int k) const { return layout().pairs[k % layout().pairs.size()].center; }
     cv::Mat map_plane(uint32_t offset) const { return plane(offset, layout().map_level); }
 

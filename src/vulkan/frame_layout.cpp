@@ -31,7 +31,7 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     gabor.assign(levels, 0);
     for (int l = first_gabor_level; l < levels; ++l) {
         gabor_rows[l] = take((8 * orientation_groups + 1) * plane_words(l));
-        gabor[l] = take(orientations * plane_words(l));
+        gabor[l] = take(4 * orientation_groups * plane_words(l));
     }
     const uint32_t map_words = plane_words(map_level);
     for (int k = 0; k < feature_count; ++k)

@@ -40,7 +40,7 @@ struct FrameLayout {
 
     std::vector<uint32_t> pyramid;  // per level: a plane of vec4s (I, RG, BY, 0)
     std::vector<uint32_t> gabor_rows;  // per level from first_gabor_level: shaders/gabor.glsl's planes
-    std::vector<uint32_t> gabor;       // per level from first_gabor_level: one plane per θ
+    std::vector<uint32_t> gabor;       // per level from first_gabor_level: a vec4 plane per group of four θ
     std::vector<uint32_t> normalised;
     uint32_t orientation_sums = 0;  // one plane per θ at the map level
     uint32_t saliency_scratch = 0;  // three planes

@@ -48,20 +48,20 @@ struct GaborColumnsParams {  // shaders/gabor_columns.comp
     alignas(8) glm::uvec2 size;
     uint32_t taps;
     int32_t radius;
-    uint32_t groups, orientations;
+    uint32_t groups;
 };
 static_assert(offsetof(GaborColumnsParams, size) == 8 && offsetof(GaborColumnsParams, taps) == 16 &&
-              offsetof(GaborColumnsParams, orientations) == 28);
+              offsetof(GaborColumnsParams, groups) == 24);
 
 struct CenterSurroundParams {  // shaders/center_surround.comp
     uint32_t center_colour, surround_colour, center_orientation, surround_orientation;
     alignas(8) glm::uvec2 center_size;
     alignas(8) glm::uvec2 surround_size;
     float scale;
-    uint32_t feature_table, pair, pairs;
+    uint32_t feature_table, pair, pairs, orientations;
 };
 static_assert(offsetof(CenterSurroundParams, center_size) == 16 && offsetof(CenterSurroundParams, surround_size) == 24 &&
-              offsetof(CenterSurroundParams, scale) == 32 && offsetof(CenterSurroundParams, pairs) == 44);
+              offsetof(CenterSurroundParams, scale) == 32 && offsetof(CenterSurroundParams, orientations) == 48);
 
 struct NormalizeMapsParams {  // shaders/normalize.comp
     uint32_t feature_table;

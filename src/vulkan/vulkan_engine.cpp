@@ -169,21 +169,21 @@ void VulkanEngine::record() {
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::gabor_columns,
-                   GaborColumnsParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups, orientations},
+                   GaborColumnsParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups},
                    groups(size.width, tile), groups(size.height, tile), theta_groups);
     }
     r.pass_barrier();
 
     timer_.record_end_of(r.commands(), Pass::gabor);
 
-    // 4. center_surround: one dispatch per (c, s) pair, its 3 + θ maps in z.
+    // 4. center_surround: one dispatch per (c, s) pair, its maps four at a time in z.
     const auto pairs = static_cast<uint32_t>(l.pairs.size());
     for (uint32_t p = 0; p < pairs; ++p) {
         const auto [c, s] = l.pairs[p];
         const CenterSurroundParams params{l.pyramid[c], l.pyramid[s], l.gabor[c], l.gabor[s], extent(l.sizes[c]),
-                                          extent(l.sizes[s]), std::ldexp(1.0f, c - s), l.feature_table, p, pairs};
+                                          extent(l.sizes[s]), std::ldexp(1.0f, c - s), l.feature_table, p, pairs, orientations};
         r.dispatch(Kernel::center_surround, params, groups(l.sizes[c].width, tile), groups(l.sizes[c].height, tile),
-                   3 + orientations);
+                   1 + theta_groups);
     }
     r.pass_barrier();
 
