@@ -1,8 +1,7 @@
 // N(·) of src/cpu/normalize.cpp by one workgroup of normalize_group_size invocations, with the
 // reductions (min, max, the sum, count and largest of the local maxima) in shared memory.
 // Include after common.glsl; the including shader declares local_size_x = normalize_group_size.
-const int normalize_group_side = 16;  // the group also works as a 16 × 16 square
-const uint normalize_group_size = uint(normalize_group_side * normalize_group_side);
+const uint normalize_group_size = 256u;
 
 // NormalizeConfig (src/vulkan/push_constants.hpp mirrors it).
 struct NormalizeParams {
@@ -59,15 +58,15 @@ void sync_arena() {
     barrier();
 }
 
-// ≥ each of its 8 neighbours; outside the map there are none (−∞).
-bool is_local_max(uint map, int w, int h, int x, int y, float v) {
-    for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = x + dx, ny = y + dy;
-            if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
-            if (v < ld(map + uint(ny * w + nx))) return false;
-        }
-    return true;
+// The local-maximum scan: each invocation walks a strip of this many columns down the map, with
+// the rows above, at and below in registers, so that a pixel costs 1.5 reads instead of 9.
+const int strip = 4;
+
+// Row y of the strip from column x0, with one column either side; a column outside the map is
+// replaced by the clamped one, which is the pixel itself or another neighbour, so that comparing
+// with it changes nothing.
+void load_strip_row(uint map, int w, int x0, int y, out float row[strip + 2]) {
+    for (int j = 0; j < strip + 2; ++j) row[j] = ld(map + uint(y * w + clamp(x0 - 1 + j, 0, w - 1)));
 }
 
 // src may equal dst (in place).
@@ -95,17 +94,29 @@ void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams 
     const float threshold = params.local_max_threshold * M;
     float sum = 0.0, largest = 0.0;
     uint count = 0u;
-    // The group as a square over the map, so that no pixel needs a division for its x and y.
-    const int side = normalize_group_side, w = int(width), h = int(height);
-    for (int y = int(l) / side; y < h; y += side)
-        for (int x = int(l) % side; x < w; x += side) {
-            const float v = ld(src + uint(y * w + x));
-            precise float value = (v - lo) * scale;
-            if (value < threshold || !is_local_max(src, w, h, x, y, v)) continue;
-            sum += value;
-            largest = max(largest, value);
-            ++count;
+    // A local maximum is ≥ each of its 8 neighbours; outside the map there are none (rows clamp
+    // like the columns of load_strip_row).
+    const int w = int(width), h = int(height);
+    for (int x0 = int(l) * strip; x0 < w; x0 += int(normalize_group_size) * strip) {
+        float above[strip + 2], row[strip + 2], below[strip + 2];
+        load_strip_row(src, w, x0, 0, row);
+        above = row;
+        for (int y = 0; y < h; ++y) {
+            load_strip_row(src, w, x0, min(y + 1, h - 1), below);
+            for (int k = 0; k < strip && x0 + k < w; ++k) {
+                const float v = row[k + 1];
+                precise float value = (v - lo) * scale;
+                const float neighbours = max(max(max(above[k], above[k + 1]), max(above[k + 2], row[k])),
+                                             max(max(row[k + 2], below[k]), max(below[k + 1], below[k + 2])));
+                if (value < threshold || v < neighbours) continue;
+                sum += value;
+                largest = max(largest, value);
+                ++count;
+            }
+            above = row;
+            row = below;
         }
+    }
     reduce_maxima(sum, largest, count);
     const float m_bar = count > 1u ? (sum - largest) / float(count - 1u) : 0.0;
     precise float factor = (M - m_bar) * (M - m_bar);
