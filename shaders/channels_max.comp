@@ -1,6 +1,7 @@
 #version 450
 // channels, stage 1: max(r + g + b) over the frame, for the hue threshold relative to max(I).
-// A grid-stride loop per invocation, a tree in shared memory per workgroup, one atomicMax each.
+// A grid-stride loop over quads of pixels per invocation, a tree in shared memory per workgroup,
+// one atomicMax each.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 #include "frame.glsl"
@@ -16,9 +17,10 @@ shared uint partial[256];
 void main() {
     uint best = 0u;
     const uint stride = gl_NumWorkGroups.x * 256u;
-    for (uint p = gl_GlobalInvocationID.x; p < pc.pixels; p += stride) {
-        const uvec3 bgr = frame_pixel(pc.frame, p);
-        best = max(best, bgr.x + bgr.y + bgr.z);
+    for (uint q = gl_GlobalInvocationID.x; 4u * q < pc.pixels; q += stride) {
+        uvec3 bgr[4];
+        frame_quad(pc.frame, q, bgr);
+        for (uint k = 0u; k < 4u && 4u * q + k < pc.pixels; ++k) best = max(best, bgr[k].x + bgr[k].y + bgr[k].z);
     }
     const uint l = gl_LocalInvocationIndex;
     partial[l] = best;

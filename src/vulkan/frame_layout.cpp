@@ -22,7 +22,7 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     feature_table = take(entry_words * feature_count);
     orientation_groups = (orientations + 3) / 4;
     gabor_taps = take(gabor_tap_words * orientation_groups * (config.gabor.size / 2 + 1));
-    frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
+    frame = take(3 * ((static_cast<uint32_t>(input.area()) + 3) / 4));  // whole quads of pixels (shaders/frame.glsl)
     upload_end = next;
 
     const int levels = static_cast<int>(sizes.size());

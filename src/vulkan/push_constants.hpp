@@ -20,11 +20,10 @@ struct ChannelsMaxParams {  // shaders/channels_max.comp
 static_assert(sizeof(ChannelsMaxParams) == 8);
 
 struct ChannelsParams {  // shaders/channels.comp
-    uint32_t frame, out_plane;
-    alignas(8) glm::uvec2 size;
+    uint32_t frame, out_plane, pixels;
     float intensity_threshold;
 };
-static_assert(offsetof(ChannelsParams, size) == 8 && offsetof(ChannelsParams, intensity_threshold) == 16);
+static_assert(offsetof(ChannelsParams, intensity_threshold) == 12);
 
 struct PyrDownParams {  // shaders/pyr_down.comp
     uint32_t src, dst;

@@ -140,8 +140,8 @@ void VulkanEngine::record() {
     r.dispatch(Kernel::channels_max, ChannelsMaxParams{l.frame, pixels},
                std::min(groups(pixels, reduction_group), max_reduction_groups));
     r.pass_barrier();
-    r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], extent(input), config_.channels.intensity_threshold},
-               groups(input.width, tile), groups(input.height, tile));
+    r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], pixels, config_.channels.intensity_threshold},
+               groups(groups(pixels, 4), reduction_group));
     r.pass_barrier();
 
     timer_.record_end_of(r.commands(), Pass::channels);
