@@ -14,22 +14,33 @@ layout(push_constant) uniform Params {
 } pc;
 
 void main() {
-    const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
+    // A 2 × 2 block of outputs: their 5 × 5 footprints overlap in 7 × 7 source pixels.
+    const ivec2 p0 = 2 * ivec2(gl_GlobalInvocationID.xy);
     const ivec2 ss = ivec2(pc.src_size), ds = ivec2(pc.dst_size);
-    if (p.x >= ds.x || p.y >= ds.y) return;
-    uint cols[5];
-    uint row_starts[5];  // in pixels
-    for (int k = 0; k < 5; ++k) {
-        cols[k] = uint(reflect101(2 * p.x + k - 2, ss.x));
-        row_starts[k] = uint(reflect101(2 * p.y + k - 2, ss.y) * ss.x);
+    if (p0.x >= ds.x || p0.y >= ds.y) return;
+    uint cols[7];
+    uint row_starts[7];  // in pixels
+    for (int k = 0; k < 7; ++k) {
+        cols[k] = uint(reflect101(2 * p0.x + k - 2, ss.x));
+        row_starts[k] = uint(reflect101(2 * p0.y + k - 2, ss.y) * ss.x);
     }
-    vec4 rows[5];
-    for (int k = 0; k < 5; ++k) {
+    vec4 rows[2][7];  // per output column, the seven source rows filtered along x
+    for (int k = 0; k < 7; ++k) {
         const uint row = pc.src + 4u * row_starts[k];
-        precise vec4 r = ld4(row + 4u * cols[2]) * 6.0 + (ld4(row + 4u * cols[1]) + ld4(row + 4u * cols[3])) * 4.0 +
-                         ld4(row + 4u * cols[0]) + ld4(row + 4u * cols[4]);
-        rows[k] = r;
+        vec4 v[7];
+        for (int j = 0; j < 7; ++j) v[j] = ld4(row + 4u * cols[j]);
+        for (int o = 0; o < 2; ++o) {
+            precise vec4 r = v[2 * o + 2] * 6.0 + (v[2 * o + 1] + v[2 * o + 3]) * 4.0 + v[2 * o] + v[2 * o + 4];
+            rows[o][k] = r;
+        }
     }
-    precise vec4 v = (rows[2] * 6.0 + (rows[1] + rows[3]) * 4.0 + rows[0] + rows[4]) * (1.0 / 256.0);
-    st4(pc.dst + 4u * uint(p.y * ds.x + p.x), v);
+    for (int oy = 0; oy < 2; ++oy)
+        for (int ox = 0; ox < 2; ++ox) {
+            const ivec2 p = p0 + ivec2(ox, oy);
+            if (p.x >= ds.x || p.y >= ds.y) continue;
+            const int k = 2 * oy;
+            precise vec4 v = (rows[ox][k + 2] * 6.0 + (rows[ox][k + 1] + rows[ox][k + 3]) * 4.0 + rows[ox][k] + rows[ox][k + 4]) *
+                             (1.0 / 256.0);
+            st4(pc.dst + 4u * uint(p.y * ds.x + p.x), v);
+        }
 }

@@ -150,7 +150,7 @@ void VulkanEngine::record() {
     for (int level = 1; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
-                   groups(size.width, tile), groups(size.height, tile));
+                   groups(groups(size.width, 2), tile), groups(groups(size.height, 2), tile));  // 2 × 2 pixels each
         r.pass_barrier();
     }
 
