@@ -16,9 +16,23 @@ layout(set = 0, binding = 3) uniform usamplerBuffer arena_quads;
 const uint max_sum_word = 0u;  // max(r + g + b) over the frame, 8-bit units (atomicMax)
 const uint primed_word = 1u;   // 1 when a previous frame's beliefs exist
 
-// The feature table: 8 words per feature map (mirrored by src/vulkan/frame_layout.hpp).
+// The feature table: 8 words per feature map (mirrored by src/vulkan/frame_layout.hpp); the
+// normalize pass writes the map's N(·) into the last three.
 const uint entry_words = 8u;
-const uint entry_raw = 0u, entry_normalised = 1u, entry_width = 2u, entry_height = 3u, entry_level = 4u;
+const uint entry_raw = 0u, entry_width = 1u, entry_height = 2u, entry_level = 3u, entry_lo = 4u, entry_scale = 5u,
+           entry_factor = 6u;
+
+// N(·) of a map as an affine map of its values: N(v) = ((v − lo)·scale)·factor, in
+// src/cpu/normalize.cpp's order of operations; all three are 0 for a flat map.
+struct Normalisation {
+    float lo, scale, factor;
+};
+
+float apply(Normalisation N, float v) {
+    precise float value = (v - N.lo) * N.scale;
+    precise float result = value * N.factor;
+    return result;
+}
 
 uint ldu(uint i) { return texelFetch(arena_words, int(i)).x; }
 float ld(uint i) { return uintBitsToFloat(ldu(i)); }
@@ -50,16 +64,6 @@ Bilinear bilinear(ivec2 size, float scale, ivec2 p) {
     precise float wx = sx - float(x0);
     precise float wy = sy - float(y0);
     return Bilinear(uint(y0 * size.x + x0), uint(y0 * size.x + x1), uint(y1 * size.x + x0), uint(y1 * size.x + x1), wx, wy);
-}
-
-// Of a plane of floats.
-float interpolate(uint src, ivec2 size, float scale, ivec2 p) {
-    const Bilinear b = bilinear(size, scale, p);
-    const float v00 = ld(src + b.i00), v01 = ld(src + b.i01), v10 = ld(src + b.i10), v11 = ld(src + b.i11);
-    precise float top = v00 + b.wx * (v01 - v00);
-    precise float bottom = v10 + b.wx * (v11 - v10);
-    precise float v = top + b.wy * (bottom - top);
-    return v;
 }
 
 // Of a plane of vec4s, the four channels at once.

@@ -69,8 +69,8 @@ void load_strip_row(uint map, int w, int x0, int y, out float row[strip + 2]) {
     for (int j = 0; j < strip + 2; ++j) row[j] = ld(map + uint(y * w + clamp(x0 - 1 + j, 0, w - 1)));
 }
 
-// src may equal dst (in place).
-void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams params) {
+// N(·) of the map at src (every invocation of the group calls it and gets the result).
+Normalisation normalisation(uint src, uint width, uint height, NormalizeParams params) {
     const float M = params.M;
     const uint n = width * height, l = gl_LocalInvocationIndex;
     float lo = 1.0 / 0.0, hi = -1.0 / 0.0;
@@ -82,14 +82,9 @@ void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams 
     const vec2 range = reduce_min_max(lo, hi);
     lo = range.x;
     hi = range.y;
-    if (!(hi > lo) || hi - lo < params.flat_range) {  // uniform over the workgroup
-        for (uint i = l; i < n; i += normalize_group_size) st(dst + i, 0.0);
-        sync_arena();
-        return;
-    }
+    if (!(hi > lo) || hi - lo < params.flat_range) return Normalisation(0.0, 0.0, 0.0);  // uniform over the group
     // Subtract first, then scale: the minimum becomes exactly 0. The local maxima are found on
     // src, before scaling, whose rounding could make neighbours equal (src/cpu/normalize.cpp).
-    // src is only read until the reduction is done, so that dst may be src.
     const float scale = M / (hi - lo);
     const float threshold = params.local_max_threshold * M;
     float sum = 0.0, largest = 0.0;
@@ -120,10 +115,13 @@ void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams 
     reduce_maxima(sum, largest, count);
     const float m_bar = count > 1u ? (sum - largest) / float(count - 1u) : 0.0;
     precise float factor = (M - m_bar) * (M - m_bar);
-    for (uint i = l; i < n; i += normalize_group_size) {
-        precise float value = (ld(src + i) - lo) * scale;
-        precise float v = value * factor;
-        st(dst + i, v);
-    }
+    return Normalisation(lo, scale, factor);
+}
+
+// N(·) of the map at src into the plane at dst; dst may be src (src is only read until the
+// reductions are done, then each pixel by the invocation that writes it).
+void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams params) {
+    const Normalisation N = normalisation(src, width, height, params);
+    for (uint i = gl_LocalInvocationIndex; i < width * height; i += normalize_group_size) st(dst + i, apply(N, ld(src + i)));
     sync_arena();
 }

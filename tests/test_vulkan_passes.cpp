@@ -101,6 +101,15 @@ protected:
         return energy;
     }
     int center_of(int k) const { return layout().pairs[k % layout().pairs.size()].center; }
+    // N(·) of feature map k as the device applies it: ((v − lo)·scale)·factor, from its entry.
+    cv::Mat normalised(int k) const {
+        const cv::Mat entry = engine_->plane(layout().feature_table + k * vulkan::entry_words, {vulkan::entry_words, 1});
+        const float lo = entry.at<float>(vulkan::entry_lo), scale = entry.at<float>(vulkan::entry_scale),
+                    factor = entry.at<float>(vulkan::entry_factor);
+        cv::Mat out = plane(layout().features[k], center_of(k)).clone();
+        out.forEach<float>([&](float& v, const int*) { v = ((v - lo) * scale) * factor; });
+        return out;
+    }
     cv::Mat map_plane(uint32_t offset) const { return plane(offset, layout().map_level); }
 
     Config config_;
@@ -157,7 +166,7 @@ TEST_P(VulkanPasses, Normalize) {
     cv::Mat cpu;
     for (int k = 0; k < layout().feature_count; ++k) {
         cpu::normalize(plane(layout().features[k], center_of(k)), config_.normalize, cpu);
-        EXPECT_LE(relative_max_diff(cpu, plane(layout().normalised[k], center_of(k))), normalize_tolerance)
+        EXPECT_LE(relative_max_diff(cpu, normalised(k)), normalize_tolerance)
             << "feature map " << k;
     }
 }
@@ -166,7 +175,7 @@ TEST_P(VulkanPasses, AcrossScaleSum) {
     const int pairs = static_cast<int>(layout().pairs.size());
     const uint32_t n = layout().plane_words(layout().map_level);
     std::vector<cv::Mat> normalised;
-    for (int k = 0; k < layout().feature_count; ++k) normalised.push_back(plane(layout().normalised[k], center_of(k)));
+    for (int k = 0; k < layout().feature_count; ++k) normalised.push_back(this->normalised(k));
     const auto sum = [&](int first, int count) {
         std::vector<cpu::LevelMap> maps;
         for (int k = first; k < first + count; ++k) maps.push_back({&normalised[k], center_of(k)});

@@ -34,8 +34,6 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
         gabor[l] = take(4 * orientation_groups * plane_words(l));
     }
     const uint32_t map_words = plane_words(map_level);
-    for (int k = 0; k < feature_count; ++k)
-        normalised.push_back(take(plane_words(pairs[k % pairs.size()].center)));
     orientation_sums = take(orientations * map_words);
     saliency_scratch = take(3 * map_words);
     n_previous = take(map_words);

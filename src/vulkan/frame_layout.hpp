@@ -16,7 +16,8 @@ namespace saccade::vulkan {
 // Mirrored by shaders/common.glsl.
 inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;  // a multiple of 4
 inline constexpr uint32_t entry_words = 8;
-enum EntryField : uint32_t { entry_raw, entry_normalised, entry_width, entry_height, entry_level };
+// The normalize pass writes the map's N(·) = ((v − lo)·scale)·factor into the last three fields.
+enum EntryField : uint32_t { entry_raw, entry_width, entry_height, entry_level, entry_lo, entry_scale, entry_factor };
 // Per group of four θ and per tap offset j: row cos, row sin, column cos, column sin, column DC
 // (a vec4 each, one θ per lane), then the envelope g(j) (shaders/gabor.glsl).
 inline constexpr uint32_t gabor_tap_words = 24;
@@ -41,7 +42,6 @@ struct FrameLayout {
     std::vector<uint32_t> pyramid;  // per level: a plane of vec4s (I, RG, BY, 0)
     std::vector<uint32_t> gabor_rows;  // per level from first_gabor_level: shaders/gabor.glsl's planes
     std::vector<uint32_t> gabor;       // per level from first_gabor_level: a vec4 plane per group of four θ
-    std::vector<uint32_t> normalised;
     uint32_t orientation_sums = 0;  // one plane per θ at the map level
     uint32_t saliency_scratch = 0;  // three planes
     uint32_t n_previous = 0, alpha = 0, beta = 0;

@@ -103,7 +103,6 @@ void VulkanEngine::write_constants() {
         const int level = l.pairs[k % pairs].center;
         std::fill_n(entry, entry_words, 0u);
         entry[entry_raw] = l.features[k];
-        entry[entry_normalised] = l.normalised[k];
         entry[entry_width] = static_cast<uint32_t>(l.sizes[level].width);
         entry[entry_height] = static_cast<uint32_t>(l.sizes[level].height);
         entry[entry_level] = static_cast<uint32_t>(level);
