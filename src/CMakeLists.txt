@@ -38,6 +38,7 @@ add_library(saccade SHARED
   cpu/across_scale_sum.cpp
   cpu/saliency.cpp
   cpu/surprise.cpp
+  cpu/pass_clock.cpp
   cpu/cpu_engine.cpp
   vulkan/loader.cpp
   vulkan/context.cpp

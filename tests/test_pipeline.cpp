@@ -1,4 +1,6 @@
 // The pipeline object: map shapes and ranges, the 42 feature maps, frame types, sizes, beliefs.
+#include <chrono>
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -56,6 +58,28 @@ TEST(Pipeline, FortyTwoFeatureMapsOnRequest) {
     const std::map<std::string, int> expected{{"I", 6},  {"RG", 6},  {"BY", 6},   {"O0", 6},
                                               {"O45", 6}, {"O90", 6}, {"O135", 6}};
     EXPECT_EQ(per_channel, expected);
+}
+
+// The passes' times are parts of the frame's: together no more than the whole call took.
+TEST(Pipeline, ReportsTheWallTimeOfEveryPass) {
+    Pipeline pipeline(Config{});
+    const cv::Mat frame = sample_image();
+    for (int i = 0; i < 2; ++i) {  // the second frame reuses the names written by the first
+        const auto start = std::chrono::steady_clock::now();
+        const Maps& maps = pipeline.process(frame);
+        const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        std::vector<std::string> names;
+        double sum = 0;
+        for (const PassTime& t : maps.pass_times) {
+            names.push_back(t.pass);
+            EXPECT_GE(t.ms, 0.0) << t.pass;
+            sum += t.ms;
+        }
+        EXPECT_EQ(names, (std::vector<std::string>{"channels", "pyr_down", "gabor", "center_surround", "normalize",
+                                                   "across_scale_sum", "saliency", "surprise"}));
+        EXPECT_GT(sum, 0.0);
+        EXPECT_LE(sum, frame_ms);
+    }
 }
 
 TEST(Pipeline, OddFrameSizes) {

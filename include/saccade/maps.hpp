@@ -20,7 +20,9 @@ struct FeatureMap {
     cv::Mat map;       // CV_32F
 };
 
-// The device time of one pass of the pass table for the last frame (Vulkan timestamp queries).
+// The time of one pass of the pass table for the last frame: device time from timestamp queries
+// on the Vulkan backend, wall time on the CPU backend (where passes share a parallel region, its
+// time split between them by their share of the threads' time).
 struct PassTime {
     std::string pass;  // the pass table's name: "channels", "pyr_down", ...
     double ms = 0;
@@ -37,8 +39,8 @@ struct Maps {
     cv::Size input_size;                             // the frame these maps come from
     int map_level = 0;
     long frame_index = 0;                            // counts from 0 since construction or reset()
-    // Per-pass device times, in pass-table order: Vulkan backend on a device with timestamps
-    // only; empty otherwise.
+    // Per-pass times, in pass-table order: always on the CPU backend; on the Vulkan backend on a
+    // device with timestamps only, empty otherwise.
     std::vector<PassTime> pass_times;
 
     const cv::Mat& operator[](Feature f) const { return conspicuity[static_cast<int>(f)]; }

@@ -1,8 +1,11 @@
 // The CPU reference backend: the pass table run in order on one frame, every buffer allocated
 // once per frame size (Workspace) and reused, the independent maps of a pass spread over
-// OpenCV's thread pool.
+// OpenCV's thread pool. Each pass's wall time goes to Maps::pass_times (cpu/pass_clock.hpp).
+#include <algorithm>
+
 #include <opencv2/core/utility.hpp>
 
+#include "cpu/pass_clock.hpp"
 #include "cpu/passes.hpp"
 #include "engine.hpp"
 #include "feature_maps.hpp"
@@ -23,9 +26,11 @@ public:
         if (bgr.size() != maps_.input_size) allocate(bgr.size());
         build_pyramids(bgr);
         feature_maps();
-        conspicuity_maps();
-        cpu::saliency(maps_.conspicuity, config_.weights, config_.normalize, maps_.saliency, scratch_);
-        cpu::surprise(maps_.saliency, config_.surprise, beliefs_, maps_.surprise);
+        clock_.time(Pass::across_scale_sum, [&] { conspicuity_maps(); });
+        clock_.time(Pass::saliency,
+                    [&] { cpu::saliency(maps_.conspicuity, config_.weights, config_.normalize, maps_.saliency, scratch_); });
+        clock_.time(Pass::surprise, [&] { cpu::surprise(maps_.saliency, config_.surprise, beliefs_, maps_.surprise); });
+        clock_.finish(maps_.pass_times);
         maps_.frame_index = frame_index_++;
         return maps_;
     }
@@ -58,6 +63,7 @@ private:
         orientation_sums_.assign(orientations, {});
         make_sum_inputs();
         make_jobs();
+        clock_.resize_jobs(std::max(pyramid_jobs_.size(), orientation_jobs_.size()));
         beliefs_ = {};
         frame_index_ = 0;
         maps_ = {};
@@ -71,49 +77,67 @@ private:
     // center–surround reads; with the Gabor maps, the colour half of passes 4–5, which reads only
     // the pyramid too: one pool region for both, the largest jobs first.
     void build_pyramids(const cv::Mat& bgr) {
-        cpu::channels(bgr, config_.channels, pyramid_[0]);
-        for (std::size_t level = 1; level < pyramid_.size(); ++level) cpu::pyr_down(pyramid_[level - 1], pyramid_[level]);
-        for (std::size_t level = first_center(); level < pyramid_.size(); ++level)
-            cv::extractChannel(pyramid_[level], intensity_[level], 0);
+        clock_.time(Pass::channels, [&] { cpu::channels(bgr, config_.channels, pyramid_[0]); });
+        clock_.time(Pass::pyr_down, [&] {
+            for (std::size_t level = 1; level < pyramid_.size(); ++level) cpu::pyr_down(pyramid_[level - 1], pyramid_[level]);
+        });
+        clock_.time(Pass::gabor, [&] {  // Gabor's input
+            for (std::size_t level = first_center(); level < pyramid_.size(); ++level)
+                cv::extractChannel(pyramid_[level], intensity_[level], 0);
+        });
         const int orientations = config_.gabor.orientations;
-        cv::parallel_for_(cv::Range(0, static_cast<int>(pyramid_jobs_.size())), [&](const cv::Range& range) {
-            for (int job = range.start; job < range.end; ++job) {
-                const auto [colour, index, level] = pyramid_jobs_[job];
-                if (colour) {
-                    colour_features(index);
-                } else {
-                    const int theta = index;
-                    cpu::gabor(intensity_[level], kernels_, theta, orientation_[theta][level],
-                               gabor_scratch_[(level - first_center()) * orientations + theta]);
+        clock_.time_region([&] {
+            cv::parallel_for_(cv::Range(0, static_cast<int>(pyramid_jobs_.size())), [&](const cv::Range& range) {
+                for (int job = range.start; job < range.end; ++job) {
+                    const auto [colour, index, level] = pyramid_jobs_[job];
+                    if (colour) {
+                        colour_features(job, index);
+                    } else {
+                        const int theta = index;
+                        clock_.time_job(job, Pass::gabor, [&] {
+                            cpu::gabor(intensity_[level], kernels_, theta, orientation_[theta][level],
+                                       gabor_scratch_[(level - first_center()) * orientations + theta]);
+                        });
+                    }
                 }
-            }
+            });
         });
     }
 
     // Passes 4–5 for pair p of the colour channels: |(I,RG,BY)(c) ⊖ (I,RG,BY)(s)|, split into the
-    // I, RG and BY feature maps, and their N(·).
-    void colour_features(int p) {
+    // I, RG and BY feature maps, and their N(·); `job` is its slot in the pass clock.
+    void colour_features(std::size_t job, int p) {
         const auto [c, s] = pairs_[p];
-        cpu::center_surround(pyramid_[c], pyramid_[s], s - c, colour_differences_[p], feature_scratch_[p]);
-        for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch) {
-            const std::size_t k = ch * pairs_.size() + p;
-            cv::extractChannel(colour_differences_[p], features_[k].map, static_cast<int>(ch));
-            cpu::normalize(features_[k].map, config_.normalize, normalised_[k]);
-        }
+        clock_.time_job(job, Pass::center_surround, [&] {
+            cpu::center_surround(pyramid_[c], pyramid_[s], s - c, colour_differences_[p], feature_scratch_[p]);
+            for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch)
+                cv::extractChannel(colour_differences_[p], features_[ch * pairs_.size() + p].map, static_cast<int>(ch));
+        });
+        clock_.time_job(job, Pass::normalize, [&] {
+            for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch) {
+                const std::size_t k = ch * pairs_.size() + p;
+                cpu::normalize(features_[k].map, config_.normalize, normalised_[k]);
+            }
+        });
     }
 
     // Passes 4–5 for the orientations: the 24 center–surround maps of the Gabor energy and their
     // N(·), the largest (lowest center level) first.
     void feature_maps() {
         const std::size_t colour_maps = pairs_.size() * colour_channel_names.size();
-        cv::parallel_for_(cv::Range(0, static_cast<int>(orientation_jobs_.size())), [&](const cv::Range& range) {
-            for (int job = range.start; job < range.end; ++job) {
-                const std::size_t k = orientation_jobs_[job];
-                const int theta = static_cast<int>((k - colour_maps) / pairs_.size());
-                const auto [c, s] = pairs_[(k - colour_maps) % pairs_.size()];
-                cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, features_[k].map, feature_scratch_[k]);
-                cpu::normalize(features_[k].map, config_.normalize, normalised_[k]);
-            }
+        clock_.time_region([&] {
+            cv::parallel_for_(cv::Range(0, static_cast<int>(orientation_jobs_.size())), [&](const cv::Range& range) {
+                for (int job = range.start; job < range.end; ++job) {
+                    const std::size_t k = orientation_jobs_[job];
+                    const int theta = static_cast<int>((k - colour_maps) / pairs_.size());
+                    const auto [c, s] = pairs_[(k - colour_maps) % pairs_.size()];
+                    clock_.time_job(job, Pass::center_surround, [&] {
+                        cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, features_[k].map,
+                                             feature_scratch_[k]);
+                    });
+                    clock_.time_job(job, Pass::normalize, [&] { cpu::normalize(features_[k].map, config_.normalize, normalised_[k]); });
+                }
+            });
         });
     }
 
@@ -202,6 +226,7 @@ private:
     std::vector<cv::Mat> sum_scratch_;                    // [job]
     cv::Mat scratch_;
     cpu::SurpriseState beliefs_;
+    cpu::PassClock clock_;
     Maps maps_;
     long frame_index_ = 0;
 };

@@ -1,0 +1,16 @@
+#include "cpu/pass_clock.hpp"
+
+#include <string>
+
+namespace saccade::cpu {
+
+void PassClock::finish(std::vector<PassTime>& times) {
+    if (times.size() != all_passes.size()) {
+        times.clear();
+        for (Pass pass : all_passes) times.push_back({std::string(pass_name(pass)), 0});
+    }
+    for (std::size_t p = 0; p < all_passes.size(); ++p) times[p].ms = ms_[p];
+    ms_.fill(0);
+}
+
+}  // namespace saccade::cpu
