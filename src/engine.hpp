@@ -1,5 +1,6 @@
 #pragma once
 // What a backend implements behind saccade::Pipeline: passes 1–8 on one 8-bit BGR frame.
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ public:
     // bgr: CV_8UC3 of at least config.min_frame_side() on each side (checked by the Pipeline).
     virtual const Maps& process(const cv::Mat& bgr) = 0;
     virtual void reset() = 0;
+    // The device memory that the frame's planes take; the CPU engine holds none.
+    virtual std::size_t device_memory_bytes() const { return 0; }
 };
 
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options);

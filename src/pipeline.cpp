@@ -63,6 +63,7 @@ const Maps& Pipeline::process(const cv::Mat& frame) {
 }
 
 void Pipeline::reset() { impl_->chosen.engine->reset(); }
+std::size_t Pipeline::device_memory_bytes() const { return impl_->chosen.engine->device_memory_bytes(); }
 Backend Pipeline::backend() const { return impl_->chosen.backend; }
 const std::string& Pipeline::notice() const { return impl_->chosen.notice; }
 const Config& Pipeline::config() const { return impl_->config; }

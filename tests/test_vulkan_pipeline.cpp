@@ -215,6 +215,18 @@ TEST_F(VulkanPipeline, ReportsTheDeviceTimeOfEveryPass) {
     }
 }
 
+TEST_F(VulkanPipeline, StatesTheDeviceMemoryOfAStream) {
+    Pipeline gpu(Config{}, Backend::vulkan), cpu(Config{}, Backend::cpu);
+    EXPECT_EQ(gpu.device_memory_bytes(), 0u) << "allocated at the first frame";
+    gpu.process(sample("fruits.jpg", {333, 257}));
+    const std::size_t small = gpu.device_memory_bytes();
+    EXPECT_GT(small, 333u * 257u * 3u * 4u) << "at least the float (I, RG, BY) planes of level 0";
+    gpu.process(sample("fruits.jpg", {640, 480}));
+    EXPECT_GT(gpu.device_memory_bytes(), small);
+    cpu.process(sample("fruits.jpg", {640, 480}));
+    EXPECT_EQ(cpu.device_memory_bytes(), 0u);
+}
+
 TEST_F(VulkanPipeline, BadInputThrows) {
     Pipeline gpu(Config{}, Backend::vulkan);
     EXPECT_THROW(gpu.process(cv::Mat()), Error);

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ public:
     // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
     const Maps& process(const cv::Mat& frame);
     void reset();  // forget the surprise beliefs: the next frame is a first frame
+    // The device memory this stream holds for its frame size: the Vulkan backend's arena (every
+    // plane of a frame), allocated at the first frame of each size; 0 before it and on the CPU.
+    std::size_t device_memory_bytes() const;
     Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
     // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
     const std::string& notice() const;

@@ -18,6 +18,7 @@ public:
     VulkanEngine(const Config& config, const PipelineOptions& options);
     const Maps& process(const cv::Mat& bgr) override;
     void reset() override;
+    std::size_t device_memory_bytes() const override { return arena_ ? std::size_t{arena_->words()} * 4 : 0; }
 
     // process() in two halves around the submission, for a batch of engines on one device that
     // goes to it in one submission: stage() uploads the frame, collect() finishes the frame
