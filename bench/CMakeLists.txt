@@ -6,3 +6,7 @@ target_compile_definitions(saccade_bench_passes PRIVATE SACCADE_DATA_DIR="${SACC
 add_executable(saccade_bench_detection bench_detection.cpp)
 target_link_libraries(saccade_bench_detection PRIVATE saccade_host benchmark::benchmark opencv_videoio)
 target_compile_definitions(saccade_bench_detection PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
+
+add_executable(saccade_bench_each_pass bench_each_pass.cpp)
+target_link_libraries(saccade_bench_each_pass PRIVATE saccade_pass_runner benchmark::benchmark opencv_videoio)
+target_compile_definitions(saccade_bench_each_pass PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")

@@ -14,6 +14,7 @@
 #include "detection/cascade_detector.hpp"
 #include "foa.hpp"
 #include "host_config.hpp"
+#include "sample_data.hpp"
 
 namespace {
 
@@ -31,8 +32,7 @@ std::optional<saccade::Detection> face_in(saccade::CascadeDetector& detector, co
 }
 
 std::vector<cv::Mat> sample_frames(int count) {
-    const char* env = std::getenv("SACCADE_DATA");
-    const auto path = std::filesystem::path(env ? env : SACCADE_DATA_DIR) / "Megamind.avi";
+    const auto path = sample_file("Megamind.avi");
     cv::VideoCapture video(path.string());
     if (!video.isOpened()) throw std::runtime_error("cannot open " + path.string() + ": run scripts/setup");
     std::vector<cv::Mat> frames;

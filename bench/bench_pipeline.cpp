@@ -13,13 +13,13 @@
 #include <opencv2/videoio.hpp>
 
 #include "saccade/saccade.hpp"
+#include "sample_data.hpp"
 
 namespace {
 
 // Real frames: the first frames of vtest.avi scaled to 640×480.
 std::vector<cv::Mat> sample_frames(int count) {
-    const char* env = std::getenv("SACCADE_DATA");
-    const std::filesystem::path video_path = std::filesystem::path(env ? env : SACCADE_DATA_DIR) / "vtest.avi";
+    const std::filesystem::path video_path = sample_file("vtest.avi");
     cv::VideoCapture video(video_path.string());
     if (!video.isOpened()) throw std::runtime_error("cannot open " + video_path.string() + ": run scripts/setup");
     std::vector<cv::Mat> frames;

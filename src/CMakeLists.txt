@@ -65,3 +65,10 @@ set_source_files_properties(${vulkan_sources} PROPERTIES COMPILE_OPTIONS -Wno-mi
 install(TARGETS saccade EXPORT saccadeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Each pass alone on both backends (src/pass_runner.hpp), for the conformance tests and the per-pass
+# benchmarks; not installed.
+add_library(saccade_pass_runner STATIC pass_runner.cpp)
+target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(saccade_pass_runner PUBLIC saccade Vulkan::Headers glm::glm)
+target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)

@@ -1,6 +1,7 @@
 // Conformance of every pass: the CPU reference function against the shader on the same inputs.
 // Each pass's inputs are the Vulkan backend's own planes of the frame before it, downloaded from
-// the arena, so that a pass is judged alone and differences do not accumulate.
+// the arena, so that a pass is judged alone and differences do not accumulate (src/pass_runner.hpp,
+// which the per-pass benchmarks time too).
 //
 // Tolerances, as max |CPU − Vulkan| over the range of the CPU map:
 //   channels, pyr_down, center_surround, across_scale_sum: 1e-6 — the same float operations
@@ -11,11 +12,14 @@
 //   normalize, saliency: 1e-4 — the CPU sums the local maxima in double, the shader in float
 //     over a tree; the factor (M − m̄)² carries that rounding to every pixel.
 //   surprise: 1e-4 — lnΓ and ψ in float (Lanczos and the asymptotic series) against glibc's.
+#include <functional>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "cpu/passes.hpp"
+#include "pass_runner.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
 #include "vulkan/vulkan_engine.hpp"
@@ -23,8 +27,6 @@
 
 namespace saccade {
 namespace {
-
-using test::relative_max_diff;
 
 constexpr double exact_tolerance = 1e-6, gabor_tolerance = 1e-5, normalize_tolerance = 1e-4, surprise_tolerance = 1e-4;
 
@@ -72,118 +74,53 @@ class VulkanPasses : public test::VulkanTest, public testing::WithParamInterface
 protected:
     void SetUp() override {
         VulkanTest::SetUp();
-        frame_ = GetParam().image == "synthetic" ? synthetic_image(GetParam().size) : sample_image(GetParam().image, GetParam().size);
-        engine_ = std::make_unique<vulkan::VulkanEngine>(config_, PipelineOptions{.keep_features = true});
-        engine_->process(frame_);
-        engine_->download_all();
+        const cv::Mat frame =
+            GetParam().image == "synthetic" ? synthetic_image(GetParam().size) : sample_image(GetParam().image, GetParam().size);
+        runner_ = std::make_unique<PassRunner>(config_, frame);
     }
 
-    const vulkan::FrameLayout& layout() const { return engine_->layout(); }
-    cv::Mat plane(uint32_t offset, int level) const { return engine_->plane(offset, layout().sizes[level]); }
-    // Pyramid level `level` as the CPU holds it: CV_32FC3 (I, RG, BY).
-    cv::Mat pyramid(int level) const {
-        const uint32_t n = layout().plane_words(level);
-        cv::Mat merged;
-        cv::merge(std::vector<cv::Mat>{plane(layout().pyramid[level], level), plane(layout().pyramid[level] + n, level),
-                                       plane(layout().pyramid[level] + 2 * n, level)},
-                  merged);
-        return merged;
+    // Every output of the CPU pass against the Vulkan pass's: max |CPU − Vulkan| ≤ allowed(output).
+    void expect_conformant(Pass pass, const std::function<double(const PassOutput&)>& allowed) {
+        runner_->run_cpu(pass);
+        ASSERT_FALSE(runner_->outputs(pass).empty());
+        for (const PassOutput& out : runner_->outputs(pass)) {
+            ASSERT_EQ(out.cpu.size(), out.vulkan.size()) << out.what;
+            ASSERT_EQ(out.cpu.type(), out.vulkan.type()) << out.what;
+            EXPECT_LE(cv::norm(out.cpu, out.vulkan, cv::NORM_INF), allowed(out)) << out.what;
+        }
     }
-    cv::Mat gabor(int level, int theta) const { return plane(layout().gabor[level] + theta * layout().plane_words(level), level); }
-    int center_of(int k) const { return layout().pairs[k % layout().pairs.size()].center; }
-    cv::Mat map_plane(uint32_t offset) const { return plane(offset, layout().map_level); }
+
+    // The tolerance over the range of the CPU map.
+    static std::function<double(const PassOutput&)> relative(double tolerance) {
+        return [tolerance](const PassOutput& out) { return tolerance * test::value_range(out.cpu); };
+    }
 
     Config config_;
-    cv::Mat frame_;
-    std::unique_ptr<vulkan::VulkanEngine> engine_;
+    std::unique_ptr<PassRunner> runner_;
 };
 
-TEST_P(VulkanPasses, Channels) {
-    cv::Mat cpu;
-    cpu::channels(frame_, config_.channels, cpu);
-    EXPECT_LE(relative_max_diff(cpu, pyramid(0)), exact_tolerance);
-}
+TEST_P(VulkanPasses, Channels) { expect_conformant(Pass::channels, relative(exact_tolerance)); }
 
-TEST_P(VulkanPasses, PyrDown) {
-    cv::Mat cpu;
-    for (int level = 1; level < static_cast<int>(layout().sizes.size()); ++level) {
-        cpu::pyr_down(pyramid(level - 1), cpu);
-        EXPECT_LE(relative_max_diff(cpu, pyramid(level)), exact_tolerance) << "level " << level;
-    }
-}
+TEST_P(VulkanPasses, PyrDown) { expect_conformant(Pass::pyr_down, relative(exact_tolerance)); }
 
 TEST_P(VulkanPasses, Gabor) {
-    const cpu::GaborKernels kernels = cpu::make_gabor_kernels(config_.gabor);
-    cv::Mat cpu, scratch, intensity;
-    for (int level = layout().first_gabor_level; level < static_cast<int>(layout().sizes.size()); ++level)
-        for (int theta = 0; theta < layout().orientations; ++theta) {
-            cv::extractChannel(pyramid(level), intensity, 0);
-            cpu::gabor(intensity, kernels, theta, cpu, scratch);
-            const double scale = std::max(test::value_range(cpu), test::value_range(intensity));
-            EXPECT_LE(cv::norm(cpu, gabor(level, theta), cv::NORM_INF), gabor_tolerance * scale)
-                << "level " << level << " θ " << theta;
-        }
+    expect_conformant(Pass::gabor, [](const PassOutput& out) {
+        return gabor_tolerance * std::max(test::value_range(out.cpu), test::value_range(out.input));
+    });
 }
 
-TEST_P(VulkanPasses, CenterSurround) {
-    const int pairs = static_cast<int>(layout().pairs.size());
-    cv::Mat cpu, scratch, center, surround;
-    for (int k = 0; k < layout().feature_count; ++k) {
-        const auto [c, s] = layout().pairs[k % pairs];
-        const int channel = k / pairs;
-        if (channel < 3) {
-            cv::extractChannel(pyramid(c), center, channel);
-            cv::extractChannel(pyramid(s), surround, channel);
-        } else {
-            center = gabor(c, channel - 3);
-            surround = gabor(s, channel - 3);
-        }
-        cpu::center_surround(center, surround, s - c, cpu, scratch);
-        EXPECT_LE(relative_max_diff(cpu, plane(layout().features[k], c)), exact_tolerance) << "feature map " << k;
-    }
-}
+TEST_P(VulkanPasses, CenterSurround) { expect_conformant(Pass::center_surround, relative(exact_tolerance)); }
 
-TEST_P(VulkanPasses, Normalize) {
-    cv::Mat cpu;
-    for (int k = 0; k < layout().feature_count; ++k) {
-        cpu::normalize(plane(layout().features[k], center_of(k)), config_.normalize, cpu);
-        EXPECT_LE(relative_max_diff(cpu, plane(layout().normalised[k], center_of(k))), normalize_tolerance)
-            << "feature map " << k;
-    }
-}
+TEST_P(VulkanPasses, Normalize) { expect_conformant(Pass::normalize, relative(normalize_tolerance)); }
 
 TEST_P(VulkanPasses, AcrossScaleSum) {
-    const int pairs = static_cast<int>(layout().pairs.size());
-    const uint32_t n = layout().plane_words(layout().map_level);
-    std::vector<cv::Mat> normalised;
-    for (int k = 0; k < layout().feature_count; ++k) normalised.push_back(plane(layout().normalised[k], center_of(k)));
-    const auto sum = [&](int first, int count) {
-        std::vector<cpu::LevelMap> maps;
-        for (int k = first; k < first + count; ++k) maps.push_back({&normalised[k], center_of(k)});
-        cv::Mat out, scratch;
-        cpu::across_scale_sum(maps, layout().map_level, layout().map_size(), out, scratch);
-        return out;
-    };
-    EXPECT_LE(relative_max_diff(sum(0, pairs), map_plane(layout().conspicuity)), exact_tolerance) << "Ī";
-    EXPECT_LE(relative_max_diff(sum(pairs, 2 * pairs), map_plane(layout().conspicuity + n)), exact_tolerance) << "C̄";
-    // Stage 2: Ō = Σ_θ N(⊕ N(O_θ)).
-    cv::Mat orientation(layout().map_size(), CV_32F, cv::Scalar(0));
-    for (int theta = 0; theta < layout().orientations; ++theta) {
-        cv::Mat o = sum((3 + theta) * pairs, pairs);
-        cpu::normalize(o, config_.normalize, o);
-        orientation += o;
-    }
-    EXPECT_LE(relative_max_diff(orientation, map_plane(layout().conspicuity + 2 * n)), normalize_tolerance) << "Ō";
+    // Ō = Σ_θ N(⊕ N(O_θ)): its second stage normalises.
+    expect_conformant(Pass::across_scale_sum, [](const PassOutput& out) {
+        return (out.what == "Ō" ? normalize_tolerance : exact_tolerance) * test::value_range(out.cpu);
+    });
 }
 
-TEST_P(VulkanPasses, Saliency) {
-    const uint32_t n = layout().plane_words(layout().map_level);
-    const std::array<cv::Mat, 3> conspicuity{map_plane(layout().conspicuity), map_plane(layout().conspicuity + n),
-                                             map_plane(layout().conspicuity + 2 * n)};
-    cv::Mat cpu, scratch;
-    cpu::saliency(conspicuity, config_.weights, config_.normalize, cpu, scratch);
-    EXPECT_LE(relative_max_diff(cpu, map_plane(layout().saliency)), normalize_tolerance);
-}
+TEST_P(VulkanPasses, Saliency) { expect_conformant(Pass::saliency, relative(normalize_tolerance)); }
 
 INSTANTIATE_TEST_SUITE_P(Images, VulkanPasses,
                          testing::Values(ConformanceCase{"synthetic", {640, 480}}, ConformanceCase{"synthetic", {641, 479}},

@@ -1,0 +1,122 @@
+#include "pass_runner.hpp"
+
+
+#include "feature_maps.hpp"
+
+namespace saccade {
+
+namespace {
+
+using Compute = std::function<void(const cv::Mat& input, cv::Mat& out)>;
+
+}  // namespace
+
+PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
+    : config_(config), bgr_(bgr), engine_(config, PipelineOptions{.keep_features = true}),
+      kernels_(cpu::make_gabor_kernels(config.gabor)) {
+    engine_.process(bgr_);
+    engine_.download_all();
+    const vulkan::FrameLayout& l = layout();
+    const int levels = static_cast<int>(l.sizes.size());
+    for (int level = 0; level < levels; ++level) {
+        cv::Mat merged;
+        cv::merge(std::vector<cv::Mat>{channel(level, 0), channel(level, 1), channel(level, 2)}, merged);
+        pyramid_.push_back(merged);
+    }
+
+    add(Pass::channels, "level 0", pyramid_[0], bgr_,
+        [this](const cv::Mat& in, cv::Mat& out) { cpu::channels(in, config_.channels, out); });
+    for (int level = 1; level < levels; ++level)
+        add(Pass::pyr_down, "level " + std::to_string(level), pyramid_[level], pyramid_[level - 1],
+            [](const cv::Mat& in, cv::Mat& out) { cpu::pyr_down(in, out); });
+    for (int level = l.first_gabor_level; level < levels; ++level)
+        for (int theta = 0; theta < l.orientations; ++theta)
+            add(Pass::gabor, "θ " + std::to_string(theta) + " at level " + std::to_string(level), gabor(level, theta),
+                channel(level, 0), [this, theta, scratch = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
+                    cpu::gabor(in, kernels_, theta, out, scratch);
+                });
+    const int pairs = static_cast<int>(l.pairs.size());
+    for (int k = 0; k < l.feature_count; ++k) {
+        const auto [c, s] = l.pairs[k % pairs];
+        const int ch = k / pairs;
+        const std::string what = "feature map " + std::to_string(k) + " (" + feature_map_name(ch, l.orientations) + " " +
+                                 std::to_string(c) + "-" + std::to_string(s) + ")";
+        const cv::Mat center = ch < 3 ? channel(c, ch) : gabor(c, ch - 3);
+        const cv::Mat surround = ch < 3 ? channel(s, ch) : gabor(s, ch - 3);
+        add(Pass::center_surround, what, plane(l.features[k], c), center,
+            [surround, up = s - c, scratch = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
+                cpu::center_surround(in, surround, up, out, scratch);
+            });
+        add(Pass::normalize, what, plane(l.normalised[k], c), plane(l.features[k], c),
+            [this](const cv::Mat& in, cv::Mat& out) { cpu::normalize(in, config_.normalize, out); });
+    }
+    add_across_scale_sums();
+    const uint32_t n = l.plane_words(l.map_level);
+    const std::array<cv::Mat, 3> conspicuity{map_plane(l.conspicuity), map_plane(l.conspicuity + n),
+                                             map_plane(l.conspicuity + 2 * n)};
+    add(Pass::saliency, "S", map_plane(l.saliency), conspicuity[0],
+        [this, conspicuity, scratch = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
+            cpu::saliency(conspicuity, config_.weights, config_.normalize, out, scratch);
+        });
+    add(Pass::surprise, "LS", map_plane(l.surprise), map_plane(l.saliency),
+        [this](const cv::Mat& in, cv::Mat& out) { cpu::surprise(in, config_.surprise, beliefs_, out); });
+}
+
+// Ī = ⊕ N(I), C̄ = ⊕ [N(RG) + N(BY)], Ō = Σ_θ N(⊕ N(O_θ)), each from the Vulkan N(·) maps.
+void PassRunner::add_across_scale_sums() {
+    const vulkan::FrameLayout& l = layout();
+    const int pairs = static_cast<int>(l.pairs.size());
+    for (int k = 0; k < l.feature_count; ++k) normalised_.push_back(plane(l.normalised[k], center_of(k)));
+    const auto maps = [&](int first, int count) {
+        std::vector<cpu::LevelMap> range;
+        for (int k = first; k < first + count; ++k) range.push_back({&normalised_[k], center_of(k)});
+        return range;
+    };
+    const auto sum = [this](std::vector<cpu::LevelMap> inputs) -> Compute {
+        return [this, inputs, scratch = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
+            cpu::across_scale_sum(inputs, layout().map_level, layout().map_size(), out, scratch);
+        };
+    };
+    const uint32_t n = l.plane_words(l.map_level);
+    add(Pass::across_scale_sum, "Ī", map_plane(l.conspicuity), normalised_[0], sum(maps(0, pairs)));
+    add(Pass::across_scale_sum, "C̄", map_plane(l.conspicuity + n), normalised_[pairs], sum(maps(pairs, 2 * pairs)));
+    std::vector<std::vector<cpu::LevelMap>> orientations;
+    for (int theta = 0; theta < l.orientations; ++theta) orientations.push_back(maps((3 + theta) * pairs, pairs));
+    add(Pass::across_scale_sum, "Ō", map_plane(l.conspicuity + 2 * n), normalised_[3 * pairs],
+        [this, orientations, one = cv::Mat(), scratch = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
+            out.create(layout().map_size(), CV_32F);
+            out.setTo(0);
+            for (const auto& inputs : orientations) {
+                cpu::across_scale_sum(inputs, layout().map_level, layout().map_size(), one, scratch);
+                cpu::normalize(one, config_.normalize, one);
+                out += one;
+            }
+        });
+}
+
+void PassRunner::add(Pass pass, std::string what, cv::Mat vulkan, cv::Mat input, Compute compute) {
+    Stage& stage = passes_[index(pass)];
+    stage.outputs.push_back({std::move(what), std::move(vulkan), std::move(input), {}});
+    stage.compute.push_back(std::move(compute));
+}
+
+void PassRunner::run_cpu(Pass pass) {
+    Stage& stage = passes_[index(pass)];
+    for (std::size_t i = 0; i < stage.outputs.size(); ++i) stage.compute[i](stage.outputs[i].input, stage.outputs[i].cpu);
+}
+
+double PassRunner::run_vulkan(Pass pass) {
+    for (const PassTime& time : engine_.process(bgr_).pass_times)
+        if (time.pass == pass_name(pass)) return time.ms;
+    return 0;
+}
+
+cv::Mat PassRunner::channel(int level, int c) const {
+    return plane(layout().pyramid[level] + static_cast<uint32_t>(c) * layout().plane_words(level), level);
+}
+
+cv::Mat PassRunner::gabor(int level, int theta) const {
+    return plane(layout().gabor[level] + static_cast<uint32_t>(theta) * layout().plane_words(level), level);
+}
+
+}  // namespace saccade
