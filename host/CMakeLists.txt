@@ -24,6 +24,7 @@ add_library(saccade_host STATIC
   world/motion.cpp
   world/experiment.cpp
   report/frame_record.cpp
+  report/plot_axes.cpp
   report/annotate.cpp
   attention_controller.cpp
   task_file.cpp

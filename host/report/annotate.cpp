@@ -8,6 +8,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "report/plot_axes.hpp"
+
 namespace saccade {
 
 namespace {
@@ -97,22 +99,21 @@ cv::Mat plot_timeline(const std::vector<FrameRecord>& records, double threshold_
     for (const auto& r : records)
         if (r.uncertainty_bits && std::isfinite(*r.uncertainty_bits)) highest = std::max(highest, *r.uncertainty_bits);
     const double y_max = std::min(highest * 1.05, 20 * threshold_bits);  // a first view's spike does not flatten the rest
-    auto x_of = [&](double frame) { return area.x + cvRound(area.width * frame / static_cast<double>(n)); };
-    auto y_of = [&](double bits) { return area.y + area.height - cvRound(area.height * std::min(bits, y_max) / y_max); };
+    const PlotAxes axes{.area = area, .x_max = static_cast<double>(n), .y_max = y_max};
 
     // Operating intervals shaded, and the state band underneath.
     for (std::size_t i = 0; i < records.size(); ++i) {
-        const int x0 = x_of(static_cast<double>(i)), x1 = std::max(x0 + 1, x_of(static_cast<double>(i + 1)));
+        const int x0 = axes.x(static_cast<double>(i)), x1 = std::max(x0 + 1, axes.x(static_cast<double>(i + 1)));
         if (records[i].state == State::TD_o)
             cv::rectangle(plot, cv::Rect(x0, area.y, x1 - x0, area.height), cv::Scalar(215, 240, 215), cv::FILLED);
         cv::rectangle(plot, cv::Rect(x0, area.br().y + 4, x1 - x0, band - 8), state_colour(records[i].state), cv::FILLED);
     }
     cv::rectangle(plot, area, cv::Scalar(0, 0, 0), 1);
     for (int x = area.x; x < area.br().x; x += 12)  // the threshold, dashed
-        cv::line(plot, {x, y_of(threshold_bits)}, {std::min(x + 6, area.br().x), y_of(threshold_bits)}, cv::Scalar(0, 0, 220), 1);
+        cv::line(plot, {x, axes.y(threshold_bits)}, {std::min(x + 6, area.br().x), axes.y(threshold_bits)}, cv::Scalar(0, 0, 220), 1);
     char label[48];
     std::snprintf(label, sizeof label, "threshold %.2f bit", threshold_bits);
-    cv::putText(plot, label, {area.br().x - 170, y_of(threshold_bits) - 5}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 220), 1, cv::LINE_AA);
+    draw_text(plot, label, {area.br().x - 170, axes.y(threshold_bits) - 5}, 0.45, cv::Scalar(0, 0, 220));
 
     // The uncertainty, broken where there is no observation.
     std::vector<cv::Point> run;
@@ -127,30 +128,24 @@ cv::Mat plot_timeline(const std::vector<FrameRecord>& records, double threshold_
             flush();
             continue;
         }
-        run.emplace_back(x_of(i + 0.5), y_of(std::isfinite(*bits) ? *bits : y_max));
+        run.emplace_back(axes.x(i + 0.5), axes.y(std::isfinite(*bits) ? *bits : y_max));
     }
     flush();
 
     // Transitions as ticks with their names; axes and a legend of the states.
     for (std::size_t i = 0; i < records.size(); ++i)
         for (std::size_t k = 0; k < records[i].transitions.size(); ++k) {
-            const int x = x_of(i + 0.5);
+            const int x = axes.x(i + 0.5);
             cv::line(plot, {x, area.y}, {x, area.y + 6}, cv::Scalar(0, 0, 0), 1);
-            cv::putText(plot, records[i].transitions[k].name, {x + 2, area.y + 14 + 12 * static_cast<int>(k)},
-                        cv::FONT_HERSHEY_SIMPLEX, 0.35, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+            draw_text(plot, records[i].transitions[k].name, {x + 2, area.y + 14 + 12 * static_cast<int>(k)}, 0.35);
         }
-    for (double bits : {0.0, y_max / 2, y_max}) {
-        std::snprintf(label, sizeof label, "%.2f", bits);
-        cv::putText(plot, label, {6, y_of(bits) + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    }
-    cv::putText(plot, "bit", {6, area.y + area.height / 2 + 24}, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    draw_y_labels(plot, axes, {0.0, y_max / 2, y_max}, "%.2f");
+    draw_text(plot, "bit", {6, area.y + area.height / 2 + 24}, 0.4);
     const int legend_y = size.height - 14;
-    cv::putText(plot, "frame 0 .. " + std::to_string(records.size()), {area.x, legend_y}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+    draw_text(plot, "frame 0 .. " + std::to_string(records.size()), {area.x, legend_y});
     int x = area.x + 200;
     for (State s : {State::BU_e, State::BU_s, State::TD_s, State::TD_o}) {
-        cv::rectangle(plot, cv::Rect(x, legend_y - 10, 14, 12), state_colour(s), cv::FILLED);
-        cv::putText(plot, to_string(s), {x + 18, legend_y}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+        draw_legend_entry(plot, {x, legend_y}, state_colour(s), to_string(s));
         x += 90;
     }
     return plot;
