@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
     log_to_stderr();
     CLI::App app{"saccade: where a camera looks next (Itti-Koch saliency and Bayesian local surprise)."};
     app.require_subcommand(1);
+    // A bad option is one line too, as every other error (CLI11 would add "Run with --help ...").
+    app.failure_message([](const CLI::App*, const CLI::Error& error) { return "saccade: " + one_line(error.what()) + "\n"; });
     saccade::cli::add_saliency_command(app);
     saccade::cli::add_run_command(app);
     saccade::cli::add_demo_command(app);
