@@ -56,6 +56,8 @@ add_executable(saccade_cli
   bench/detection_rows.cpp
   bench/peer_rows.cpp
   bench/scaling_rows.cpp
+  bench/scaling_plot.cpp
+  bench/memory_rows.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

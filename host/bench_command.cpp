@@ -9,14 +9,17 @@
 #include <regex>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "bench/bench_frames.hpp"
 #include "bench/bench_report.hpp"
 #include "bench/detection_rows.hpp"
+#include "bench/memory_rows.hpp"
 #include "bench/peer_rows.hpp"
 #include "bench/pipeline_rows.hpp"
+#include "bench/scaling_plot.hpp"
 #include "bench/scaling_rows.hpp"
 #include "cli_support.hpp"
 #include "saccade/config.hpp"
@@ -33,7 +36,7 @@ struct BenchOptions {
     std::string size = "640x480";
     int frames = 50;
     std::string backend = "cpu";
-    std::string json, input;
+    std::string json, plot, input;
     bool scaling = false;
 };
 
@@ -65,37 +68,55 @@ std::vector<Backend> backends_of(const std::string& choice) {
     return {parse_backend(choice)};
 }
 
+// work(backend) for each backend. Without a Vulkan device the CPU rows still stand: the skip is
+// said, not silent.
+template <class F>
+void for_each_backend(const std::vector<Backend>& backends, ProgressLine& progress, long& step, F&& work) {
+    for (const Backend backend : backends) {
+        progress.show(step++, to_string(backend));
+        try {
+            work(backend);
+        } catch (const Error& error) {
+            if (backend != Backend::vulkan) throw;
+            spdlog::warn("no vulkan rows: {}", error.what());
+        }
+    }
+}
+
+void write_plot(const std::vector<TimingRow>& rows, const std::filesystem::path& file) {
+    if (!cv::imwrite(file.string(), plot_scaling(rows))) throw Error("bench: cannot write the plot " + file.string());
+}
+
 void bench(const BenchOptions& options) {
     const cv::Size size = parse_size(options.size);
     const std::string size_text = fmt::format("{}x{}", size.width, size.height);
     const std::filesystem::path input = options.input.empty() ? default_input() : std::filesystem::path(options.input);
-    const BenchFrames frames = read_bench_frames(input, size, warmup_frames + options.frames);
-
     const std::vector<Backend> backends = backends_of(options.backend);
-    ProgressLine progress("bench", static_cast<long>(backends.size()) + 2);
-    std::vector<TimingRow> rows{summarise("capture", "cpu", size_text,
-                                          {frames.decode_ms.begin() + warmup_frames, frames.decode_ms.end()})};
-    for (std::size_t i = 0; i < backends.size(); ++i) {
-        progress.show(static_cast<long>(i), to_string(backends[i]));
-        try {
-            append(rows, pipeline_rows(backends[i], frames.frames, warmup_frames, size_text));
-            if (options.scaling) append(rows, scaling_rows(backends[i], input, frames.frames, warmup_frames, size_text));
-        } catch (const Error& error) {
-            // Without a device the CPU rows still stand; the skip is said, not silent.
-            if (backends[i] != Backend::vulkan) throw;
-            spdlog::warn("no vulkan rows: {}", error.what());
-        }
-    }
-    progress.show(static_cast<long>(backends.size()), "detection");
+    ProgressLine progress("bench", 2 * static_cast<long>(backends.size()) + 2);
+    long step = 0;
+    BenchResults results;
+    // First, while the process holds nothing else: the bench's own frames would count.
+    for_each_backend(backends, progress, step,
+                     [&](Backend b) { results.memory.push_back(memory_row(b, input, warmup_frames + options.frames)); });
+
+    const BenchFrames frames = read_bench_frames(input, size, warmup_frames + options.frames);
+    std::vector<TimingRow>& rows = results.rows;
+    rows.push_back(summarise("capture", "cpu", size_text, {frames.decode_ms.begin() + warmup_frames, frames.decode_ms.end()}));
+    for_each_backend(backends, progress, step, [&](Backend b) {
+        append(rows, pipeline_rows(b, frames.frames, warmup_frames, size_text));
+        if (options.scaling) append(rows, scaling_rows(b, input, frames.frames, warmup_frames, size_text));
+    });
+    progress.show(step++, "detection");
     append(rows, detection_rows(frames.frames, warmup_frames, size_text));
-    progress.show(static_cast<long>(backends.size()) + 1, "opencv saliency");
+    progress.show(step++, "opencv saliency");
     std::vector<TimingRow> peers = peer_rows(frames.frames, warmup_frames, size_text);
     add_ratios(peers, rows);
     append(rows, std::move(peers));
 
     const MachineInfo machine = describe_machine();
-    print_table(rows, machine, std::cout);
-    if (!options.json.empty()) write_json(rows, machine, options.json);
+    print_table(results, machine, std::cout);
+    if (!options.json.empty()) write_json(results, machine, options.json);
+    if (!options.plot.empty()) write_plot(rows, options.plot);
 }
 
 }  // namespace
@@ -105,9 +126,11 @@ void add_bench_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand("bench", "Time the attention pipeline, the searches and OpenCV's saliency on real frames");
     command->footer(
         "Rows: capture (decode), maps (saliency and surprise, upload and download included) per backend, "
-        "pass <name> (device time, Vulkan), controller step, search 1|3 target(s) in FOA|whole image (Haar cascades; "
-        "found: share of frames with a detection), opencv peers (vs_cpu, vs_vulkan: their median over saccade's maps "
-        "median). Median, min and max over N frames after a warm-up of 3.");
+        "pass <name> (device time on Vulkan, wall time on the CPU), controller step, search 1|3 target(s) in FOA|whole "
+        "image (Haar cascades; found: share of frames with a detection), opencv peers (vs_cpu, vs_vulkan: their median "
+        "over saccade's maps median). Median, min and max over N frames after a warm-up of 3. device_MiB: the "
+        "stream's Vulkan memory. Memory: a 1920x1080 stream through the pipeline and the controller, run first; the "
+        "process's resident memory (rss) and its peak, the stream's share of it, its device memory.");
     command->add_option("--size", options->size, "the frame size the video is scaled to")->type_name("WxH")->capture_default_str();
     command->add_option("--frames", options->frames, "frames timed per row")->type_name("N")->check(at_least(1))->capture_default_str();
     command->add_option("--backend", options->backend, "cpu, vulkan or all (vulkan rows are skipped, with a warning, without a device)")
@@ -115,8 +138,11 @@ void add_bench_command(CLI::App& app) {
         ->check(CLI::IsMember({"cpu", "vulkan", "all"}))
         ->capture_default_str();
     command->add_option("--json", options->json, "also write the machine and the rows as JSON")->type_name("FILE");
-    command->add_flag("--scaling", options->scaling,
-                      "also time the maps at 640x480, 1280x720 and 1920x1080 and batches of 1, 2, 4 and 8 streams (each backend)");
+    CLI::Option* scaling = command->add_flag(
+        "--scaling", options->scaling,
+        "also time the maps at 320x240 (a pyramid one octave shorter, which the row notes), 640x480, 1280x720 and "
+        "1920x1080 and batches of 1, 2, 4 and 8 streams (each backend)");
+    command->add_option("--plot", options->plot, "draw the scaling rows into a PNG")->type_name("FILE")->needs(scaling);
     command->add_option("--input", options->input, "the video (default: vtest.avi of the sample data)")->type_name("VIDEO");
     command->callback([options] { bench(*options); });
 }

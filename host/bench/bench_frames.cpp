@@ -8,22 +8,31 @@
 
 namespace saccade::cli {
 
+LoopingVideo::LoopingVideo(const std::filesystem::path& video, cv::Size size)
+    : path_(video), size_(size), capture_(open_video(video.string())) {
+    if (!capture_.isOpened()) throw Error("bench: cannot open the video " + video.string());
+}
+
+double LoopingVideo::read(cv::Mat& scaled) {
+    bool read = false;
+    double ms = time_ms([&] { read = capture_.read(frame_); });
+    if (!read) {
+        if (!any_read_) throw Error("bench: no frame could be read from " + path_.string());
+        capture_.set(cv::CAP_PROP_POS_FRAMES, 0);
+        ms = time_ms([&] { read = capture_.read(frame_); });
+        if (!read) throw Error("bench: " + path_.string() + " cannot be read again from its start");
+    }
+    any_read_ = true;
+    cv::resize(frame_, scaled, size_, 0, 0, cv::INTER_AREA);
+    return ms;
+}
+
 BenchFrames read_bench_frames(const std::filesystem::path& video, cv::Size size, int count) {
-    cv::VideoCapture capture = open_video(video.string());
-    if (!capture.isOpened()) throw Error("bench: cannot open the video " + video.string());
+    LoopingVideo source(video, size);
     BenchFrames result;
-    cv::Mat frame;
-    while (static_cast<int>(result.frames.size()) < count) {
-        bool read = false;
-        const double ms = time_ms([&] { read = capture.read(frame); });
-        if (!read) {
-            if (result.frames.empty()) throw Error("bench: no frame could be read from " + video.string());
-            capture.set(cv::CAP_PROP_POS_FRAMES, 0);
-            continue;
-        }
-        result.decode_ms.push_back(ms);
-        cv::Mat scaled;
-        cv::resize(frame, scaled, size, 0, 0, cv::INTER_AREA);
+    for (int i = 0; i < count; ++i) {
+        cv::Mat scaled;  // each frame its own buffer: the rows keep them all
+        result.decode_ms.push_back(source.read(scaled));
         result.frames.push_back(std::move(scaled));
     }
     return result;

@@ -5,12 +5,20 @@
 #include <vector>
 
 #include "bench/machine_info.hpp"
+#include "bench/memory_rows.hpp"
 #include "bench/timing_row.hpp"
 
 namespace saccade::cli {
 
-void print_table(const std::vector<TimingRow>& rows, const MachineInfo& machine, std::ostream& out);
-// {"machine": {...}, "date": ..., "rows": [...]}; throws saccade::Error when the file cannot be written.
-void write_json(const std::vector<TimingRow>& rows, const MachineInfo& machine, const std::filesystem::path& file);
+struct BenchResults {
+    std::vector<TimingRow> rows;
+    std::vector<MemoryRow> memory;
+};
+
+// The timing rows, then the memory rows as a second table.
+void print_table(const BenchResults& results, const MachineInfo& machine, std::ostream& out);
+// {"machine": {...}, "date": ..., "rows": [...], "memory": [...]}; throws saccade::Error when the
+// file cannot be written.
+void write_json(const BenchResults& results, const MachineInfo& machine, const std::filesystem::path& file);
 
 }  // namespace saccade::cli

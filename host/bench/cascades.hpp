@@ -4,6 +4,11 @@
 // search for it; a face is rarely found there, which the detection rows' found share shows.
 #include <array>
 #include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "attention_controller.hpp"
+#include "detection/cascade_detector.hpp"
 
 namespace saccade::cli {
 
@@ -12,6 +17,11 @@ inline constexpr std::array bench_cascade_names{"haarcascade_fullbody.xml", "haa
 
 inline std::filesystem::path bench_cascade(std::size_t index) {
     return std::filesystem::path("/usr/share/opencv4/haarcascades") / bench_cascade_names.at(index);
+}
+
+// The task of the bench's controller: the first cascade's target.
+inline std::vector<TaskTarget> bench_task() {
+    return {{.name = "person", .detector = std::make_shared<CascadeDetector>(CascadeDetectorConfig{.cascade = bench_cascade(0)})}};
 }
 
 }  // namespace saccade::cli

@@ -1,12 +1,10 @@
 #include "bench/pipeline_rows.hpp"
 
 #include <algorithm>
-#include <memory>
 
 #include "attention_controller.hpp"
 #include "bench/cascades.hpp"
 #include "bench/stopwatch.hpp"
-#include "detection/cascade_detector.hpp"
 #include "host_config.hpp"
 #include "saccade/config.hpp"
 
@@ -14,7 +12,8 @@ namespace saccade::cli {
 
 namespace {
 
-// Per pass, in pass-table order, the device milliseconds of each timed frame.
+// Per pass, in pass-table order, the milliseconds of each timed frame (device time on Vulkan,
+// wall time on the CPU).
 class PassSeries {
 public:
     void add(const std::vector<PassTime>& times) {
@@ -38,13 +37,16 @@ private:
 };
 
 std::vector<double> time_controller(Backend backend, const std::vector<cv::Mat>& frames, int warmup) {
-    std::vector<TaskTarget> task{{.name = "person",
-                                  .detector = std::make_shared<CascadeDetector>(CascadeDetectorConfig{.cascade = bench_cascade(0)})}};
-    AttentionController controller(HostConfig{}, std::move(task), Pipeline(Config{}, backend));
+    AttentionController controller(HostConfig{}, bench_task(), Pipeline(Config{}, backend));
     return time_frames(frames, warmup, [&](const cv::Mat& frame) { controller.step(frame); });
 }
 
 }  // namespace
+
+std::optional<double> device_mib(const Pipeline& pipeline) {
+    if (pipeline.backend() != Backend::vulkan) return std::nullopt;
+    return mebibytes(static_cast<double>(pipeline.device_memory_bytes()));
+}
 
 std::vector<TimingRow> pipeline_rows(Backend backend, const std::vector<cv::Mat>& frames, int warmup,
                                      const std::string& size) {
@@ -58,6 +60,7 @@ std::vector<TimingRow> pipeline_rows(Backend backend, const std::vector<cv::Mat>
         if (frame++ >= warmup) passes.add(maps.pass_times);
     });
     std::vector<TimingRow> rows{summarise("maps", name, size, maps_ms)};
+    rows.front().device_mib = device_mib(pipeline);
     passes.append_rows(name, size, rows);
     rows.push_back(summarise("controller step", name, size, time_controller(backend, frames, warmup)));
     return rows;

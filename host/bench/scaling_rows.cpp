@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "bench/bench_frames.hpp"
+#include "bench/pipeline_rows.hpp"
 #include "bench/stopwatch.hpp"
 #include "saccade/config.hpp"
 
@@ -13,9 +14,30 @@ namespace saccade::cli {
 
 namespace {
 
-// Not 320×240: the default pyramid (levels 0…8) needs 256 pixels on each side.
-const std::array scaling_sizes{cv::Size(640, 480), cv::Size(1280, 720), cv::Size(1920, 1080)};
+const std::array scaling_sizes{cv::Size(320, 240), cv::Size(640, 480), cv::Size(1280, 720), cv::Size(1920, 1080)};
 constexpr std::array batch_streams{1, 2, 4, 8};
+
+struct FittedConfig {
+    Config config;
+    std::string note;  // how it differs from the defaults; empty: it does not
+};
+
+// The default configuration where the frame is large enough for its pyramid (levels 0…8: 256
+// pixels a side); for a smaller frame such as 320×240 the same center–surround scales an octave
+// lower for each octave missing (c ∈ {1, 2, 3}, maps at level 3, 8 levels): the same 42 maps,
+// each with the same size relative to the frame. Said in the row, never silent.
+FittedConfig fitted_config(cv::Size size) {
+    FittedConfig fitted;
+    FeatureMapsConfig& f = fitted.config.feature_maps;
+    while (std::min(size.width, size.height) < fitted.config.min_frame_side() && f.centers.front() > 0 && f.map_level > 0) {
+        for (int& c : f.centers) --c;
+        --f.map_level;
+    }
+    if (f.map_level != FeatureMapsConfig{}.map_level)
+        fitted.note = fmt::format("{} levels: c {}-{}, maps at level {}", fitted.config.levels(), f.centers.front(),
+                                  f.centers.back(), f.map_level);
+    return fitted;
+}
 
 }  // namespace
 
@@ -25,10 +47,13 @@ std::vector<TimingRow> scaling_rows(Backend backend, const std::filesystem::path
     const int count = static_cast<int>(frames.size());
     std::vector<TimingRow> rows;
     for (const cv::Size& scaled : scaling_sizes) {
-        Pipeline pipeline(Config{}, backend);
+        const FittedConfig fitted = fitted_config(scaled);
+        Pipeline pipeline(fitted.config, backend);
         const auto ms = time_frames(read_bench_frames(input, scaled, count).frames, warmup,
                                     [&](const cv::Mat& frame) { pipeline.process(frame); });
         rows.push_back(summarise("scaling maps", name, fmt::format("{}x{}", scaled.width, scaled.height), ms));
+        rows.back().device_mib = device_mib(pipeline);
+        rows.back().note = fitted.note;
     }
     for (const int streams : batch_streams) {
         PipelineBatch batch(Config{}, streams, backend);

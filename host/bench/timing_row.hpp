@@ -17,7 +17,13 @@ struct TimingRow {
     std::optional<double> found_share;
     // Peer rows: this row's median over saccade's maps median on each backend.
     std::optional<double> ratio_to_cpu, ratio_to_vulkan;
+    // Maps rows on the Vulkan backend: the stream's device memory (Pipeline::device_memory_bytes), MiB.
+    std::optional<double> device_mib;
+    // What sets the row apart from the others of its task, such as a shorter pyramid; empty: nothing.
+    std::string note;
 };
+
+inline double mebibytes(double bytes) { return bytes / (1024.0 * 1024.0); }
 
 // Throws saccade::Error for no samples: a row without frames would print as 0 ms.
 TimingRow summarise(std::string task, std::string backend, std::string size, std::vector<double> ms);
