@@ -9,8 +9,8 @@
 #include <regex>
 
 #include <CLI/CLI.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
 
 #include "bench/bench_frames.hpp"
@@ -68,17 +68,18 @@ std::vector<Backend> backends_of(const std::string& choice) {
     return {parse_backend(choice)};
 }
 
-// work(backend) for each backend. Without a Vulkan device the CPU rows still stand: the skip is
-// said, not silent.
+// work(backend) for each backend, `what` naming the rows it makes. Without a Vulkan device the
+// CPU rows still stand: the skip is said, not silent.
 template <class F>
-void for_each_backend(const std::vector<Backend>& backends, ProgressLine& progress, long& step, F&& work) {
+void for_each_backend(const std::vector<Backend>& backends, const std::string& what, ProgressLine& progress, long& step,
+                      F&& work) {
     for (const Backend backend : backends) {
-        progress.show(step++, to_string(backend));
+        progress.show(step++, what + " " + to_string(backend));
         try {
             work(backend);
         } catch (const Error& error) {
             if (backend != Backend::vulkan) throw;
-            spdlog::warn("no vulkan rows: {}", error.what());
+            spdlog::warn("no vulkan {} rows: {}", what, error.what());
         }
     }
 }
@@ -96,13 +97,13 @@ void bench(const BenchOptions& options) {
     long step = 0;
     BenchResults results;
     // First, while the process holds nothing else: the bench's own frames would count.
-    for_each_backend(backends, progress, step,
+    for_each_backend(backends, "memory", progress, step,
                      [&](Backend b) { results.memory.push_back(memory_row(b, input, warmup_frames + options.frames)); });
 
     const BenchFrames frames = read_bench_frames(input, size, warmup_frames + options.frames);
     std::vector<TimingRow>& rows = results.rows;
     rows.push_back(summarise("capture", "cpu", size_text, {frames.decode_ms.begin() + warmup_frames, frames.decode_ms.end()}));
-    for_each_backend(backends, progress, step, [&](Backend b) {
+    for_each_backend(backends, "maps", progress, step, [&](Backend b) {
         append(rows, pipeline_rows(b, frames.frames, warmup_frames, size_text));
         if (options.scaling) append(rows, scaling_rows(b, input, frames.frames, warmup_frames, size_text));
     });
