@@ -1,6 +1,7 @@
 // A 640×480 frame through the whole pipeline (saliency and surprise): the CPU backend with 1 and
 // 2 threads, the Vulkan backend on its default device (SACCADE_VK_DEVICE picks another), upload
-// and download included. Reports page faults per frame: the per-frame path must not allocate.
+// and download included. Reports page faults per frame (the per-frame path must not allocate) and
+// each pass's mean time.
 #include <sys/resource.h>
 
 #include <filesystem>
@@ -43,7 +44,7 @@ void run_frames(benchmark::State& state, saccade::Pipeline& pipeline) {
     for (const cv::Mat& frame : frames) pipeline.process(frame);  // warm-up: buffers allocated once
     const long faults_before = minor_page_faults();
     std::size_t i = 0;
-    std::map<std::string, double> pass_ms;  // the Vulkan backend's timestamps, summed
+    std::map<std::string, double> pass_ms;  // Maps::pass_times (device time on Vulkan, wall time on the CPU), summed
     for (auto _ : state) {
         const saccade::Maps& maps = pipeline.process(frames[i++ % frames.size()]);
         benchmark::DoNotOptimize(maps.surprise.data);
