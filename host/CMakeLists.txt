@@ -24,6 +24,7 @@ add_library(saccade_host STATIC
   world/motion.cpp
   world/experiment.cpp
   report/frame_record.cpp
+  report/plot_axes.cpp
   report/annotate.cpp
   attention_controller.cpp
   task_file.cpp
@@ -55,6 +56,8 @@ add_executable(saccade_cli
   bench/detection_rows.cpp
   bench/peer_rows.cpp
   bench/scaling_rows.cpp
+  bench/scaling_plot.cpp
+  bench/memory_rows.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

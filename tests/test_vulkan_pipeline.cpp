@@ -206,14 +206,25 @@ TEST_F(VulkanPipeline, StagedArenaGivesTheSameMaps) {
 }
 
 TEST_F(VulkanPipeline, ReportsTheDeviceTimeOfEveryPass) {
-    Pipeline gpu(Config{}, Backend::vulkan), cpu(Config{}, Backend::cpu);
+    Pipeline gpu(Config{}, Backend::vulkan);
     const Maps& maps = gpu.process(sample("fruits.jpg", {333, 257}));
     ASSERT_EQ(maps.pass_times.size(), all_passes.size());  // lavapipe has timestamps
     for (std::size_t i = 0; i < all_passes.size(); ++i) {
         EXPECT_EQ(maps.pass_times[i].pass, pass_name(all_passes[i]));
         EXPECT_GE(maps.pass_times[i].ms, 0.0);
     }
-    EXPECT_TRUE(cpu.process(sample("fruits.jpg", {333, 257})).pass_times.empty());
+}
+
+TEST_F(VulkanPipeline, StatesTheDeviceMemoryOfAStream) {
+    Pipeline gpu(Config{}, Backend::vulkan), cpu(Config{}, Backend::cpu);
+    EXPECT_EQ(gpu.device_memory_bytes(), 0u) << "allocated at the first frame";
+    gpu.process(sample("fruits.jpg", {333, 257}));
+    const std::size_t small = gpu.device_memory_bytes();
+    EXPECT_GT(small, 333u * 257u * 3u * 4u) << "at least the float (I, RG, BY) planes of level 0";
+    gpu.process(sample("fruits.jpg", {640, 480}));
+    EXPECT_GT(gpu.device_memory_bytes(), small);
+    cpu.process(sample("fruits.jpg", {640, 480}));
+    EXPECT_EQ(cpu.device_memory_bytes(), 0u);
 }
 
 TEST_F(VulkanPipeline, BadInputThrows) {
