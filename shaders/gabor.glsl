@@ -2,6 +2,15 @@
 // gabor_taps): per group of four θ (one per vec4 lane), per offset j = 0 … radius, six vec4s.
 // exp(i·k·(x cos θ + y sin θ)) = exp(i·k·cos θ·x) · exp(i·k·sin θ·y): a complex filter along the
 // rows, then one along the columns, less the DC term (the Gaussian alone, scaled per θ).
+layout(push_constant) uniform Params {
+    uint src;  // rows: the level's vec4 plane (I, RG, BY, 0), of which I is read; columns: the rows' planes
+    uint dst;  // rows: the row-filtered planes (below); columns: the energies, a vec4 plane per group of four θ
+    uvec2 size;
+    uint taps;
+    int radius;
+    uint groups;
+} pc;
+
 const uint taps_per_offset = 24u;  // words
 const uint tap_row_cos = 0u, tap_row_sin = 4u, tap_col_cos = 8u, tap_col_sin = 12u, tap_col_dc = 16u,
            tap_envelope = 20u;  // the envelope in .x: the same for every θ

@@ -9,20 +9,11 @@
 #include "gabor.glsl"
 
 layout(local_size_x = 16, local_size_y = 16) in;
-layout(push_constant) uniform Params {
-    uint rows;  // the row-filtered planes (gabor.glsl)
-    uint dst;   // the energies: a vec4 plane per group of four θ
-    uvec2 size;
-    uint taps;
-    int radius;
-    uint groups;
-} pc;
-
 void main() {
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy), size = ivec2(pc.size);
     if (p.x >= size.x || p.y >= size.y) return;
     const uint group = gl_GlobalInvocationID.z, n = pc.size.x * pc.size.y;
-    const uint a = rows_a(pc.rows, group, n), b = rows_b(pc.rows, group, pc.groups, n), d = rows_d(pc.rows, pc.groups, n);
+    const uint a = rows_a(pc.src, group, n), b = rows_b(pc.src, group, pc.groups, n), d = rows_d(pc.src, pc.groups, n);
     const uint i = uint(p.y * size.x + p.x);
     const vec4 c0 = gabor_tap(pc.taps, group, pc.radius, 0, tap_col_cos);
     precise vec4 re = c0 * ld4(a + 4u * i), im = c0 * ld4(b + 4u * i);

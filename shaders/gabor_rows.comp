@@ -7,15 +7,6 @@
 #include "gabor.glsl"
 
 layout(local_size_x = 16, local_size_y = 16) in;
-layout(push_constant) uniform Params {
-    uint src;   // the level's vec4 plane (I, RG, BY, 0): I is read
-    uint rows;  // the row-filtered planes (gabor.glsl)
-    uvec2 size;
-    uint taps;
-    int radius;
-    uint groups;
-} pc;
-
 void main() {
     const ivec2 p = ivec2(gl_GlobalInvocationID.xy), size = ivec2(pc.size);
     if (p.x >= size.x || p.y >= size.y) return;
@@ -33,7 +24,7 @@ void main() {
         dc = dc + gabor_tap(pc.taps, group, pc.radius, j, tap_envelope).x * sum;
     }
     const uint i = row + uint(p.x);
-    st4(rows_a(pc.rows, group, n) + 4u * i, re);
-    st4(rows_b(pc.rows, group, pc.groups, n) + 4u * i, im);
-    if (group == 0u) st(rows_d(pc.rows, pc.groups, n) + i, dc);
+    st4(rows_a(pc.dst, group, n) + 4u * i, re);
+    st4(rows_b(pc.dst, group, pc.groups, n) + 4u * i, im);
+    if (group == 0u) st(rows_d(pc.dst, pc.groups, n) + i, dc);
 }

@@ -32,25 +32,14 @@ struct PyrDownParams {  // shaders/pyr_down.comp
 };
 static_assert(offsetof(PyrDownParams, src_size) == 8 && offsetof(PyrDownParams, dst_size) == 16);
 
-struct GaborRowsParams {  // shaders/gabor_rows.comp
-    uint32_t src, rows;
+struct GaborParams {  // shaders/gabor.glsl: both stages of gabor
+    uint32_t src, dst;
     alignas(8) glm::uvec2 size;
     uint32_t taps;
     int32_t radius;
     uint32_t groups;
 };
-static_assert(offsetof(GaborRowsParams, size) == 8 && offsetof(GaborRowsParams, taps) == 16 &&
-              offsetof(GaborRowsParams, groups) == 24);
-
-struct GaborColumnsParams {  // shaders/gabor_columns.comp
-    uint32_t rows, dst;
-    alignas(8) glm::uvec2 size;
-    uint32_t taps;
-    int32_t radius;
-    uint32_t groups;
-};
-static_assert(offsetof(GaborColumnsParams, size) == 8 && offsetof(GaborColumnsParams, taps) == 16 &&
-              offsetof(GaborColumnsParams, groups) == 24);
+static_assert(offsetof(GaborParams, size) == 8 && offsetof(GaborParams, taps) == 16 && offsetof(GaborParams, groups) == 24);
 
 struct CenterSurroundParams {  // shaders/center_surround.comp
     uint32_t center_colour, surround_colour, center_orientation, surround_orientation;

@@ -161,14 +161,14 @@ void VulkanEngine::record() {
     const int radius = config_.gabor.size / 2;
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
-        r.dispatch(Kernel::gabor_rows, GaborRowsParams{l.pyramid[level], l.gabor_rows[level], extent(size), l.gabor_taps, radius, theta_groups},
+        r.dispatch(Kernel::gabor_rows, GaborParams{l.pyramid[level], l.gabor_rows[level], extent(size), l.gabor_taps, radius, theta_groups},
                    groups(size.width, tile), groups(size.height, tile), theta_groups);
     }
     r.pass_barrier();
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::gabor_columns,
-                   GaborColumnsParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups},
+                   GaborParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups},
                    groups(size.width, tile), groups(size.height, tile), theta_groups);
     }
     r.pass_barrier();
