@@ -1,6 +1,19 @@
 # saccade configuration: every key at its default (docs/configuration.md explains each one).
 # A key left out keeps its default; an unknown key or a value out of range is an error.
 
+model: itti                  # itti (saliency and surprise) or goncalves (the multi-resolution fovea)
+
+goncalves:                   # model goncalves only
+  levels: 4                  # fovea levels: 0 the whole image … 3 an unsampled 16 × 16 window
+  size: 16                   # cells a level side
+  sigma: 1.0                 # Gaussian-derivative kernels, in cells; radius ceil(4σ)
+  profile: monitor           # the task profile of S when the caller gives no weights
+  profiles:                  # w of S = Σ w·map (Gonçalves eq. 7, Fig. 5)
+    monitor: {D: 1, I0: 1, I1: 1, I2: 1, M: 1, E: 3, P: 0, T: 1, H: 0}
+    search:  {D: 1, I0: 1, I1: 1, I2: 1, M: 1, E: 0, P: 0, T: 3, H: 0}
+    reach:   {D: 1, I0: 1, I1: 1, I2: 1, M: 1, E: 3, P: 3, T: 0, H: 3}
+    avoid:   {D: 3, I0: 1, I1: 1, I2: 1, M: 3, E: 0, P: 1, T: 0, H: 1}
+
 channels:
   intensity_threshold: 0.1   # colour only where I > 0.1 · max(I)
 

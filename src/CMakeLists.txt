@@ -39,6 +39,11 @@ add_library(saccade SHARED
   cpu/saliency.cpp
   cpu/surprise.cpp
   cpu/cpu_engine.cpp
+  fovea.cpp
+  cpu/fovea.cpp
+  cpu/gaussian_derivatives.cpp
+  cpu/salience.cpp
+  cpu/fovea_engine.cpp
   vulkan/loader.cpp
   vulkan/context.cpp
   vulkan/devices.cpp
@@ -49,6 +54,7 @@ add_library(saccade SHARED
   vulkan/pass_timer.cpp
   vulkan/frame_layout.cpp
   vulkan/vulkan_engine.cpp
+  vulkan/fovea_engine.cpp
 )
 add_library(saccade::saccade ALIAS saccade)
 set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

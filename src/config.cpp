@@ -26,6 +26,16 @@ namespace {
 // 2^11 = 2048 pixels a side for the deepest level: beyond that no camera frame fits the pyramid.
 constexpr int max_levels = 12;
 
+constexpr std::array<std::pair<std::string_view, Model>, 2> model_names{{
+    {"itti", Model::itti},
+    {"goncalves", Model::goncalves},
+}};
+constexpr std::array<std::pair<std::string_view, Profile>, 4> profile_names{{
+    {"monitor", Profile::monitor},
+    {"search", Profile::search},
+    {"reach", Profile::reach},
+    {"avoid", Profile::avoid},
+}};
 constexpr std::array<std::pair<std::string_view, SurpriseFormula>, 2> formula_names{{
     {"exact", SurpriseFormula::exact},
     {"as_printed", SurpriseFormula::as_printed},
@@ -38,6 +48,8 @@ constexpr std::array<std::pair<std::string_view, SurpriseMemory>, 2> memory_name
 }  // namespace
 
 // Found by argument-dependent lookup from yaml::field, so in the namespace of the enums.
+void read(const yaml::Value& value, Model& out) { yaml::read_enum(value, model_names, out); }
+void read(const yaml::Value& value, Profile& out) { yaml::read_enum(value, profile_names, out); }
 void read(const yaml::Value& value, SurpriseFormula& out) { yaml::read_enum(value, formula_names, out); }
 void read(const yaml::Value& value, SurpriseMemory& out) { yaml::read_enum(value, memory_names, out); }
 
@@ -104,8 +116,25 @@ void validate_surprise(const SurpriseConfig& s, const Checker& check) {
     check("surprise.B", s.B, s.B > 0, "B > 0");
 }
 
+// The fovea needs at least two cells a level for the difference of its windows' sizes to mean
+// anything, and the derivative kernels must fit in a level (reflect-101 within the level).
+void validate_goncalves(const GoncalvesConfig& g, const Checker& check) {
+    check("goncalves.levels", g.levels, 1 <= g.levels && g.levels <= 8, "1 <= levels <= 8");
+    check("goncalves.size", g.size, 2 <= g.size && g.size <= 64, "2 <= size <= 64");
+    check("goncalves.sigma", g.sigma, 0.25f <= g.sigma && g.radius() <= g.size - 1,
+          "0.25 <= sigma, ceil(4·sigma) <= size − 1 = " + format(g.size - 1) + " (the kernel fits in a level)");
+    for (const Profile profile : all_profiles) {
+        const TaskWeights& w = g.profiles[profile];
+        const std::string prefix = "goncalves.profiles." + to_string(profile) + ".";
+        for (const auto& [name, value] : {std::pair{"D", w.D}, {"I0", w.I0}, {"I1", w.I1}, {"I2", w.I2}, {"M", w.M},
+                                          {"E", w.E}, {"P", w.P}, {"T", w.T}, {"H", w.H}})
+            check(prefix + name, value, value >= 0, "a weight >= 0");
+    }
+}
+
 void validate_at(const Config& config, const std::string& where) {
     const Checker check{where};
+    validate_goncalves(config.goncalves, check);
     const float threshold = config.channels.intensity_threshold;
     check("channels.intensity_threshold", threshold, 0 <= threshold && threshold < 1,
                "0 <= intensity_threshold < 1");
@@ -131,10 +160,33 @@ yaml::Field<Part> field(std::string_view name, Access access) {
     return yaml::field<Part>(name, access);
 }
 
+std::vector<yaml::Field<TaskWeights>> weight_fields() {
+    return {field<TaskWeights>("D", [](auto& w) -> auto& { return w.D; }),   field<TaskWeights>("I0", [](auto& w) -> auto& { return w.I0; }),
+            field<TaskWeights>("I1", [](auto& w) -> auto& { return w.I1; }), field<TaskWeights>("I2", [](auto& w) -> auto& { return w.I2; }),
+            field<TaskWeights>("M", [](auto& w) -> auto& { return w.M; }),   field<TaskWeights>("E", [](auto& w) -> auto& { return w.E; }),
+            field<TaskWeights>("P", [](auto& w) -> auto& { return w.P; }),   field<TaskWeights>("T", [](auto& w) -> auto& { return w.T; }),
+            field<TaskWeights>("H", [](auto& w) -> auto& { return w.H; })};
+}
+
+yaml::Field<GoncalvesConfig> profiles_section() {
+    using yaml::section;
+    std::vector<yaml::Field<Profiles>> profiles;
+    for (const auto& [name, profile] : profile_names)  // names with static storage: Field keeps a string_view
+        profiles.push_back(section<Profiles, TaskWeights>(name, weight_fields(), [profile](Profiles& t) -> auto& { return t[profile]; }));
+    return section<GoncalvesConfig, Profiles>("profiles", std::move(profiles), [](GoncalvesConfig& g) -> auto& { return g.profiles; });
+}
+
 // The key tree of the file, in the order of the struct tree.
 const std::vector<yaml::Field<Config>>& sections() {
     using yaml::section;
     static const std::vector<yaml::Field<Config>> table{
+        field<Config>("model", [](Config& c) -> auto& { return c.model; }),
+        section<Config, GoncalvesConfig>("goncalves",
+                                         {field<GoncalvesConfig>("levels", [](auto& g) -> auto& { return g.levels; }),
+                                          field<GoncalvesConfig>("size", [](auto& g) -> auto& { return g.size; }),
+                                          field<GoncalvesConfig>("sigma", [](auto& g) -> auto& { return g.sigma; }),
+                                          field<GoncalvesConfig>("profile", [](auto& g) -> auto& { return g.profile; }), profiles_section()},
+                                         [](Config& c) -> auto& { return c.goncalves; }),
         section<Config, ChannelsConfig>("channels", {field<ChannelsConfig>("intensity_threshold", [](auto& c) -> auto& { return c.intensity_threshold; })},
                                         [](Config& c) -> auto& { return c.channels; }),
         section<Config, FeatureMapsConfig>("feature_maps",
@@ -189,7 +241,21 @@ int Config::levels() const {
     return std::ranges::max(feature_maps.centers) + std::ranges::max(feature_maps.deltas) + 1;
 }
 
-int Config::min_frame_side() const { return 1 << (levels() - 1); }
+int Config::min_frame_side() const { return model == Model::goncalves ? goncalves.size : 1 << (levels() - 1); }
+
+int GoncalvesConfig::radius() const { return static_cast<int>(std::ceil(4.0f * sigma)); }
+
+const TaskWeights& Profiles::operator[](Profile profile) const {
+    switch (profile) {
+        case Profile::monitor: return monitor;
+        case Profile::search: return search;
+        case Profile::reach: return reach;
+        case Profile::avoid: return avoid;
+    }
+    throw Error("unknown profile");
+}
+
+TaskWeights& Profiles::operator[](Profile profile) { return const_cast<TaskWeights&>(std::as_const(*this)[profile]); }
 
 void validate(const Config& config) { validate_at(config, "config"); }
 
@@ -201,6 +267,15 @@ Config parse_config(const std::string& text, const std::string& where) {
 
 Config load_config(const std::filesystem::path& path) {
     return parse_config(yaml::read_file(path, "configuration file"), path.string());
+}
+
+std::string to_string(Model model) { return yaml::name_of(model_names, model); }
+std::string to_string(Profile profile) { return yaml::name_of(profile_names, profile); }
+
+Profile parse_profile(const std::string& name) {
+    for (const auto& [text, profile] : profile_names)
+        if (text == name) return profile;
+    throw Error("unknown task profile '" + name + "': monitor, search, reach or avoid expected");
 }
 
 std::string to_string(SurpriseFormula formula) { return yaml::name_of(formula_names, formula); }

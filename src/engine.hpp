@@ -18,11 +18,17 @@ public:
     // bgr: CV_8UC3 of at least config.min_frame_side() on each side (checked by the Pipeline).
     virtual const Maps& process(const cv::Mat& bgr) = 0;
     virtual void reset() = 0;
+    // The goncalves model's per-frame parameters for the next process() (checked by the engine);
+    // the Itti engines have none, and Pipeline gives them none.
+    virtual void set_fovea_inputs(const FoveaInputs& inputs) { (void)inputs; }
 };
 
+// Both for config.model: the Itti engines or the fovea engines (model goncalves).
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options);
 // Throws saccade::Error when no Vulkan device is usable.
 std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options);
+std::unique_ptr<Engine> make_cpu_fovea_engine(const Config& config);
+std::unique_ptr<Engine> make_vulkan_fovea_engine(const Config& config, const PipelineOptions& options);
 // The engine for a requested backend: Backend::automatic takes Vulkan where a device works and
 // else the CPU, with the reason in `notice`.
 struct ChosenEngine {

@@ -17,6 +17,9 @@ std::string describe(const cv::Mat& frame) {
 void check_size(const cv::Mat& frame, const Config& config) {
     if (frame.empty()) throw Error("frame is empty");
     const int side = config.min_frame_side();
+    if ((frame.cols < side || frame.rows < side) && config.model == Model::goncalves)
+        throw Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + " is smaller than the " +
+                    std::to_string(side) + "×" + std::to_string(side) + " cells of a fovea level (goncalves.size)");
     if (frame.cols < side || frame.rows < side)
         throw Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) +
                     " is smaller than the " + std::to_string(side) + "×" + std::to_string(side) +

@@ -1,20 +1,29 @@
 #pragma once
 // The pass table of DESIGN.md: the spine that every backend mirrors pass for pass. Each pass is
 // one CPU function in src/cpu/<name>.cpp (and, on the Vulkan backend, one shader <name>.comp).
+// Two models share it: Itti's (model: itti, the default) and Gonçalves' fovea (model: goncalves).
+#include <algorithm>
 #include <array>
 #include <string_view>
 
 namespace saccade {
 
-enum class Pass { channels, pyr_down, gabor, center_surround, normalize, across_scale_sum, saliency, surprise };
+enum class Pass {
+    channels, pyr_down, gabor, center_surround, normalize, across_scale_sum, saliency, surprise,
+    fovea, gaussian_derivatives, salience,
+};
 
-inline constexpr std::array<Pass, 8> all_passes{Pass::channels,        Pass::pyr_down,  Pass::gabor,
-                                                Pass::center_surround, Pass::normalize, Pass::across_scale_sum,
-                                                Pass::saliency,        Pass::surprise};
+// The passes of each model, in the order they run.
+inline constexpr std::array<Pass, 8> itti_passes{Pass::channels,        Pass::pyr_down,  Pass::gabor,
+                                                 Pass::center_surround, Pass::normalize, Pass::across_scale_sum,
+                                                 Pass::saliency,        Pass::surprise};
+inline constexpr std::array<Pass, 3> goncalves_passes{Pass::fovea, Pass::gaussian_derivatives, Pass::salience};
+inline constexpr std::size_t max_model_passes = std::max(itti_passes.size(), goncalves_passes.size());
 
 constexpr std::string_view pass_name(Pass pass) {
-    constexpr std::array<std::string_view, 8> names{"channels",  "pyr_down",         "gabor",    "center_surround",
-                                                    "normalize", "across_scale_sum", "saliency", "surprise"};
+    constexpr std::array<std::string_view, 11> names{"channels",  "pyr_down",         "gabor",    "center_surround",
+                                                     "normalize", "across_scale_sum", "saliency", "surprise",
+                                                     "fovea",     "gaussian_derivatives", "salience"};
     return names[static_cast<int>(pass)];
 }
 

@@ -59,7 +59,17 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 const Maps& Pipeline::process(const cv::Mat& frame) {
+    if (impl_->config.model == Model::goncalves) return process(frame, FoveaInputs{});
     return impl_->chosen.engine->process(as_bgr8(frame, impl_->config, impl_->converted));
+}
+
+const Maps& Pipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {
+    if (impl_->config.model != Model::goncalves)
+        throw Error("Pipeline::process: fovea inputs are for model goncalves, the configuration's model is " +
+                    to_string(impl_->config.model));
+    const cv::Mat& bgr = as_bgr8(frame, impl_->config, impl_->converted);
+    impl_->chosen.engine->set_fovea_inputs(inputs);
+    return impl_->chosen.engine->process(bgr);
 }
 
 void Pipeline::reset() { impl_->chosen.engine->reset(); }

@@ -10,6 +10,8 @@ public:
     Implementation(const Config& config, int streams, Backend requested, const PipelineOptions& options)
         : config(config) {
         if (streams < 1) throw Error("PipelineBatch: at least one stream expected, got " + std::to_string(streams));
+        if (config.model != Model::itti)
+            throw Error("PipelineBatch: model " + to_string(config.model) + " runs one Pipeline per stream; model itti expected");
         ChosenEngine first = make_engine(config, requested, options);
         backend = first.backend;
         notice = first.notice;

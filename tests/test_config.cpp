@@ -39,7 +39,18 @@ std::string parse_error(const std::string& yaml) {
 }
 
 // Config has no operator==: compare field by field, so that a failure names the field.
+void expect_same(const TaskWeights& a, const TaskWeights& b, Profile profile) {
+    const std::array<float, 9> x{a.D, a.I0, a.I1, a.I2, a.M, a.E, a.P, a.T, a.H}, y{b.D, b.I0, b.I1, b.I2, b.M, b.E, b.P, b.T, b.H};
+    EXPECT_EQ(x, y) << "goncalves.profiles." << to_string(profile);
+}
+
 void expect_same(const Config& a, const Config& b) {
+    EXPECT_EQ(a.model, b.model);
+    EXPECT_EQ(a.goncalves.levels, b.goncalves.levels);
+    EXPECT_EQ(a.goncalves.size, b.goncalves.size);
+    EXPECT_EQ(a.goncalves.sigma, b.goncalves.sigma);
+    EXPECT_EQ(a.goncalves.profile, b.goncalves.profile);
+    for (const Profile p : all_profiles) expect_same(a.goncalves.profiles[p], b.goncalves.profiles[p], p);
     EXPECT_EQ(a.channels.intensity_threshold, b.channels.intensity_threshold);
     EXPECT_EQ(a.feature_maps.centers, b.feature_maps.centers);
     EXPECT_EQ(a.feature_maps.deltas, b.feature_maps.deltas);
@@ -351,6 +362,39 @@ TEST(Config, LoadConfigReadsAFileAndNamesItInRangeErrors) {
     const TempFile bad("bad.yaml", "surprise:\n  xi: 1.5\n");
     EXPECT_EQ(error_of([&] { load_config(bad.path()); }),
               bad.path().string() + ": surprise.xi = 1.5 is out of range: allowed 0 < xi < 1");
+}
+
+TEST(Config, GoncalvesKeysParseIntoTheirFields) {
+    const Config config = parse_config(R"(
+model: goncalves
+goncalves:
+  levels: 3
+  size: 8
+  sigma: 1.5
+  profile: reach
+  profiles:
+    search: {D: 0, I0: 2, I1: 0.5, I2: 4, M: 0, E: 1, P: 0.25, T: 2, H: 1}
+)");
+    EXPECT_EQ(config.model, Model::goncalves);
+    EXPECT_EQ(config.goncalves.levels, 3);
+    EXPECT_EQ(config.goncalves.size, 8);
+    EXPECT_EQ(config.goncalves.radius(), 6);
+    EXPECT_EQ(config.goncalves.profile, Profile::reach);
+    expect_same(config.goncalves.profiles.search, TaskWeights{0, 2, 0.5f, 4, 0, 1, 0.25f, 2, 1}, Profile::search);
+    expect_same(config.goncalves.profiles.reach, TaskWeights{1, 1, 1, 1, 1, 3, 3, 0, 3}, Profile::reach);  // Fig. 5
+    EXPECT_EQ(config.min_frame_side(), 8);
+}
+
+TEST(Config, GoncalvesRangeErrorsNameTheKey) {
+    EXPECT_EQ(parse_error("goncalves:\n  size: 1\n"), "test.yaml: goncalves.size = 1 is out of range: allowed 2 <= size <= 64");
+    EXPECT_EQ(parse_error("goncalves:\n  levels: 0\n"), "test.yaml: goncalves.levels = 0 is out of range: allowed 1 <= levels <= 8");
+    EXPECT_TRUE(Contains(parse_error("goncalves:\n  sigma: 4\n"), "goncalves.sigma = 4 is out of range"));
+    EXPECT_EQ(parse_error("goncalves:\n  profiles:\n    avoid: {T: -1}\n"),
+              "test.yaml: goncalves.profiles.avoid.T = -1 is out of range: allowed a weight >= 0");
+    EXPECT_TRUE(Contains(parse_error("model: koch\n"), "model"));
+    EXPECT_TRUE(Contains(parse_error("model: koch\n"), "itti or goncalves"));
+    EXPECT_TRUE(Contains(parse_error("goncalves:\n  profile: dance\n"), "monitor or search or reach or avoid"));
+    EXPECT_TRUE(Contains(parse_error("goncalves:\n  profiles:\n    monitor: {W: 1}\n"), "unknown key goncalves.profiles.monitor.W"));
 }
 
 TEST(Config, ExampleFileHoldsEveryKeyAtItsDefault) {

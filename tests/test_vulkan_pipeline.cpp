@@ -208,9 +208,9 @@ TEST_F(VulkanPipeline, StagedArenaGivesTheSameMaps) {
 TEST_F(VulkanPipeline, ReportsTheDeviceTimeOfEveryPass) {
     Pipeline gpu(Config{}, Backend::vulkan), cpu(Config{}, Backend::cpu);
     const Maps& maps = gpu.process(sample("fruits.jpg", {333, 257}));
-    ASSERT_EQ(maps.pass_times.size(), all_passes.size());  // lavapipe has timestamps
-    for (std::size_t i = 0; i < all_passes.size(); ++i) {
-        EXPECT_EQ(maps.pass_times[i].pass, pass_name(all_passes[i]));
+    ASSERT_EQ(maps.pass_times.size(), itti_passes.size());  // lavapipe has timestamps
+    for (std::size_t i = 0; i < itti_passes.size(); ++i) {
+        EXPECT_EQ(maps.pass_times[i].pass, pass_name(itti_passes[i]));
         EXPECT_GE(maps.pass_times[i].ms, 0.0);
     }
     EXPECT_TRUE(cpu.process(sample("fruits.jpg", {333, 257})).pass_times.empty());

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -57,7 +58,43 @@ struct FixationsConfig {
     float ior_radius = 1.0f / 6.0f;
 };
 
+// The bottom-up model that Pipeline runs: Itti, Koch & Niebur's saliency with the main paper's
+// surprise (the default), or Gonçalves' multi-resolution fovea with task-weighted salience.
+enum class Model { itti, goncalves };
+
+// The weights w of Gonçalves' eq. 7, S = w_D·D + w_I0·I^(0) + w_I1·I^(1) + w_I2·I^(2) + w_M·M
+// + w_E·E + w_P·P + w_T·T + w_H·H, one per attentional feature map.
+struct TaskWeights {
+    float D = 0, I0 = 0, I1 = 0, I2 = 0, M = 0, E = 0, P = 0, T = 0, H = 0;
+};
+
+// The task profiles of the paper's Fig. 5. The OCR text of the table lost most of it; the
+// defaults and which of them are readings or choices are in docs/configuration.md.
+enum class Profile { monitor, search, reach, avoid };
+inline constexpr std::array<Profile, 4> all_profiles{Profile::monitor, Profile::search, Profile::reach, Profile::avoid};
+
+struct Profiles {
+    TaskWeights monitor{1, 1, 1, 1, 1, 3, 0, 1, 0};
+    TaskWeights search{1, 1, 1, 1, 1, 0, 0, 3, 0};
+    TaskWeights reach{1, 1, 1, 1, 1, 3, 3, 0, 3};
+    TaskWeights avoid{3, 1, 1, 1, 3, 0, 1, 0, 1};
+    const TaskWeights& operator[](Profile profile) const;
+    TaskWeights& operator[](Profile profile);
+};
+
+struct GoncalvesConfig {
+    int levels = 4;      // fovea levels: 0 covers the whole image, levels−1 is an unsampled size × size window
+    int size = 16;       // every level is size × size cells
+    float sigma = 1.0f;  // σ of the Gaussian-derivative kernels, in cells; radius ceil(4σ)
+    Profile profile = Profile::monitor;  // the task profile that Pipeline::process(frame) weights S with
+    Profiles profiles;
+
+    int radius() const;  // of the Gaussian-derivative kernels: ceil(4σ)
+};
+
 struct Config {
+    Model model = Model::itti;
+    GoncalvesConfig goncalves;
     ChannelsConfig channels;
     FeatureMapsConfig feature_maps;
     GaborConfig gabor;
@@ -68,7 +105,8 @@ struct Config {
 
     // Pyramid levels 0 … levels()-1 needed by the center–surround scales.
     int levels() const;
-    // The smallest frame the pyramid accepts: 2^(levels()-1) on each side.
+    // The smallest frame the model accepts: 2^(levels()-1) on each side for the Itti pyramid,
+    // goncalves.size for the fovea.
     int min_frame_side() const;
 };
 
@@ -79,6 +117,9 @@ void validate(const Config& config);
 Config parse_config(const std::string& yaml, const std::string& where = "config");
 Config load_config(const std::filesystem::path& path);
 
+std::string to_string(Model model);
+std::string to_string(Profile profile);
+Profile parse_profile(const std::string& name);  // "monitor", "search", "reach", "avoid"
 std::string to_string(SurpriseFormula formula);
 std::string to_string(SurpriseMemory memory);
 

@@ -5,6 +5,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "saccade/fovea.hpp"
+
 namespace saccade {
 
 // The three conspicuity maps of Itti et al.: Ī, C̄, Ō.
@@ -26,9 +28,10 @@ struct PassTime {
     double ms = 0;
 };
 
-// What one frame produces. All maps are CV_32F at the map level (default 4: 1/16 of the input
-// side). The buffers are owned by the pipeline and overwritten by the next frame: clone what
-// you keep.
+// What one frame produces. Model itti: all maps are CV_32F at the map level (default 4: 1/16 of
+// the input side), `fovea` is empty. Model goncalves: only `fovea`, `input_size`, `frame_index`
+// and `pass_times` are filled. The buffers are owned by the pipeline and overwritten by the next
+// frame: clone what you keep.
 struct Maps {
     std::array<cv::Mat, feature_count> conspicuity;  // Ī, C̄, Ō (⊕ of the normalised feature maps)
     cv::Mat saliency;                                // S, in [0, M]
@@ -40,6 +43,7 @@ struct Maps {
     // Per-pass device times, in pass-table order: Vulkan backend on a device with timestamps
     // only; empty otherwise.
     std::vector<PassTime> pass_times;
+    FoveaMaps fovea;                                 // model goncalves
 
     const cv::Mat& operator[](Feature f) const { return conspicuity[static_cast<int>(f)]; }
     // Where a map pixel lies in input pixel coordinates: pixel i of level l is the frame's i·2^l.

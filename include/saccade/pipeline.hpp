@@ -36,7 +36,11 @@ public:
     // Throws saccade::Error for an empty frame, an unsupported type or a frame smaller than
     // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
     const Maps& process(const cv::Mat& frame);
-    void reset();  // forget the surprise beliefs: the next frame is a first frame
+    // Model goncalves: the frame with its fovea centre, region maps and weights (saccade/fovea.hpp);
+    // process(frame) gives the defaults. Throws saccade::Error for model itti, and for inputs
+    // of the wrong size, type or range, naming them.
+    const Maps& process(const cv::Mat& frame, const FoveaInputs& inputs);
+    void reset();  // forget the surprise beliefs (and the goncalves model's previous frame): the next frame is a first frame
     Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
     // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
     const std::string& notice() const;

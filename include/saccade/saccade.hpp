@@ -4,5 +4,6 @@
 #include "saccade/config.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/error.hpp"
+#include "saccade/fovea.hpp"
 #include "saccade/maps.hpp"
 #include "saccade/pipeline.hpp"

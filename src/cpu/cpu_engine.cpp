@@ -209,6 +209,7 @@ private:
 }  // namespace
 
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options) {
+    if (config.model == Model::goncalves) return make_cpu_fovea_engine(config);
     return std::make_unique<CpuEngine>(config, options);
 }
 

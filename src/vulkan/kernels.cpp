@@ -4,12 +4,15 @@
 #include "shaders/across_scale_sum.h"
 #include "shaders/across_scale_sum_orientation.h"
 #include "shaders/center_surround.h"
+#include "shaders/fovea.h"
+#include "shaders/gaussian_derivatives.h"
 #include "shaders/channels.h"
 #include "shaders/channels_max.h"
 #include "shaders/gabor.h"
 #include "shaders/normalize.h"
 #include "shaders/pyr_down.h"
 #include "shaders/saliency.h"
+#include "shaders/salience.h"
 #include "shaders/special_functions_probe.h"
 #include "shaders/surprise.h"
 
@@ -32,6 +35,9 @@ std::span<const uint32_t> spirv(Kernel kernel) {
         case Kernel::saliency: return spirv_saliency;
         case Kernel::surprise: return spirv_surprise;
         case Kernel::special_functions_probe: return spirv_special_functions_probe;
+        case Kernel::fovea: return spirv_fovea;
+        case Kernel::gaussian_derivatives: return spirv_gaussian_derivatives;
+        case Kernel::salience: return spirv_salience;
     }
     return {};
 }

@@ -22,8 +22,11 @@ enum class Kernel {
     saliency,
     surprise,
     special_functions_probe,
+    fovea,
+    gaussian_derivatives,
+    salience,
 };
-inline constexpr std::size_t kernel_count = 11;
+inline constexpr std::size_t kernel_count = 14;
 
 std::span<const uint32_t> spirv(Kernel kernel);
 

@@ -8,7 +8,7 @@ PassTimer::PassTimer(const Context& context) : device_(context.device()), period
     if (period_ns_ <= 0) return;
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = static_cast<uint32_t>(all_passes.size()) + 1;
+    info.queryCount = static_cast<uint32_t>(max_model_passes) + 1;
     check(vk.vkCreateQueryPool(device_, &info, nullptr, &pool_), "creating a timestamp query pool");
 }
 
@@ -19,7 +19,7 @@ PassTimer::~PassTimer() {
 void PassTimer::record_start(VkCommandBuffer commands) {
     passes_.clear();
     if (!pool_) return;
-    vk.vkCmdResetQueryPool(commands, pool_, 0, static_cast<uint32_t>(all_passes.size()) + 1);
+    vk.vkCmdResetQueryPool(commands, pool_, 0, static_cast<uint32_t>(max_model_passes) + 1);
     vk.vkCmdWriteTimestamp(commands, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool_, 0);
 }
 

@@ -91,6 +91,23 @@ struct SurpriseParams {  // shaders/surprise.comp
 };
 static_assert(offsetof(SurpriseParams, A) == 24 && offsetof(SurpriseParams, accumulate) == 40);
 
+struct FoveaParams {  // shaders/fovea.comp
+    uint32_t frame, width, windows, size, levels, F, D, previous, primed;
+};
+static_assert(sizeof(FoveaParams) == 36);
+
+struct GaussianDerivativesParams {  // shaders/gaussian_derivatives.comp
+    uint32_t F, D, out_maps, taps;
+    int32_t radius;
+    uint32_t size, levels;
+};
+static_assert(sizeof(GaussianDerivativesParams) == 28);
+
+struct SalienceParams {  // shaders/salience.comp
+    uint32_t features, maps, out_plane, cells, weights;
+};
+static_assert(sizeof(SalienceParams) == 20);
+
 struct SpecialFunctionsProbeParams {  // shaders/special_functions_probe.comp
     uint32_t points, results, count;
 };

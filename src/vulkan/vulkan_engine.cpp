@@ -250,6 +250,7 @@ std::vector<const Maps*> process_vulkan_batch(const std::vector<Engine*>& engine
 }
 
 std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options) {
+    if (config.model == Model::goncalves) return make_vulkan_fovea_engine(config, options);
     return std::make_unique<vulkan::VulkanEngine>(config, options);
 }
 

@@ -1,0 +1,54 @@
+#pragma once
+// Gonçalves' multi-resolution fovea (model: goncalves): levels of size × size cells, level 0
+// the whole image, the last one an unsampled size × size window around the fovea centre, and the
+// attentional feature maps on it. Every map of the fovea is one CV_32F (levels·size) × size
+// image: level k is rows k·size … (k+1)·size − 1.
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "saccade/config.hpp"
+
+namespace saccade {
+
+// The window of each level in input pixels. Window sides shrink geometrically from the image's
+// to `size` (side_k = side·(size/side)^(k/(levels−1)), rounded); each window is centred on
+// `centre` and shifted to lie inside the image. Cell (i, j) of a level covers the window's
+// columns x + ⌊i·w/size⌋ … x + ⌊(i+1)·w/size⌋ − 1, and likewise for rows.
+std::vector<cv::Rect> fovea_windows(cv::Size input, cv::Point2f centre, const GoncalvesConfig& config);
+// Cell i of a window along one side: its first pixel (i = size gives the end).
+int cell_start(int window_start, int window_side, int size, int i);
+// The region of the image (a cell of level 0) that holds the centre of cell (i, j) of level k.
+cv::Point region_of(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell);
+// The centre of cell (i, j) of level k in input pixels.
+cv::Point2f cell_centre(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell);
+
+// What the caller gives the goncalves model with each frame.
+struct FoveaInputs {
+    std::optional<cv::Point2f> centre;  // fovea centre in input pixels; default the image centre
+    // Region maps, size × size CV_32F over the whole image (the cells of level 0), values in
+    // [0, 1]; each fovea cell takes the value of the region that holds its centre. Empty: the
+    // defaults T = 1 (nothing visited), E = 1 (everything of interest), H = 0 (no contact).
+    cv::Mat T;  // visited: 1 where a region has not been visited, 0 where it has (inhibition of return)
+    cv::Mat E;  // interest
+    cv::Mat H;  // haptic: a binary map, 1 where a contact sensor reports a touch
+    std::optional<TaskWeights> weights;  // w of S; default the profile of config.goncalves.profile
+};
+
+// What the goncalves model gives back per frame (owned by the pipeline, as the Maps are).
+struct FoveaMaps {
+    cv::Point2f centre;
+    std::vector<cv::Rect> windows;  // per level, input pixels
+    cv::Mat F;   // intensity I = (r+g+b)/3 averaged over each cell, in [0, 1]
+    cv::Mat D;   // F − F of the previous frame; 0 on a first frame and after the fovea moved
+    cv::Mat I0, I1, I2;  // I^(k) = (G_x^(k))² + (G_y^(k))², k = 0, 1, 2
+    cv::Mat M;   // motion: (G_x^(1) * D)² + (G_y^(1) * D)²
+    cv::Mat P, T, E, H;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
+    cv::Mat S;   // salience, eq. 7: I^(k) and M divided by their maxima over the fovea, the rest as they are
+    int size = 0;
+    bool empty() const { return S.empty(); }
+    cv::Mat level(const cv::Mat& map, int k) const { return map.rowRange(k * size, (k + 1) * size); }
+};
+
+}  // namespace saccade

@@ -1,0 +1,62 @@
+// The CPU backend of the goncalves model: the fovea, its Gaussian-derivative and motion maps and
+// the salience, on one frame, with the previous frame's fovea kept for the frame difference.
+#include "cpu/fovea_passes.hpp"
+#include "engine.hpp"
+#include "fovea_inputs.hpp"
+
+namespace saccade {
+
+namespace {
+
+class CpuFoveaEngine final : public Engine {
+public:
+    explicit CpuFoveaEngine(const Config& config)
+        : config_(config.goncalves), kernels_(cpu::make_derivative_kernels(config.goncalves)) {}
+
+    void set_fovea_inputs(const FoveaInputs& inputs) override { inputs_ = inputs; }
+
+    const Maps& process(const cv::Mat& bgr) override {
+        FoveaMaps& f = maps_.fovea;
+        prepare_fovea(inputs_, config_, bgr.size(), f);
+        cpu::fovea(bgr, f.windows, config_.size, f.F);
+        // D needs the previous frame's F over the same windows; a moved fovea has none.
+        const bool primed = primed_ && bgr.size() == maps_.input_size && f.windows == previous_windows_;
+        if (primed)
+            cv::subtract(f.F, previous_, f.D);
+        else
+            f.D = cv::Mat::zeros(f.F.size(), CV_32F);
+        f.F.copyTo(previous_);
+        previous_windows_ = f.windows;
+        cpu::gaussian_derivatives(f.F, f.D, config_.size, kernels_, features_, scratch_);
+        f.I0 = features_.I0, f.I1 = features_.I1, f.I2 = features_.I2, f.M = features_.M;
+        cpu::salience(features_, f.E, f.P, f.T, f.H, inputs_.weights.value_or(config_.profiles[config_.profile]), f.S);
+        if (bgr.size() != maps_.input_size) frame_index_ = 0;
+        maps_.input_size = bgr.size();
+        maps_.frame_index = frame_index_++;
+        primed_ = true;
+        return maps_;
+    }
+
+    void reset() override {
+        primed_ = false;
+        frame_index_ = 0;
+    }
+
+private:
+    GoncalvesConfig config_;
+    cpu::DerivativeKernels kernels_;
+    FoveaInputs inputs_;
+    cpu::DerivativeMaps features_;
+    std::array<cv::Mat, 2> scratch_;
+    cv::Mat previous_;
+    std::vector<cv::Rect> previous_windows_;
+    bool primed_ = false;
+    long frame_index_ = 0;
+    Maps maps_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> make_cpu_fovea_engine(const Config& config) { return std::make_unique<CpuFoveaEngine>(config); }
+
+}  // namespace saccade

@@ -1,0 +1,46 @@
+#pragma once
+// The CPU reference of the goncalves model's passes (src/pass_table.hpp): fovea,
+// gaussian_derivatives, salience. Maps are fovea stacks (saccade/fovea.hpp): levels·size rows of
+// size columns, written into caller-owned cv::Mats that are reused.
+#include <array>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "saccade/config.hpp"
+
+namespace saccade::cpu {
+
+// fovea: F(cell) = the mean of I = (r+g+b)/3 (8-bit units / 255) over the cell's pixels. The
+// 8-bit sums are exact integers, divided once, as the shader does.
+void fovea(const cv::Mat& bgr, const std::vector<cv::Rect>& windows, int size, cv::Mat& F);
+
+// Correlation taps, offsets −radius … radius, of the sampled Gaussian g (order 0) and its first
+// and second derivatives, scaled so that they are exact on polynomials: Σ k0 = 1; Σ k1 = 0 and
+// Σ t·k1(t) = 1; Σ k2 = 0, Σ t·k2 = 0 and Σ t²·k2(t) = 2. So order 1 of the ramp x gives 1 and
+// order 2 of x²/2 gives 1.
+struct DerivativeKernels {
+    int radius = 0;
+    std::array<std::vector<float>, 3> taps;
+};
+DerivativeKernels make_derivative_kernels(const GoncalvesConfig& config);
+
+enum class Axis { x, y };
+// G_d^(k) of one level: order k along d, the Gaussian (order 0) across it; border reflect-101.
+void gaussian_derivative(const cv::Mat& level, const DerivativeKernels& kernels, int order, Axis d, cv::Mat& out);
+
+// gaussian_derivatives: per level, I^(k) = (G_x^(k) * F)² + (G_y^(k) * F)², k = 0, 1, 2, and
+// M = (G_x^(1) * D)² + (G_y^(1) * D)².
+struct DerivativeMaps {
+    cv::Mat I0, I1, I2, M;
+};
+void gaussian_derivatives(const cv::Mat& F, const cv::Mat& D, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
+                          std::array<cv::Mat, 2>& scratch);
+
+// salience, Gonçalves eq. 7 without disparity: S = Σ w·map over I^(0), I^(1), I^(2), M (each
+// divided by its maximum over the whole fovea, so in [0, 1]; a map whose maximum is 0 adds 0),
+// then E, P, T, H as they are. Summed in this order, float.
+void salience(const DerivativeMaps& features, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T, const cv::Mat& H,
+              const TaskWeights& w, cv::Mat& S);
+
+}  // namespace saccade::cpu

@@ -1,0 +1,169 @@
+// The Vulkan backend of the goncalves model: the passes fovea, gaussian_derivatives and salience
+// as compute shaders over one arena, recorded once per frame size into one command buffer.
+// The previous frame's fovea stays on the device for the frame difference.
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include "cpu/fovea_passes.hpp"
+#include "engine.hpp"
+#include "fovea_inputs.hpp"
+#include "vulkan/arena.hpp"
+#include "vulkan/gpu.hpp"
+#include "vulkan/pass_timer.hpp"
+#include "vulkan/push_constants.hpp"
+#include "vulkan/recorder.hpp"
+
+namespace saccade::vulkan {
+
+namespace {
+
+// Where the planes live in the arena, in words. First what is uploaded every frame (the primed
+// flag, the windows, the kernel taps, the weights, E, P, T, H, the BGR8 frame), last what is
+// downloaded.
+// Numbers the shaders read are floats, read through ld().
+struct FoveaLayout {
+    FoveaLayout(const GoncalvesConfig& config, cv::Size input) {
+        cells = static_cast<uint32_t>(config.levels * config.size * config.size);
+        uint32_t next = 0;
+        const auto take = [&next](uint32_t words) {
+            const uint32_t at = next;
+            next += words;
+            return at;
+        };
+        primed = take(1);
+        windows = take(4 * config.levels);
+        taps = take(3 * (2 * config.radius() + 1));
+        weights = take(8);
+        maps = take(4 * cells);  // E, P, T, H
+        frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
+        upload_end = next;
+        previous = take(cells);
+        download_begin = next;
+        F = take(cells);
+        D = take(cells);
+        features = take(4 * cells);  // I0, I1, I2, M
+        S = take(cells);
+        total = next;
+    }
+    uint32_t cells, primed, windows, taps, weights, maps, frame, upload_end, previous, download_begin, F, D, features, S, total;
+};
+
+class VulkanFoveaEngine final : public Engine {
+public:
+    VulkanFoveaEngine(const Config& config, const PipelineOptions& options)
+        : config_(config.goncalves),
+          kernels_(cpu::make_derivative_kernels(config.goncalves)),
+          gpu_(shared_gpu(options.device)),
+          timer_(gpu_->context) {}
+
+    void set_fovea_inputs(const FoveaInputs& inputs) override { inputs_ = inputs; }
+
+    const Maps& process(const cv::Mat& bgr) override {
+        FoveaMaps& f = maps_.fovea;
+        prepare_fovea(inputs_, config_, bgr.size(), f);
+        if (!layout_ || bgr.size() != maps_.input_size) allocate(bgr.size());
+        upload(bgr, primed_ && f.windows == previous_windows_);
+        recorder_->submit_and_wait();
+        timer_.read(maps_.pass_times);
+        previous_windows_ = f.windows;
+        primed_ = true;
+        maps_.frame_index = frame_index_++;
+        return maps_;
+    }
+
+    void reset() override {
+        primed_ = false;
+        frame_index_ = 0;
+    }
+
+private:
+    cv::Mat plane(uint32_t offset) const {
+        return cv::Mat(config_.levels * config_.size, config_.size, CV_32F, arena_->host_float(offset));
+    }
+
+    void allocate(cv::Size input) {
+        recorder_.reset();
+        arena_.reset();
+        layout_.reset();
+        auto layout = std::make_unique<FoveaLayout>(config_, input);
+        arena_ = std::make_unique<Arena>(gpu_->context, layout->total);
+        recorder_ = std::make_unique<Recorder>(*gpu_, *arena_);
+        layout_ = std::move(layout);
+        float* taps = arena_->host_float(layout_->taps);
+        for (const std::vector<float>& order : kernels_.taps) taps = std::copy(order.begin(), order.end(), taps);
+        record(input);
+        primed_ = false;
+        frame_index_ = 0;
+        maps_.input_size = input;
+        FoveaMaps& f = maps_.fovea;
+        const FoveaLayout& l = *layout_;
+        f.F = plane(l.F), f.D = plane(l.D), f.S = plane(l.S);
+        f.I0 = plane(l.features), f.I1 = plane(l.features + l.cells), f.I2 = plane(l.features + 2 * l.cells);
+        f.M = plane(l.features + 3 * l.cells);
+    }
+
+    void upload(const cv::Mat& bgr, bool primed) {
+        const FoveaLayout& l = *layout_;
+        const FoveaMaps& f = maps_.fovea;
+        *arena_->host_float(l.primed) = primed ? 1.0f : 0.0f;
+        float* window = arena_->host_float(l.windows);
+        for (const cv::Rect& w : f.windows)
+            for (const int v : {w.x, w.y, w.width, w.height}) *window++ = static_cast<float>(v);
+        const TaskWeights w = inputs_.weights.value_or(config_.profiles[config_.profile]);
+        std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
+        for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H})
+            map->copyTo(plane(l.maps + static_cast<uint32_t>(m++) * l.cells));
+        auto* frame = reinterpret_cast<uchar*>(arena_->host() + l.frame);
+        const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
+        for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
+    }
+
+    void record(cv::Size input) {
+        const FoveaLayout& l = *layout_;
+        Recorder& r = *recorder_;
+        const auto size = static_cast<uint32_t>(config_.size), levels = static_cast<uint32_t>(config_.levels);
+        r.begin();
+        arena_->record_upload(r.commands(), 0, l.upload_end);
+        timer_.record_start(r.commands());
+        r.dispatch(Kernel::fovea,
+                   FoveaParams{l.frame, static_cast<uint32_t>(input.width), l.windows, size, levels, l.F, l.D, l.previous, l.primed},
+                   groups(l.cells, 64));
+        r.pass_barrier();
+        timer_.record_end_of(r.commands(), Pass::fovea);
+        r.dispatch(Kernel::gaussian_derivatives,
+                   GaussianDerivativesParams{l.F, l.D, l.features, l.taps, kernels_.radius, size, levels}, groups(size, 16),
+                   groups(size * levels, 16));
+        r.pass_barrier();
+        timer_.record_end_of(r.commands(), Pass::gaussian_derivatives);
+        r.dispatch(Kernel::salience, SalienceParams{l.features, l.maps, l.S, l.cells, l.weights}, 1);
+        timer_.record_end_of(r.commands(), Pass::salience);
+        arena_->record_download(r.commands(), l.download_begin, l.total);
+        r.end();
+    }
+
+    GoncalvesConfig config_;
+    cpu::DerivativeKernels kernels_;
+    std::shared_ptr<Gpu> gpu_;
+    PassTimer timer_;
+    std::unique_ptr<FoveaLayout> layout_;
+    std::unique_ptr<Arena> arena_;
+    std::unique_ptr<Recorder> recorder_;  // after arena_: destroyed before it
+    FoveaInputs inputs_;
+    std::vector<cv::Rect> previous_windows_;
+    bool primed_ = false;
+    long frame_index_ = 0;
+    Maps maps_;
+};
+
+}  // namespace
+
+}  // namespace saccade::vulkan
+
+namespace saccade {
+
+std::unique_ptr<Engine> make_vulkan_fovea_engine(const Config& config, const PipelineOptions& options) {
+    return std::make_unique<vulkan::VulkanFoveaEngine>(config, options);
+}
+
+}  // namespace saccade
