@@ -13,6 +13,7 @@ add_library(saccade_host STATIC
   tracker.cpp
   state_machine.cpp
   foa.cpp
+  fovea_attention.cpp
   detection/detector.cpp
   detection/cascade_detector.cpp
   detection/aruco_detector.cpp
