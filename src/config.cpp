@@ -269,6 +269,10 @@ Config load_config(const std::filesystem::path& path) {
     return parse_config(yaml::read_file(path, "configuration file"), path.string());
 }
 
+WeightsConfig itti_weights(const TaskWeights& task, const WeightsConfig& base) {
+    return {.intensity = task.I0, .color = base.color, .orientation = 0.5f * (task.I1 + task.I2)};
+}
+
 std::string to_string(Model model) { return yaml::name_of(model_names, model); }
 std::string to_string(Profile profile) { return yaml::name_of(profile_names, profile); }
 

@@ -21,6 +21,8 @@ public:
     // The goncalves model's per-frame parameters for the next process() (checked by the engine);
     // the Itti engines have none, and Pipeline gives them none.
     virtual void set_fovea_inputs(const FoveaInputs& inputs) { (void)inputs; }
+    // The Itti model's w_f from the next frame on (the top-down bias); checked by the Pipeline.
+    virtual void set_weights(const WeightsConfig& weights) { (void)weights; }
 };
 
 // Both for config.model: the Itti engines or the fovea engines (model goncalves).

@@ -42,10 +42,11 @@ ChosenEngine make_engine(const Config& config, Backend requested, const Pipeline
 class Pipeline::Implementation {
 public:
     Implementation(const Config& config, Backend requested, const PipelineOptions& options)
-        : config(config), chosen(make_engine(config, requested, options)) {}
+        : config(config), chosen(make_engine(config, requested, options)), weights(config.weights) {}
 
     Config config;
     ChosenEngine chosen;
+    WeightsConfig weights;  // in use: config.weights or the last set_weights()
     cv::Mat converted;
 };
 
@@ -71,6 +72,19 @@ const Maps& Pipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {
     impl_->chosen.engine->set_fovea_inputs(inputs);
     return impl_->chosen.engine->process(bgr);
 }
+
+void Pipeline::set_weights(const WeightsConfig& weights) {
+    if (impl_->config.model != Model::itti)
+        throw Error("Pipeline::set_weights: the weights w_f are model itti's; model " + to_string(impl_->config.model) +
+                    " takes its weights with each frame");
+    Config biased = impl_->config;
+    biased.weights = weights;
+    validate(biased);
+    impl_->chosen.engine->set_weights(weights);
+    impl_->weights = weights;
+}
+
+const WeightsConfig& Pipeline::weights() const { return impl_->weights; }
 
 void Pipeline::reset() { impl_->chosen.engine->reset(); }
 Backend Pipeline::backend() const { return impl_->chosen.backend; }

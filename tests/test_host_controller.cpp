@@ -200,6 +200,24 @@ TEST(HostController, FindsTheMarkerOnThePipelinesSurpriseMap) {
     EXPECT_EQ(names(d.transitions), "bt");
 }
 
+// A task profile biases the Itti weights in the top-down states only.
+TEST(HostController, BiasesItsPipelineWithATaskProfileInTheTopDownStates) {
+    const Config config;
+    AttentionController controller(HostConfig{}, {marker(7)}, Pipeline(config));
+    const WeightsConfig bias = itti_weights(config.goncalves.profiles.reach, config.weights);
+    controller.set_top_down_bias(bias);
+    const cv::Mat frame = scene({{7, at_7}});
+    EXPECT_EQ(controller.step(frame).state, State::BU_s);
+    EXPECT_EQ(controller.pipeline_weights()->orientation, config.weights.orientation);
+    Decision d = controller.step(frame);  // bt: the maps of this frame were made in BU_s
+    EXPECT_EQ(d.state, State::TD_s);
+    EXPECT_EQ(controller.pipeline_weights()->intensity, config.weights.intensity);
+    d = controller.step(frame);
+    EXPECT_EQ(controller.pipeline_weights()->intensity, bias.intensity);
+    EXPECT_EQ(controller.pipeline_weights()->orientation, bias.orientation);
+    EXPECT_EQ(controller.pipeline_weights()->color, bias.color);
+}
+
 }  // namespace
 }  // namespace saccade
 

@@ -121,6 +121,26 @@ TEST(Pipeline, SurpriseIsHigherForAnOnsetThanForAStaticScene) {
     EXPECT_LT(cv::norm(maps.to_input(where) - cv::Point2f(480, 120)), 48.0);
 }
 
+// The top-down bias: weights set on a running pipeline act as the configuration's would.
+TEST(Pipeline, SetWeightsActsAsConfiguredWeights) {
+    const WeightsConfig intensity_only{.intensity = 1, .color = 0, .orientation = 0};
+    Config biased_config;
+    biased_config.weights = intensity_only;
+    Pipeline pipeline(Config{}), biased(biased_config);
+    const cv::Mat before = pipeline.process(sample_image()).saliency.clone();
+    pipeline.set_weights(intensity_only);
+    EXPECT_EQ(pipeline.weights().color, 0.0f);
+    const cv::Mat& after = pipeline.process(sample_image()).saliency;
+    EXPECT_EQ(cv::norm(after, biased.process(sample_image()).saliency, cv::NORM_INF), 0.0);
+    EXPECT_GT(cv::norm(after, before, cv::NORM_INF), 0.01);
+    EXPECT_THROW(pipeline.set_weights({.intensity = -1}), Error);
+    EXPECT_THROW(pipeline.set_weights({.intensity = 0, .color = 0, .orientation = 0}), Error);
+    Config goncalves;
+    goncalves.model = Model::goncalves;
+    Pipeline fovea(goncalves);
+    EXPECT_THROW(fovea.set_weights(intensity_only), Error);
+}
+
 TEST(Pipeline, ResetClearsTheBeliefs) {
     Pipeline pipeline(Config{});
     test::expect_reset_forgets_the_beliefs(pipeline, sample_image());

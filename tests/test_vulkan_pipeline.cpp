@@ -66,6 +66,20 @@ TEST_F(VulkanPipeline, SaliencyAndSurpriseMatchTheCpuBackend) {
         }
 }
 
+// New weights re-record the commands: the maps are then those of a pipeline configured with them.
+TEST_F(VulkanPipeline, SetWeightsActsAsConfiguredWeights) {
+    const cv::Mat image = sample("fruits.jpg", {640, 480});
+    const WeightsConfig orientation_only{.intensity = 0, .color = 0, .orientation = 1};
+    Config biased_config;
+    biased_config.weights = orientation_only;
+    Pipeline gpu(Config{}, Backend::vulkan), biased(biased_config, Backend::vulkan);
+    const cv::Mat before = gpu.process(image).saliency.clone();
+    gpu.set_weights(orientation_only);
+    const cv::Mat after = gpu.process(image).saliency.clone();
+    EXPECT_EQ(cv::norm(after, biased.process(image).saliency, cv::NORM_INF), 0.0);
+    EXPECT_GT(cv::norm(after, before, cv::NORM_INF), 0.01);
+}
+
 TEST_F(VulkanPipeline, SurpriseOverThirtyVideoFrames) {
     cv::VideoCapture video(test::data_file("vtest.avi").string());
     ASSERT_TRUE(video.isOpened());

@@ -117,6 +117,12 @@ void validate(const Config& config);
 Config parse_config(const std::string& yaml, const std::string& where = "config");
 Config load_config(const std::filesystem::path& path);
 
+// A task profile of the goncalves model as the Itti model's top-down bias: w_I = w_I0 (order 0
+// is the smoothed intensity), w_O = (w_I1 + w_I2)/2 (the first and second derivatives are the
+// edges and bars that Itti's Gabor maps see as orientation), w_C = base.color (the fovea has no
+// colour feature). M, E, P, T, H have no Itti counterpart.
+WeightsConfig itti_weights(const TaskWeights& task, const WeightsConfig& base);
+
 std::string to_string(Model model);
 std::string to_string(Profile profile);
 Profile parse_profile(const std::string& name);  // "monitor", "search", "reach", "avoid"

@@ -40,6 +40,11 @@ public:
     // process(frame) gives the defaults. Throws saccade::Error for model itti, and for inputs
     // of the wrong size, type or range, naming them.
     const Maps& process(const cv::Mat& frame, const FoveaInputs& inputs);
+    // Model itti: the top-down bias w_f of S = Σ w_f N(F̄_f) / Σ w_f for the frames that follow
+    // (config().weights until then). Throws saccade::Error for a weight out of range (as
+    // weights.* of the configuration) or for model goncalves, whose weights come with each frame.
+    void set_weights(const WeightsConfig& weights);
+    const WeightsConfig& weights() const;
     void reset();  // forget the surprise beliefs (and the goncalves model's previous frame): the next frame is a first frame
     Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
     // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.

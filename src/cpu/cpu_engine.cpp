@@ -30,6 +30,8 @@ public:
         return maps_;
     }
 
+    void set_weights(const WeightsConfig& weights) override { config_.weights = weights; }
+
     void reset() override {
         beliefs_.primed = false;
         frame_index_ = 0;

@@ -30,6 +30,13 @@ void VulkanEngine::reset() {
     frame_index_ = 0;
 }
 
+void VulkanEngine::set_weights(const WeightsConfig& weights) {
+    const WeightsConfig& w = config_.weights;
+    if (weights.intensity == w.intensity && weights.color == w.color && weights.orientation == w.orientation) return;
+    config_.weights = weights;
+    if (recorder_) record();  // the previous submission has completed: process() waits for it
+}
+
 const Maps& VulkanEngine::process(const cv::Mat& bgr) {
     stage(bgr);
     recorder_->submit_and_wait();

@@ -18,6 +18,8 @@ public:
     VulkanEngine(const Config& config, const PipelineOptions& options);
     const Maps& process(const cv::Mat& bgr) override;
     void reset() override;
+    // The weights are push constants of the saliency pass: a change re-records the frame's commands.
+    void set_weights(const WeightsConfig& weights) override;
 
     // process() in two halves around the submission, for a batch of engines on one device that
     // goes to it in one submission: stage() uploads the frame, collect() finishes the frame
