@@ -14,6 +14,8 @@ add_library(saccade_host STATIC
   state_machine.cpp
   foa.cpp
   fovea_attention.cpp
+  learning/sign_views.cpp
+  learning/weight_policy.cpp
   detection/detector.cpp
   detection/cascade_detector.cpp
   detection/aruco_detector.cpp

@@ -1,0 +1,91 @@
+// Q-learning of the weight profiles in the simulated world: on a fixed seed the learned policy
+// finds the signs in fewer fixations than uniform weights, and it survives a file round trip.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "learning/weight_policy.hpp"
+#include "saccade/saccade.hpp"
+
+namespace saccade {
+namespace {
+
+constexpr int training_views = QLearningConfig{}.episodes, test_views = 100, first_test_view = 1000;
+
+Config goncalves_config() {
+    Config config;
+    config.model = Model::goncalves;
+    return config;
+}
+
+// A 320 × 240 camera with the default's 62° field: the views render four times as fast.
+PinholeCamera small_camera() { return {.fx = 262.5, .fy = 262.5, .cx = 159.5, .cy = 119.5, .size = {320, 240}}; }
+
+double mean_fixations(Pipeline& pipeline, SignViews& views, int max_fixations,
+                      const std::function<const TaskWeights&(int)>& choose) {
+    double total = 0;
+    for (int i = 0; i < test_views; ++i)
+        total += fixations_to_find(pipeline, views.view(static_cast<unsigned>(first_test_view + i)), max_fixations, choose);
+    return total / test_views;
+}
+
+class WeightLearning : public testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        const auto start = std::chrono::steady_clock::now();
+        Pipeline pipeline(goncalves_config());
+        SignViews views(1, small_camera());
+        const QLearningConfig config{.episodes = training_views};
+        policy_ = new WeightPolicy(learn_weights(pipeline, views, Profile::search, default_actions(GoncalvesConfig{}), config));
+        std::cout << "trained on " << training_views << " views in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s\n";
+    }
+    static void TearDownTestSuite() { delete policy_; }
+    static WeightPolicy* policy_;
+};
+
+WeightPolicy* WeightLearning::policy_ = nullptr;
+
+TEST_F(WeightLearning, LearnedWeightsFindTheSignsInFewerFixationsThanUniformWeights) {
+    Pipeline pipeline(goncalves_config());
+    SignViews views(1, small_camera());
+    const int max_fixations = QLearningConfig{}.max_fixations;
+    const TaskWeights uniform{1, 1, 1, 1, 1, 1, 1, 1, 1};
+    const double learned = mean_fixations(pipeline, views, max_fixations, [&](int f) -> const TaskWeights& {
+        (void)f;
+        return policy_->weights(Profile::search, State::BU_s);
+    });
+    const double plain = mean_fixations(pipeline, views, max_fixations, [&](int) -> const TaskWeights& { return uniform; });
+    for (int a = 0; a < static_cast<int>(policy_->actions().size()); ++a)
+        std::cout << "Q(search, BU_s, " << policy_->actions()[a].name << ") = " << policy_->q(Profile::search, State::BU_s, a) << "\n";
+    std::cout << "learned profile for search in BU_s: " << policy_->actions()[policy_->best(Profile::search, State::BU_s)].name << "\n";
+    std::cout << "mean fixations to a sign over " << test_views << " new views: learned " << learned << ", uniform " << plain
+              << " (" << max_fixations + 1 << " counted for a sign not found)\n";
+    EXPECT_LT(learned, plain);
+}
+
+TEST_F(WeightLearning, ThePolicySurvivesAFileRoundTrip) {
+    const auto path = std::filesystem::path(testing::TempDir()) / (std::to_string(getpid()) + "_policy.json");
+    policy_->save(path);
+    const WeightPolicy loaded = WeightPolicy::load(path);
+    ASSERT_EQ(loaded.actions().size(), policy_->actions().size());
+    for (const Profile task : all_profiles)
+        for (const State s : {State::BU_e, State::BU_s, State::TD_s, State::TD_o}) {
+            EXPECT_EQ(loaded.best(task, s), policy_->best(task, s));
+            for (int a = 0; a < static_cast<int>(loaded.actions().size()); ++a) EXPECT_EQ(loaded.q(task, s, a), policy_->q(task, s, a));
+        }
+    EXPECT_EQ(loaded.weights(Profile::search, State::BU_s).I1, policy_->weights(Profile::search, State::BU_s).I1);
+    std::ofstream(path) << "{\"actions\": []}";
+    EXPECT_THROW(WeightPolicy::load(path), Error);
+    std::ofstream(path) << "not json";
+    EXPECT_THROW(WeightPolicy::load(path), Error);
+    std::filesystem::remove(path);
+    EXPECT_THROW(WeightPolicy::load(path), Error);
+}
+
+}  // namespace
+}  // namespace saccade
