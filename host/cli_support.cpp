@@ -6,6 +6,8 @@
 #include <limits>
 
 #include <opencv2/core/utils/logger.hpp>
+
+#include "saccade/error.hpp"
 #include <spdlog/spdlog.h>
 
 namespace saccade::cli {
@@ -57,6 +59,15 @@ void add_backend_options(CLI::App& command, BackendOptions& options) {
 
 void report_notice(const std::string& notice) {
     if (!notice.empty()) spdlog::warn("{}", notice);
+}
+
+Config load_itti_config(const std::string& file, const std::string& command) {
+    if (file.empty()) return Config{};
+    const Config config = load_config(file);
+    if (config.model != Model::itti)
+        throw Error(file + ": model " + to_string(config.model) + ": `saccade " + command +
+                    "` works on the Itti model's maps (S, LS, conspicuity); model itti expected");
+    return config;
 }
 
 }  // namespace saccade::cli

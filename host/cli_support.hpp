@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "saccade/config.hpp"
 #include "saccade/pipeline.hpp"
 
 namespace saccade::cli {
@@ -32,6 +33,10 @@ private:
 // file that is not a video the one message that matters is the program's.
 cv::VideoCapture open_video(const std::string& path);
 cv::VideoCapture open_camera(int index);
+
+// --config FILE (the defaults without one) for a subcommand that works on the Itti model's maps;
+// a file that selects model goncalves is an error naming the file and the command.
+Config load_itti_config(const std::string& file, const std::string& command);
 
 // An integer option's lower bound, without CLI11's INT_MAX upper bound in the help.
 CLI::Validator at_least(int minimum);

@@ -36,7 +36,7 @@ public:
         : options_(options),
           task_(load_task(options.task)),
           controller_(task_.host, make_task(task_, options.task),
-                      Pipeline(options.config_file.empty() ? Config{} : load_config(options.config_file),
+                      Pipeline(cli::load_itti_config(options.config_file, "run"),
                                options.backend.parsed(), options.backend.pipeline_options())),
           source_(options.input),
           outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {}

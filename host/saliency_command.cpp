@@ -87,12 +87,10 @@ fs::path frame_file(const fs::path& folder, long frame, const std::string& map_n
     return folder / fmt::format("frame_{:06d}_{}.tiff", frame, map_name);
 }
 
-Config load_configuration(const std::string& file) { return file.empty() ? Config{} : load_config(file); }
-
 class SaliencyRun {
 public:
     explicit SaliencyRun(const SaliencyOptions& options)
-        : options_(options), config_(load_configuration(options.config_file)),
+        : options_(options), config_(cli::load_itti_config(options.config_file, "saliency")),
           pipeline_(config_, options.backend.parsed(), options.backend.pipeline_options()) {
         report_notice(pipeline_.notice());
     }

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "goncalves_test_support.hpp"
 #include "saccade/config.hpp"
 #include "saccade/error.hpp"
 
@@ -22,17 +23,7 @@ namespace {
     return ::testing::AssertionFailure() << "\"" << text << "\" does not contain \"" << part << "\"";
 }
 
-// The message of the saccade::Error that `action` throws; a test failure if it throws none.
-template <class Action>
-std::string error_of(Action action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no saccade::Error was thrown";
-    return {};
-}
+using test::error_of;
 
 std::string parse_error(const std::string& yaml) {
     return error_of([&] { parse_config(yaml, "test.yaml"); });

@@ -7,32 +7,20 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cpu/fovea_passes.hpp"
+#include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 
 namespace saccade {
 namespace {
 
-Config goncalves_config() {
-    Config config;
-    config.model = Model::goncalves;
-    return config;
-}
+using test::error_of;
+using test::goncalves_config;
 
 cv::Mat random_frame(cv::Size size, int seed) {
     cv::Mat frame(size, CV_8UC3);
     cv::RNG rng(seed);
     rng.fill(frame, cv::RNG::UNIFORM, 0, 256);
     return frame;
-}
-
-std::string error_of(const std::function<void()>& action) {
-    try {
-        action();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no saccade::Error was thrown";
-    return {};
 }
 
 TEST(FoveaGeometry, LevelsShrinkFromTheWholeImageToAnUnsampledWindowAroundTheCentre) {

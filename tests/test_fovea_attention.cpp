@@ -7,16 +7,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "fovea_attention.hpp"
+#include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 
 namespace saccade {
 namespace {
 
-Config goncalves_config() {
-    Config config;
-    config.model = Model::goncalves;
-    return config;
-}
+using test::goncalves_config;
 
 // Grey with noise, two bright squares, a dark disk and a bar: a still scene to monitor.
 cv::Mat monitored_scene() {

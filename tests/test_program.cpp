@@ -214,6 +214,13 @@ TEST_F(ProgramTest, RefusesAConfigurationValueOutOfRange) {
     expect_failure(result, "surprise.xi");
 }
 
+TEST_F(ProgramTest, RefusesTheGoncalvesModelForTheIttiMaps) {
+    write_text(temp("attention.yaml"), "model: goncalves\n");
+    const ProgramResult result =
+        saliency({saccade::test::data_file("fruits.jpg")}, "--config " + quoted(temp("attention.yaml")));
+    expect_failure(result, "model goncalves: `saccade saliency` works on the Itti model's maps");
+}
+
 TEST_F(ProgramTest, RefusesAnUnknownBackend) {
     expect_failure(saliency({saccade::test::data_file("fruits.jpg")}, "--backend abacus"), "abacus");
 }

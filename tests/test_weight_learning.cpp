@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "learning/weight_policy.hpp"
+#include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 
 namespace saccade {
@@ -16,11 +17,7 @@ namespace {
 
 constexpr int training_views = QLearningConfig{}.episodes, test_views = 100, first_test_view = 1000;
 
-Config goncalves_config() {
-    Config config;
-    config.model = Model::goncalves;
-    return config;
-}
+using test::goncalves_config;
 
 // A 320 × 240 camera with the default's 62° field: the views render four times as fast.
 PinholeCamera small_camera() { return {.fx = 262.5, .fy = 262.5, .cx = 159.5, .cy = 119.5, .size = {320, 240}}; }
@@ -68,17 +65,25 @@ TEST_F(WeightLearning, LearnedWeightsFindTheSignsInFewerFixationsThanUniformWeig
     EXPECT_LT(learned, plain);
 }
 
-TEST_F(WeightLearning, ThePolicySurvivesAFileRoundTrip) {
+// Without training: Q values that differ everywhere, so that a value in the wrong place shows.
+TEST(WeightPolicyFile, ThePolicySurvivesAFileRoundTrip) {
+    WeightPolicy policy(default_actions(GoncalvesConfig{}));
+    const int actions = static_cast<int>(policy.actions().size());
+    double value = 0.5;
+    for (const Profile task : all_profiles)
+        for (const State s : {State::BU_e, State::BU_s, State::TD_s, State::TD_o})
+            for (int a = 0; a < actions; ++a) policy.q(task, s, (a * 3 + static_cast<int>(task)) % actions) = value += 0.25;
     const auto path = std::filesystem::path(testing::TempDir()) / (std::to_string(getpid()) + "_policy.json");
-    policy_->save(path);
+    policy.save(path);
     const WeightPolicy loaded = WeightPolicy::load(path);
-    ASSERT_EQ(loaded.actions().size(), policy_->actions().size());
+    ASSERT_EQ(loaded.actions().size(), policy.actions().size());
     for (const Profile task : all_profiles)
         for (const State s : {State::BU_e, State::BU_s, State::TD_s, State::TD_o}) {
-            EXPECT_EQ(loaded.best(task, s), policy_->best(task, s));
-            for (int a = 0; a < static_cast<int>(loaded.actions().size()); ++a) EXPECT_EQ(loaded.q(task, s, a), policy_->q(task, s, a));
+            EXPECT_EQ(loaded.best(task, s), policy.best(task, s));
+            for (int a = 0; a < actions; ++a) EXPECT_EQ(loaded.q(task, s, a), policy.q(task, s, a));
         }
-    EXPECT_EQ(loaded.weights(Profile::search, State::BU_s).I1, policy_->weights(Profile::search, State::BU_s).I1);
+    EXPECT_EQ(loaded.actions()[5].name, "search I1 only");
+    EXPECT_EQ(loaded.weights(Profile::reach, State::BU_s).P, policy.weights(Profile::reach, State::BU_s).P);
     std::ofstream(path) << "{\"actions\": []}";
     EXPECT_THROW(WeightPolicy::load(path), Error);
     std::ofstream(path) << "not json";
