@@ -1,6 +1,6 @@
 #version 450
 // fovea: the BGR8 frame → F, the mean intensity (r+g+b)/3 of every cell of every level
-// (src/cpu/fovea.cpp), and D = F − the previous frame's F, which it keeps for the next frame.
+// (src/cpu/fovea.cpp), and ΔF = F − the previous frame's F, which it keeps for the next frame.
 // One invocation per cell; the 8-bit sum is an exact integer, divided once as on the CPU.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
@@ -13,7 +13,7 @@ layout(push_constant) uniform Params {
     uint windows;   // per level x, y, w, h as floats
     uint size;      // cells a level side
     uint levels;
-    uint F, D, previous;  // fovea stacks
+    uint F, difference, previous;  // fovea stacks
     uint primed;    // 1.0 where `previous` holds the F of the same windows, else 0.0
 } pc;
 
@@ -36,6 +36,6 @@ void main() {
     precise float f = float(sum) / float(3u * 255u * uint((x1 - x0) * (y1 - y0)));
     precise float d = ld(pc.primed) != 0.0 ? f - ld(pc.previous + cell) : 0.0;
     st(pc.F + cell, f);
-    st(pc.D + cell, d);
+    st(pc.difference + cell, d);
     st(pc.previous + cell, f);
 }

@@ -1,13 +1,13 @@
 #version 450
 // gaussian_derivatives: per level, I^(k) = (G_x^(k) * F)² + (G_y^(k) * F)² for k = 0, 1, 2 and
-// M = (G_x^(1) * D)² + (G_y^(1) * D)² (src/cpu/gaussian_derivatives.cpp). Separable: the taps
+// M = (G_x^(1) * ΔF)² + (G_y^(1) * ΔF)² (src/cpu/gaussian_derivatives.cpp). Separable: the taps
 // along the row first, then along the column, reflect-101 within the level, as cv::sepFilter2D.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 
 layout(local_size_x = 16, local_size_y = 16) in;
 layout(push_constant) uniform Params {
-    uint F, D;     // fovea stacks
+    uint F, difference;  // fovea stacks
     uint out_maps; // I0, I1, I2, M stacks, one after the other
     uint taps;     // orders 0, 1, 2: 2·radius + 1 taps each
     int radius;
@@ -44,5 +44,5 @@ void main() {
     const ivec2 p = ivec2(g.x, g.y - top);
     const uint cell = uint(g.y * n + g.x), stack = pc.levels * pc.size * pc.size;
     for (int k = 0; k < 3; ++k) st(pc.out_maps + uint(k) * stack + cell, magnitude(pc.F, top, p, k));
-    st(pc.out_maps + 3u * stack + cell, magnitude(pc.D, top, p, 1));
+    st(pc.out_maps + 3u * stack + cell, magnitude(pc.difference, top, p, 1));
 }

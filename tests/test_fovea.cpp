@@ -162,7 +162,7 @@ TEST(Motion, ZeroForAStillSceneAndPeakingOnTheMovingObject) {
     EXPECT_EQ(cv::countNonZero(first.fovea.M), 0) << "no previous frame";
     EXPECT_GT(cv::norm(first.fovea.I1, cv::NORM_INF), 0);
     const Maps& still = pipeline.process(scene_with_square({100, 300}));
-    EXPECT_EQ(cv::countNonZero(still.fovea.D), 0);
+    EXPECT_EQ(cv::countNonZero(still.fovea.difference), 0);
     EXPECT_EQ(cv::countNonZero(still.fovea.M), 0);
     const Maps& moved = pipeline.process(scene_with_square({130, 300}));
     cv::Point peak;

@@ -1,10 +1,10 @@
 // Conformance of the goncalves model's passes: the CPU reference function against the shader on
-// the Vulkan backend's own inputs (its F and D for the derivatives, its maps for the salience),
+// the Vulkan backend's own inputs (its F and ΔF for the derivatives, its maps for the salience),
 // so that each pass is judged alone. Two frames, the second shifted, for a frame difference; a
 // moved fovea centre, and region maps and weights that are all non-zero.
 //
 // Tolerances, as max |CPU − Vulkan| over the range of the CPU map:
-//   fovea (F and D): 1e-6 — the 8-bit sums are exact integers on both; only the one division
+//   fovea (F and ΔF): 1e-6 — the 8-bit sums are exact integers on both; only the one division
 //     may round apart (the shader's division is not correctly rounded). Measured: 0.
 //   gaussian_derivatives: 2e-6 — cv::sepFilter2D sums symmetric taps pairwise and in SIMD
 //     order, the shader tap by tap; the squares double the relative rounding. Measured ≤ 5.7e-7.
@@ -79,15 +79,15 @@ TEST_P(VulkanFovea, Fovea) {
     cv::Mat F;
     cpu::fovea(second_, maps_->windows, config_.goncalves.size, F);
     EXPECT_LE(relative_max_diff(F, maps_->F), fovea_tolerance);
-    const cv::Mat D = maps_->F - first_F_;
-    EXPECT_GT(cv::norm(D, cv::NORM_INF), 0.01) << "the shifted frame differs";
-    EXPECT_LE(relative_max_diff(D, maps_->D), fovea_tolerance);
+    const cv::Mat difference = maps_->F - first_F_;
+    EXPECT_GT(cv::norm(difference, cv::NORM_INF), 0.01) << "the shifted frame differs";
+    EXPECT_LE(relative_max_diff(difference, maps_->difference), fovea_tolerance);
 }
 
 TEST_P(VulkanFovea, GaussianDerivatives) {
     cpu::DerivativeMaps cpu;
     std::array<cv::Mat, 2> scratch;
-    cpu::gaussian_derivatives(maps_->F, maps_->D, config_.goncalves.size, cpu::make_derivative_kernels(config_.goncalves), cpu,
+    cpu::gaussian_derivatives(maps_->F, maps_->difference, config_.goncalves.size, cpu::make_derivative_kernels(config_.goncalves), cpu,
                               scratch);
     EXPECT_LE(relative_max_diff(cpu.I0, maps_->I0), derivative_tolerance);
     EXPECT_LE(relative_max_diff(cpu.I1, maps_->I1), derivative_tolerance);
@@ -105,7 +105,7 @@ TEST_P(VulkanFovea, Salience) {
 TEST_P(VulkanFovea, EndToEndAsTheCpuBackend) {
     Pipeline cpu(config_, Backend::cpu);
     cpu.process(second_, inputs_);
-    const FoveaMaps& c = cpu.process(second_, inputs_).fovea;  // D = 0 on both: the same frame twice
+    const FoveaMaps& c = cpu.process(second_, inputs_).fovea;  // ΔF = 0 on both: the same frame twice
     const FoveaMaps& v = pipeline_->process(second_, inputs_).fovea;
     EXPECT_LE(relative_max_diff(c.S, v.S), derivative_tolerance);
     EXPECT_EQ(c.windows, v.windows);

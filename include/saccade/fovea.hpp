@@ -41,9 +41,9 @@ struct FoveaMaps {
     cv::Point2f centre;
     std::vector<cv::Rect> windows;  // per level, input pixels
     cv::Mat F;   // intensity I = (r+g+b)/3 averaged over each cell, in [0, 1]
-    cv::Mat D;   // F − F of the previous frame; 0 on a first frame and after the fovea moved
+    cv::Mat difference;  // ΔF = F − F of the previous frame; 0 on a first frame and after the fovea moved
     cv::Mat I0, I1, I2;  // I^(k) = (G_x^(k))² + (G_y^(k))², k = 0, 1, 2
-    cv::Mat M;   // motion: (G_x^(1) * D)² + (G_y^(1) * D)²
+    cv::Mat M;   // motion: (G_x^(1) * ΔF)² + (G_y^(1) * ΔF)²
     cv::Mat P, T, E, H;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
     cv::Mat S;   // salience, eq. 7: I^(k) and M divided by their maxima over the fovea, the rest as they are
     int size = 0;

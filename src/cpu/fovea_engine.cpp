@@ -19,15 +19,15 @@ public:
         FoveaMaps& f = maps_.fovea;
         prepare_fovea(inputs_, config_, bgr.size(), f);
         cpu::fovea(bgr, f.windows, config_.size, f.F);
-        // D needs the previous frame's F over the same windows; a moved fovea has none.
+        // ΔF needs the previous frame's F over the same windows; a moved fovea has none.
         const bool primed = primed_ && bgr.size() == maps_.input_size && f.windows == previous_windows_;
         if (primed)
-            cv::subtract(f.F, previous_, f.D);
+            cv::subtract(f.F, previous_, f.difference);
         else
-            f.D = cv::Mat::zeros(f.F.size(), CV_32F);
+            f.difference = cv::Mat::zeros(f.F.size(), CV_32F);
         f.F.copyTo(previous_);
         previous_windows_ = f.windows;
-        cpu::gaussian_derivatives(f.F, f.D, config_.size, kernels_, features_, scratch_);
+        cpu::gaussian_derivatives(f.F, f.difference, config_.size, kernels_, features_, scratch_);
         f.I0 = features_.I0, f.I1 = features_.I1, f.I2 = features_.I2, f.M = features_.M;
         cpu::salience(features_, f.E, f.P, f.T, f.H, inputs_.weights.value_or(config_.profiles[config_.profile]), f.S);
         if (bgr.size() != maps_.input_size) frame_index_ = 0;

@@ -30,11 +30,11 @@ enum class Axis { x, y };
 void gaussian_derivative(const cv::Mat& level, const DerivativeKernels& kernels, int order, Axis d, cv::Mat& out);
 
 // gaussian_derivatives: per level, I^(k) = (G_x^(k) * F)² + (G_y^(k) * F)², k = 0, 1, 2, and
-// M = (G_x^(1) * D)² + (G_y^(1) * D)².
+// M = (G_x^(1) * ΔF)² + (G_y^(1) * ΔF)².
 struct DerivativeMaps {
     cv::Mat I0, I1, I2, M;
 };
-void gaussian_derivatives(const cv::Mat& F, const cv::Mat& D, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
+void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
                           std::array<cv::Mat, 2>& scratch);
 
 // salience, Gonçalves eq. 7 without disparity: S = Σ w·map over I^(0), I^(1), I^(2), M (each

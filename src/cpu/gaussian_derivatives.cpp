@@ -56,7 +56,7 @@ void magnitude(const cv::Mat& src, const DerivativeKernels& kernels, int order, 
 
 }  // namespace
 
-void gaussian_derivatives(const cv::Mat& F, const cv::Mat& D, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
+void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
                           std::array<cv::Mat, 2>& scratch) {
     for (cv::Mat* map : {&out.I0, &out.I1, &out.I2, &out.M}) map->create(F.size(), CV_32F);
     for (int k = 0; k < F.rows / size; ++k) {
@@ -64,7 +64,7 @@ void gaussian_derivatives(const cv::Mat& F, const cv::Mat& D, int size, const De
         magnitude(F.rowRange(rows), kernels, 0, out.I0.rowRange(rows), scratch);
         magnitude(F.rowRange(rows), kernels, 1, out.I1.rowRange(rows), scratch);
         magnitude(F.rowRange(rows), kernels, 2, out.I2.rowRange(rows), scratch);
-        magnitude(D.rowRange(rows), kernels, 1, out.M.rowRange(rows), scratch);
+        magnitude(difference.rowRange(rows), kernels, 1, out.M.rowRange(rows), scratch);
     }
 }
 

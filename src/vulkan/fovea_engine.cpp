@@ -41,12 +41,12 @@ struct FoveaLayout {
         previous = take(cells);
         download_begin = next;
         F = take(cells);
-        D = take(cells);
+        difference = take(cells);
         features = take(4 * cells);  // I0, I1, I2, M
         S = take(cells);
         total = next;
     }
-    uint32_t cells, primed, windows, taps, weights, maps, frame, upload_end, previous, download_begin, F, D, features, S, total;
+    uint32_t cells, primed, windows, taps, weights, maps, frame, upload_end, previous, download_begin, F, difference, features, S, total;
 };
 
 class VulkanFoveaEngine final : public Engine {
@@ -98,7 +98,7 @@ private:
         maps_.input_size = input;
         FoveaMaps& f = maps_.fovea;
         const FoveaLayout& l = *layout_;
-        f.F = plane(l.F), f.D = plane(l.D), f.S = plane(l.S);
+        f.F = plane(l.F), f.difference = plane(l.difference), f.S = plane(l.S);
         f.I0 = plane(l.features), f.I1 = plane(l.features + l.cells), f.I2 = plane(l.features + 2 * l.cells);
         f.M = plane(l.features + 3 * l.cells);
     }
@@ -127,12 +127,12 @@ private:
         arena_->record_upload(r.commands(), 0, l.upload_end);
         timer_.record_start(r.commands());
         r.dispatch(Kernel::fovea,
-                   FoveaParams{l.frame, static_cast<uint32_t>(input.width), l.windows, size, levels, l.F, l.D, l.previous, l.primed},
+                   FoveaParams{l.frame, static_cast<uint32_t>(input.width), l.windows, size, levels, l.F, l.difference, l.previous, l.primed},
                    groups(l.cells, 64));
         r.pass_barrier();
         timer_.record_end_of(r.commands(), Pass::fovea);
         r.dispatch(Kernel::gaussian_derivatives,
-                   GaussianDerivativesParams{l.F, l.D, l.features, l.taps, kernels_.radius, size, levels}, groups(size, 16),
+                   GaussianDerivativesParams{l.F, l.difference, l.features, l.taps, kernels_.radius, size, levels}, groups(size, 16),
                    groups(size * levels, 16));
         r.pass_barrier();
         timer_.record_end_of(r.commands(), Pass::gaussian_derivatives);

@@ -92,12 +92,12 @@ struct SurpriseParams {  // shaders/surprise.comp
 static_assert(offsetof(SurpriseParams, A) == 24 && offsetof(SurpriseParams, accumulate) == 40);
 
 struct FoveaParams {  // shaders/fovea.comp
-    uint32_t frame, width, windows, size, levels, F, D, previous, primed;
+    uint32_t frame, width, windows, size, levels, F, difference, previous, primed;
 };
 static_assert(sizeof(FoveaParams) == 36);
 
 struct GaussianDerivativesParams {  // shaders/gaussian_derivatives.comp
-    uint32_t F, D, out_maps, taps;
+    uint32_t F, difference, out_maps, taps;
     int32_t radius;
     uint32_t size, levels;
 };
