@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     try {
         saccade::PassRunner runner(saccade::Config{}, sample_frame());
-        for (const saccade::Pass pass : saccade::all_passes) {
+        for (const saccade::Pass pass : saccade::itti_passes) {
             const std::string name(saccade::pass_name(pass));
             benchmark::RegisterBenchmark(("BM_CpuPass/" + name).c_str(), cpu_pass, std::ref(runner), pass)
                 ->Unit(benchmark::kMillisecond)

@@ -21,11 +21,19 @@ public:
     virtual void reset() = 0;
     // The device memory that the frame's planes take; the CPU engine holds none.
     virtual std::size_t device_memory_bytes() const { return 0; }
+    // The goncalves model's per-frame parameters for the next process() (checked by the engine);
+    // the Itti engines have none, and Pipeline gives them none.
+    virtual void set_fovea_inputs(const FoveaInputs& inputs) { (void)inputs; }
+    // The Itti model's w_f from the next frame on (the top-down bias); checked by the Pipeline.
+    virtual void set_weights(const WeightsConfig& weights) { (void)weights; }
 };
 
+// Both for config.model: the Itti engines or the fovea engines (model goncalves).
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options);
 // Throws saccade::Error when no Vulkan device is usable.
 std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options);
+std::unique_ptr<Engine> make_cpu_fovea_engine(const Config& config);
+std::unique_ptr<Engine> make_vulkan_fovea_engine(const Config& config, const PipelineOptions& options);
 // The engine for a requested backend: Backend::automatic takes Vulkan where a device works and
 // else the CPU, with the reason in `notice`.
 struct ChosenEngine {

@@ -77,7 +77,7 @@ private:
     std::vector<cv::Mat> normalised_;  // never resized once filled: across_scale_sum's LevelMaps point at them
     cpu::GaborKernels kernels_;
     cpu::SurpriseState beliefs_;
-    std::array<Stage, all_passes.size()> passes_;
+    std::array<Stage, itti_passes.size()> passes_;
 };
 
 }  // namespace saccade

@@ -42,10 +42,11 @@ ChosenEngine make_engine(const Config& config, Backend requested, const Pipeline
 class Pipeline::Implementation {
 public:
     Implementation(const Config& config, Backend requested, const PipelineOptions& options)
-        : config(config), chosen(make_engine(config, requested, options)) {}
+        : config(config), chosen(make_engine(config, requested, options)), weights(config.weights) {}
 
     Config config;
     ChosenEngine chosen;
+    WeightsConfig weights;  // in use: config.weights or the last set_weights()
     cv::Mat converted;
 };
 
@@ -59,8 +60,31 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 const Maps& Pipeline::process(const cv::Mat& frame) {
+    if (impl_->config.model == Model::goncalves) return process(frame, FoveaInputs{});
     return impl_->chosen.engine->process(as_bgr8(frame, impl_->config, impl_->converted));
 }
+
+const Maps& Pipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {
+    if (impl_->config.model != Model::goncalves)
+        throw Error("Pipeline::process: fovea inputs are for model goncalves, the configuration's model is " +
+                    to_string(impl_->config.model));
+    const cv::Mat& bgr = as_bgr8(frame, impl_->config, impl_->converted);
+    impl_->chosen.engine->set_fovea_inputs(inputs);
+    return impl_->chosen.engine->process(bgr);
+}
+
+void Pipeline::set_weights(const WeightsConfig& weights) {
+    if (impl_->config.model != Model::itti)
+        throw Error("Pipeline::set_weights: the weights w_f are model itti's; model " + to_string(impl_->config.model) +
+                    " takes its weights with each frame");
+    Config biased = impl_->config;
+    biased.weights = weights;
+    validate(biased);
+    impl_->chosen.engine->set_weights(weights);
+    impl_->weights = weights;
+}
+
+const WeightsConfig& Pipeline::weights() const { return impl_->weights; }
 
 void Pipeline::reset() { impl_->chosen.engine->reset(); }
 std::size_t Pipeline::device_memory_bytes() const { return impl_->chosen.engine->device_memory_bytes(); }

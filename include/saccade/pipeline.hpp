@@ -37,7 +37,16 @@ public:
     // Throws saccade::Error for an empty frame, an unsupported type or a frame smaller than
     // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
     const Maps& process(const cv::Mat& frame);
-    void reset();  // forget the surprise beliefs: the next frame is a first frame
+    // Model goncalves: the frame with its fovea centre, region maps and weights (saccade/fovea.hpp);
+    // process(frame) gives the defaults. Throws saccade::Error for model itti, and for inputs
+    // of the wrong size, type or range, naming them.
+    const Maps& process(const cv::Mat& frame, const FoveaInputs& inputs);
+    // Model itti: the top-down bias w_f of S = Σ w_f N(F̄_f) / Σ w_f for the frames that follow
+    // (config().weights until then). Throws saccade::Error for a weight out of range (as
+    // weights.* of the configuration) or for model goncalves, whose weights come with each frame.
+    void set_weights(const WeightsConfig& weights);
+    const WeightsConfig& weights() const;
+    void reset();  // forget the surprise beliefs (and the goncalves model's previous frame): the next frame is a first frame
     // The device memory this stream holds for its frame size: the Vulkan backend's arena (every
     // plane of a frame), allocated at the first frame of each size; 0 before it and on the CPU.
     std::size_t device_memory_bytes() const;

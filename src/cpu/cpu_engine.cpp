@@ -35,6 +35,8 @@ public:
         return maps_;
     }
 
+    void set_weights(const WeightsConfig& weights) override { config_.weights = weights; }
+
     void reset() override {
         beliefs_.primed = false;
         frame_index_ = 0;
@@ -234,6 +236,7 @@ private:
 }  // namespace
 
 std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options) {
+    if (config.model == Model::goncalves) return make_cpu_fovea_engine(config);
     return std::make_unique<CpuEngine>(config, options);
 }
 

@@ -38,7 +38,7 @@ public:
     template <class F>
     void time_region(F&& region) {
         const double wall = elapsed_ms(std::forward<F>(region));
-        std::array<double, all_passes.size()> share{};
+        std::array<double, itti_passes.size()> share{};
         double total = 0;
         for (auto& job : job_ms_)
             for (std::size_t p = 0; p < share.size(); ++p) {
@@ -64,8 +64,8 @@ private:
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
 
-    std::array<double, all_passes.size()> ms_{};
-    std::vector<std::array<double, all_passes.size()>> job_ms_;
+    std::array<double, itti_passes.size()> ms_{};
+    std::vector<std::array<double, itti_passes.size()>> job_ms_;
 };
 
 }  // namespace saccade::cpu

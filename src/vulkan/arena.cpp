@@ -82,15 +82,17 @@ void memory_barrier(VkCommandBuffer commands, VkPipelineStageFlags src_stage, Vk
     vk.vkCmdPipelineBarrier(commands, src_stage, dst_stage, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
-Arena::Arena(const Context& context, uint32_t words) : device_(context.device()), words_(words) {
-    const VkDeviceSize bytes = VkDeviceSize{words} * 4;
+// Whole vec4s, for the view of four words at a time (a size past the last whole vec4 that 32 bits
+// hold would wrap: it is refused with the sizes no device allows).
+Arena::Arena(const Context& context, uint32_t words)
+    : device_(context.device()), words_(words <= UINT32_MAX - 3 ? (words + 3) / 4 * 4 : UINT32_MAX) {
+    const VkDeviceSize bytes = VkDeviceSize{words_} * 4;
     const VkPhysicalDeviceLimits& limits = context.properties().limits;
     if (bytes > limits.maxStorageBufferRange)
         throw Error("the frame needs a storage buffer of " + std::to_string(bytes) + " bytes; the Vulkan device " +
                     context.properties().deviceName + " allows " + std::to_string(limits.maxStorageBufferRange));
-    if (words % 4 != 0) throw Error("internal: the arena must hold whole vec4s, not " + std::to_string(words) + " words");
-    if (words > limits.maxTexelBufferElements)
-        throw Error("the frame needs a texel buffer of " + std::to_string(words) + " words; the Vulkan device " +
+    if (words_ > limits.maxTexelBufferElements)
+        throw Error("the frame needs a texel buffer of " + std::to_string(words_) + " words; the Vulkan device " +
                     context.properties().deviceName + " allows " + std::to_string(limits.maxTexelBufferElements));
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;

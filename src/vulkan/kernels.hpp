@@ -23,8 +23,11 @@ enum class Kernel {
     saliency,
     surprise,
     special_functions_probe,
+    fovea,
+    gaussian_derivatives,
+    salience,
 };
-inline constexpr std::size_t kernel_count = 12;
+inline constexpr std::size_t kernel_count = 15;
 
 std::span<const uint32_t> spirv(Kernel kernel);
 

@@ -19,6 +19,8 @@ public:
     const Maps& process(const cv::Mat& bgr) override;
     void reset() override;
     std::size_t device_memory_bytes() const override { return arena_ ? std::size_t{arena_->words()} * 4 : 0; }
+    // The weights are push constants of the saliency pass: a change re-records the frame's commands.
+    void set_weights(const WeightsConfig& weights) override;
 
     // process() in two halves around the submission, for a batch of engines on one device that
     // goes to it in one submission: stage() uploads the frame, collect() finishes the frame
