@@ -10,6 +10,18 @@ endif()
 
 option(SACCADE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SACCADE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+# scripts/sanitize builds every target with -DSACCADE_SANITIZE=address,undefined: any report
+# stops the program (no recovery), so that a test with one fails.
+set(SACCADE_SANITIZE "" CACHE STRING "Sanitizers for every target (-fsanitize=LIST), e.g. address,undefined; empty: none")
+if(SACCADE_SANITIZE)
+  add_compile_options(-fsanitize=${SACCADE_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SACCADE_SANITIZE})
+endif()
+# scripts/fuzz: libFuzzer targets (clang), every target instrumented for coverage.
+option(SACCADE_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+if(SACCADE_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 set(SACCADE_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Sample data fetched by scripts/setup")
 
 include(GNUInstallDirs)
@@ -19,6 +31,7 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(host)
+add_subdirectory(fuzz)
 
 if(SACCADE_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,8 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <spdlog/spdlog.h>
 
+#include "saccade/error.hpp"
+
 namespace saccade::cli {
 
 ProgressLine::ProgressLine(std::string name, long total, bool quiet)
@@ -55,8 +57,20 @@ void add_backend_options(CLI::App& command, BackendOptions& options) {
         ->check(at_least(0));
 }
 
-void report_notice(const std::string& notice) {
+void NoticeLine::show(const std::string& notice) {
+    if (notice == shown_) return;
+    shown_ = notice;
     if (!notice.empty()) spdlog::warn("{}", notice);
+}
+
+std::filesystem::path output_path(const std::filesystem::path& folder, const std::string& name) {
+    if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+        throw Error("'" + name + "' cannot be a name inside the output folder " + folder.string() +
+                    ": it would write elsewhere (rename the input)");
+    const std::filesystem::path path = folder / name;
+    if (std::filesystem::is_symlink(path))
+        throw Error(path.string() + " is a symbolic link: saccade writes only inside the output folder");
+    return path;
 }
 
 }  // namespace saccade::cli

@@ -1,6 +1,7 @@
 #pragma once
 // What the subcommands of the program share: the progress line, opening videos quietly, option
 // validators.
+#include <filesystem>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -44,7 +45,19 @@ struct BackendOptions {
     PipelineOptions pipeline_options() const { return {.device = device}; }
 };
 void add_backend_options(CLI::App& command, BackendOptions& options);
-// Says on stderr, in one line, why `auto` fell back to the CPU, if it did.
-void report_notice(const std::string& notice);
+// Says a pipeline's notice (why `auto` runs on the CPU) on stderr in one line, each time it
+// changes: at the start when no Vulkan device works, mid-run when the device is lost.
+class NoticeLine {
+public:
+    void show(const std::string& notice);
+
+private:
+    std::string shown_;
+};
+
+// folder / name for a file or folder the program writes, refused (saccade::Error) when the name
+// would leave the folder (empty, ".", "..", a path separator: a name made from an input's
+// name) or the path is a symbolic link (which would write wherever it points).
+std::filesystem::path output_path(const std::filesystem::path& folder, const std::string& name);
 
 }  // namespace saccade::cli

@@ -26,13 +26,15 @@ struct DemoOptions {
 void run_demo(const DemoOptions& options) {
     Experiment experiment({.experiment = options.experiment, .seed = options.seed, .max_frames = options.frames,
                            .backend = options.backend.parsed(), .pipeline_options = options.backend.pipeline_options()});
-    report_notice(experiment.pipeline_notice());
+    NoticeLine notice;
+    notice.show(experiment.pipeline_notice());
     RunOutputs outputs(options.out, HostConfig{}.switching.uncertainty_threshold, experiment.fps());
     ProgressLine progress("experiment " + std::to_string(options.experiment), options.frames, options.quiet);
     outputs.record(
         [&] {
             for (bool going = true; going;) {
                 going = experiment.step();
+                notice.show(experiment.pipeline_notice());
                 outputs.add(experiment.record(), experiment.frame());
                 progress.show(experiment.record().frame + 1, to_string(experiment.record().state));
             }

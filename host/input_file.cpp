@@ -7,12 +7,14 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "saccade/error.hpp"
+#include "saccade/pipeline.hpp"
 
 namespace saccade::cli {
 namespace fs = std::filesystem;
@@ -63,6 +65,25 @@ bool jpeg_is_complete(const Bytes& bytes) {
     return false;
 }
 
+// The width and height a PNG (its IHDR chunk) or a JPEG (its SOFn segment) declares, read before
+// decoding; none for other formats or a header too short.
+std::optional<std::uint64_t> declared_pixels(const Bytes& bytes) {
+    if (is_png(bytes) && bytes.size() >= 24) return std::uint64_t{big_endian(bytes, 16, 4)} * big_endian(bytes, 20, 4);
+    if (!is_jpeg(bytes)) return std::nullopt;
+    for (std::size_t at = 2; at + 9 <= bytes.size() && bytes[at] == 0xFF;) {
+        const unsigned char marker = bytes[at + 1];
+        if (marker == 0xFF) {
+            ++at;
+            continue;
+        }
+        // SOF0 … SOF15, less DHT (C4), JPG (C8) and DAC (CC): precision, height, width.
+        if (marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC)
+            return std::uint64_t{big_endian(bytes, at + 5, 2)} * big_endian(bytes, at + 7, 2);
+        at += 2 + big_endian(bytes, at + 2, 2);
+    }
+    return std::nullopt;
+}
+
 // A PNG is complete when its chunks (length, type, data, CRC) lead up to the IEND chunk.
 bool png_is_complete(const Bytes& bytes) {
     constexpr std::size_t chunk_overhead = 12;
@@ -90,7 +111,13 @@ void check_input_file(const fs::path& path) {
 }
 
 cv::Mat read_image(const fs::path& path) {
+    // No pixel type saccade takes has more than 8 bytes (16-bit BGRA): a larger file holds a larger image.
+    const std::uint64_t most = max_frame_pixels();
+    if (fs::file_size(path) > 8 * most) throw Error("the file is larger than any image this machine can process");
     const Bytes bytes = read_bytes(path);
+    if (const auto pixels = declared_pixels(bytes); pixels && *pixels > most)
+        throw Error("the image declares " + std::to_string(*pixels) + " pixels; this machine can process at most " +
+                    std::to_string(most) + " (its maps must fit in memory)");
     if ((is_jpeg(bytes) && !jpeg_is_complete(bytes)) || (is_png(bytes) && !png_is_complete(bytes)))
         throw Error("the image is truncated: its end marker is missing");
     cv::Mat image = cv::imdecode(bytes, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);

@@ -42,7 +42,7 @@ public:
           outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {}
 
     void go() {
-        report_notice(controller_.pipeline_notice());
+        notice_.show(controller_.pipeline_notice());
         outputs_.record(
             [&] {
                 loop();
@@ -64,6 +64,7 @@ private:
             const double decode_ms = milliseconds_since(t);
             const FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
             const Decision decision = controller_.step(frame, context);
+            notice_.show(controller_.pipeline_notice());
             FrameRecord record = to_record(decision, i, controller_);
             record.ms = decision.ms;
             record.ms["decode"] = decode_ms;
@@ -86,6 +87,7 @@ private:
     AttentionController controller_;
     FrameSource source_;
     RunOutputs outputs_;
+    NoticeLine notice_;
     std::vector<std::string> reached_;
     int frames_operating_ = 0;
     bool stopped_early_ = false;

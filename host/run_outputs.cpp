@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "cli_support.hpp"
 #include "report/annotate.hpp"
 #include "saccade/error.hpp"
 
@@ -47,15 +48,15 @@ RunOutputs::RunOutputs(const fs::path& folder, double threshold_bits, double fps
     std::error_code error;
     fs::create_directories(folder, error);
     if (error) throw Error("cannot create the output folder " + folder.string() + ": " + error.message());
-    timeline_.open(folder / "timeline.jsonl");
+    timeline_.open(output_path(folder, "timeline.jsonl"));
     if (!timeline_) throw Error("cannot write " + (folder / "timeline.jsonl").string());
 }
 
 // MP4 where the OpenCV build writes it, else Motion-JPEG AVI, which every build writes.
 void RunOutputs::open_video(cv::Size size) {
-    video_path_ = folder_ / "annotated.mp4";
+    video_path_ = output_path(folder_, "annotated.mp4");
     if (video_.open(video_path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, size)) return;
-    video_path_ = folder_ / "annotated.avi";
+    video_path_ = output_path(folder_, "annotated.avi");
     if (!video_.open(video_path_.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, size))
         throw Error("cannot write the annotated video " + video_path_.string());
 }
@@ -84,9 +85,11 @@ void RunOutputs::finish(const std::vector<std::string>& targets_reached) {
     finished_ = true;
     video_.release();
     timeline_.close();
-    std::ofstream(folder_ / "summary.json") << summary(records_, targets_reached).dump(2) << '\n';
-    write_image(folder_ / "timeline.png", plot_timeline(records_, threshold_bits_));
-    write_image(folder_ / "contact_sheet.png", contact_sheet(transition_frames_, transition_captions_));
+    std::ofstream summary_file(output_path(folder_, "summary.json"));
+    summary_file << summary(records_, targets_reached).dump(2) << '\n';
+    if (!summary_file) throw Error("cannot write " + (folder_ / "summary.json").string());
+    write_image(output_path(folder_, "timeline.png"), plot_timeline(records_, threshold_bits_));
+    write_image(output_path(folder_, "contact_sheet.png"), contact_sheet(transition_frames_, transition_captions_));
 }
 
 }  // namespace saccade::cli

@@ -72,7 +72,7 @@ Json describe_frame(const std::string& input, long frame, const Maps& maps, cons
 void print(const Json& record) { std::cout << record.dump() << std::endl; }
 
 fs::path make_output_folder(const fs::path& out, const fs::path& input) {
-    const fs::path folder = out / input.stem();
+    const fs::path folder = output_path(out, input.stem().string());
     std::error_code error;
     fs::create_directories(folder, error);
     if (error) throw Error("cannot create the output folder " + folder.string() + ": " + error.message());
@@ -84,7 +84,7 @@ void write_image(const fs::path& file, const cv::Mat& image) {
 }
 
 fs::path frame_file(const fs::path& folder, long frame, const std::string& map_name) {
-    return folder / fmt::format("frame_{:06d}_{}.tiff", frame, map_name);
+    return output_path(folder, fmt::format("frame_{:06d}_{}.tiff", frame, map_name));
 }
 
 Config load_configuration(const std::string& file) { return file.empty() ? Config{} : load_config(file); }
@@ -94,7 +94,7 @@ public:
     explicit SaliencyRun(const SaliencyOptions& options)
         : options_(options), config_(load_configuration(options.config_file)),
           pipeline_(config_, options.backend.parsed(), options.backend.pipeline_options()) {
-        report_notice(pipeline_.notice());
+        notice_.show(pipeline_.notice());
     }
 
     void process(const std::string& input) {
@@ -117,11 +117,12 @@ private:
         pipeline_.reset();  // images are independent of each other
         const Maps& maps = pipeline_.process(image);
         const std::vector<Fixation> fixations = fixate(maps);
+        notice_.show(pipeline_.notice());
         const fs::path folder = make_output_folder(options_.out, input);
-        write_image(folder / "saliency.tiff", maps.saliency);
+        write_image(output_path(folder, "saliency.tiff"), maps.saliency);
         for (int f = 0; f < feature_count; ++f)
-            write_image(folder / ("conspicuity_" + to_string(Feature(f)) + ".tiff"), maps.conspicuity[f]);
-        write_image(folder / "heatmap.png", render_heatmap(image, maps.saliency, fixations));
+            write_image(output_path(folder, "conspicuity_" + to_string(Feature(f)) + ".tiff"), maps.conspicuity[f]);
+        write_image(output_path(folder, "heatmap.png"), render_heatmap(image, maps.saliency, fixations));
         print(describe_frame(input, 0, maps, fixations, std::nullopt));
     }
 
@@ -139,6 +140,7 @@ private:
         long frame = 0;
         for (cv::Mat image; video.read(image); ++frame) {
             const Maps& maps = pipeline_.process(image);
+            notice_.show(pipeline_.notice());
             if (frame % options_.every == 0) {
                 write_image(frame_file(folder, frame, "saliency"), maps.saliency);
                 write_image(frame_file(folder, frame, "surprise"), maps.surprise);
@@ -156,6 +158,7 @@ private:
     const SaliencyOptions& options_;
     Config config_;
     Pipeline pipeline_;
+    NoticeLine notice_;
 };
 
 void run_saliency(const SaliencyOptions& options) {

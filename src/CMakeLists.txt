@@ -49,6 +49,8 @@ add_library(saccade SHARED
   vulkan/pass_timer.cpp
   vulkan/frame_layout.cpp
   vulkan/vulkan_engine.cpp
+  vulkan/fault_injection.cpp
+  vulkan/spirv_check.cpp
 )
 add_library(saccade::saccade ALIAS saccade)
 set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

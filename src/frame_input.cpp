@@ -1,10 +1,15 @@
 #include "frame_input.hpp"
 
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <opencv2/imgproc.hpp>
 
 #include "saccade/error.hpp"
+#include "saccade/pipeline.hpp"
 
 namespace saccade {
 
@@ -23,10 +28,28 @@ void check_size(const cv::Mat& frame, const Config& config) {
                     " minimum that a pyramid of levels 0…" + std::to_string(config.levels() - 1) + " needs");
 }
 
+// Refused before anything is allocated: with the kernel's overcommit a too large allocation
+// succeeds, and the OOM killer ends the process when the passes touch it.
+void check_memory(const cv::Mat& frame) {
+    if (frame.total() <= max_frame_pixels()) return;
+    const auto mib = [](double bytes) { return std::to_string(std::llround(bytes / (1 << 20))); };
+    throw Error("frame " + describe(frame) + " needs about " + mib(working_bytes_per_pixel * static_cast<double>(frame.total())) +
+                " MiB for its maps; this machine has " + mib(static_cast<double>(physical_memory_bytes())) + " MiB");
+}
+
 }  // namespace
+
+std::uint64_t physical_memory_bytes() {
+    return static_cast<std::uint64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(sysconf(_SC_PAGE_SIZE));
+}
+
+std::uint64_t max_frame_pixels() {
+    return static_cast<std::uint64_t>(static_cast<double>(physical_memory_bytes()) / working_bytes_per_pixel);
+}
 
 const cv::Mat& as_bgr8(const cv::Mat& frame, const Config& config, cv::Mat& converted) {
     check_size(frame, config);
+    check_memory(frame);
     const int depth = frame.depth(), channels = frame.channels();
     if (depth != CV_8U && depth != CV_16U)
         throw Error("frame " + describe(frame) + " has an unsupported depth: 8- or 16-bit unsigned expected");

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+
 #include <opencv2/core.hpp>
 
 #include "saccade/config.hpp"
@@ -9,6 +11,9 @@ namespace saccade {
 // BGRA and their 16-bit forms. Throws saccade::Error with the reason for anything else, and for
 // an empty frame or one smaller than the pyramid needs. `converted` is reused across frames;
 // the returned Mat is either `frame` itself or `converted`.
+// Also refused: a frame of more than max_frame_pixels().
 const cv::Mat& as_bgr8(const cv::Mat& frame, const Config& config, cv::Mat& converted);
+
+std::uint64_t physical_memory_bytes();
 
 }  // namespace saccade

@@ -39,12 +39,20 @@ ChosenEngine make_engine(const Config& config, Backend requested, const Pipeline
     return chosen;
 }
 
+namespace {
+Error out_of_memory(const cv::Mat& frame) {
+    return Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + ": out of memory allocating its maps");
+}
+}  // namespace
+
 class Pipeline::Implementation {
 public:
     Implementation(const Config& config, Backend requested, const PipelineOptions& options)
-        : config(config), chosen(make_engine(config, requested, options)) {}
+        : config(config), requested(requested), options(options), chosen(make_engine(config, requested, options)) {}
 
     Config config;
+    Backend requested;
+    PipelineOptions options;
     ChosenEngine chosen;
     cv::Mat converted;
 };
@@ -59,7 +67,22 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 const Maps& Pipeline::process(const cv::Mat& frame) {
-    return impl_->chosen.engine->process(as_bgr8(frame, impl_->config, impl_->converted));
+    Implementation& p = *impl_;
+    const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
+    try {
+        return p.chosen.engine->process(bgr);
+    } catch (const DeviceLost& lost) {
+        if (p.requested != Backend::automatic) throw;
+        // The frame is run again on the CPU; its surprise beliefs start anew from it.
+        p.chosen = {make_cpu_engine(p.config, p.options), Backend::cpu,
+                    std::string("the Vulkan device was lost, continuing on the CPU backend (") + lost.what() + ")"};
+        return p.chosen.engine->process(bgr);
+    } catch (const std::bad_alloc&) {
+        throw out_of_memory(bgr);
+    } catch (const cv::Exception& e) {  // cv::Mat's allocation failing
+        if (e.code != cv::Error::StsNoMem) throw;
+        throw out_of_memory(bgr);
+    }
 }
 
 void Pipeline::reset() { impl_->chosen.engine->reset(); }

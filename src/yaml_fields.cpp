@@ -48,6 +48,11 @@ std::string read_file(const std::filesystem::path& path, std::string_view what) 
     const std::string where = path.string();
     if (!std::filesystem::exists(path)) throw Error(where + ": no such " + std::string(what));
     if (!std::filesystem::is_regular_file(path)) throw Error(where + ": not a regular file");
+    // Checked before the text is read into memory: a configuration or a task is a few KiB.
+    constexpr std::uintmax_t max_bytes = 1 << 20;
+    if (const std::uintmax_t bytes = std::filesystem::file_size(path); bytes > max_bytes)
+        throw Error(where + ": the " + std::string(what) + " has " + std::to_string(bytes) + " bytes; at most " +
+                    std::to_string(max_bytes) + " (1 MiB) are read");
     std::ifstream stream(path, std::ios::binary);
     if (!stream) throw Error(where + ": cannot open the file: " + std::strerror(errno));
     std::string text{std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};

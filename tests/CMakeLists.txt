@@ -21,3 +21,14 @@ gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES
 add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
   -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDATA_DIR=${SACCADE_DATA_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_embed.cmake)
+
+# The soak (tests/soak/): the short one is a suite of saccade_tests, the long one is
+# scripts/soak's saccade_soak.
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+add_library(saccade_soak_run STATIC soak/soak.cpp)
+target_include_directories(saccade_soak_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(saccade_soak_run PUBLIC saccade saccade_host PRIVATE opencv_videoio spdlog::spdlog)
+add_executable(saccade_soak soak/main.cpp)
+target_link_libraries(saccade_soak PRIVATE saccade_soak_run CLI11::CLI11)
+target_link_libraries(saccade_tests PRIVATE saccade_soak_run saccade_fuzz_inputs)

@@ -80,11 +80,12 @@ protected:
     fs::path temp(const std::string& name) const { return folder_ / name; }
     fs::path out() const { return folder_ / "out"; }
 
-    ProgramResult run(const std::string& arguments) const {
+    // environment: assignments for the program alone, "NAME=value ...".
+    ProgramResult run(const std::string& arguments, const std::string& environment = "") const {
         const fs::path out_file = temp("stdout.txt");
         const fs::path err_file = temp("stderr.txt");
-        const std::string command =
-            quoted(SACCADE_PROGRAM) + " " + arguments + " >" + quoted(out_file) + " 2>" + quoted(err_file);
+        const std::string command = environment + " " + quoted(SACCADE_PROGRAM) + " " + arguments + " >" +
+                                    quoted(out_file) + " 2>" + quoted(err_file);
         const int status = std::system(command.c_str());
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out_file), read_text(err_file)};
     }

@@ -8,7 +8,12 @@ namespace saccade {
 
 CascadeDetector::CascadeDetector(const CascadeDetectorConfig& config) : config_(config) {
     if (!std::filesystem::is_regular_file(config.cascade))
-        throw Error("cascade file " + config.cascade.string() + " does not exist");
+        throw Error("cascade file " + config.cascade.string() + " does not exist or is not a regular file");
+    // OpenCV reads the whole file before it parses it; its largest cascade has 2.6 MB.
+    constexpr std::uintmax_t max_bytes = 64 << 20;
+    if (const std::uintmax_t bytes = std::filesystem::file_size(config.cascade); bytes > max_bytes)
+        throw Error("cascade file " + config.cascade.string() + " has " + std::to_string(bytes) +
+                    " bytes; at most 64 MiB are read");
     bool loaded = false;
     try {
         loaded = classifier_.load(config.cascade.string()) && !classifier_.empty();

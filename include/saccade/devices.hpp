@@ -24,4 +24,9 @@ struct DeviceInfo {
 // Throws saccade::Error when there is no Vulkan loader or no instance can be created.
 std::vector<DeviceInfo> list_vulkan_devices();
 
+// Bytes of device memory that saccade's Vulkan pipelines hold now, all devices together (the
+// frame buffers; 0 on the CPU backend). Constant while the frame size stays: a long run that
+// grows it leaks.
+std::uint64_t vulkan_memory_in_use();
+
 }  // namespace saccade

@@ -11,4 +11,11 @@ public:
     explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
+// The Vulkan device was lost (a driver reset, a GPU fault, a removed device): the Pipeline that
+// saw it cannot go on, but a new one gets a fresh device; Backend::automatic continues on the CPU.
+class DeviceLost : public Error {
+public:
+    using Error::Error;
+};
+
 }  // namespace saccade

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -38,7 +39,9 @@ public:
     const Maps& process(const cv::Mat& frame);
     void reset();  // forget the surprise beliefs: the next frame is a first frame
     Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
-    // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
+    // Why Backend::automatic fell back to the CPU, in one line; empty when it did not. It falls
+    // back at construction when no device works, and at process() when the device is lost
+    // (Backend::vulkan then throws saccade::DeviceLost; a new Pipeline gets a fresh device).
     const std::string& notice() const;
     const Config& config() const;
 
@@ -47,6 +50,15 @@ public:
 private:
     std::unique_ptr<Implementation> impl_;
 };
+
+// The buffers of a frame (the float pyramid of I, RG and BY, the Gabor energy, the feature maps
+// and their N(·), on either backend) take about this many bytes per input pixel with the
+// default configuration (measured by tests/test_faults.cpp).
+inline constexpr double working_bytes_per_pixel = 32;
+// The most pixels a frame may have here: its maps must fit in the machine's physical memory.
+// Pipeline::process refuses larger frames with saccade::Error; a reader can refuse them before
+// it decodes them.
+std::uint64_t max_frame_pixels();
 
 // Several camera streams, each with its own surprise beliefs, one frame per stream in each call.
 // On the Vulkan backend the streams' frames go to the device in one submission.

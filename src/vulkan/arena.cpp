@@ -1,14 +1,20 @@
 #include "vulkan/arena.hpp"
 
+#include <atomic>
 #include <cstdlib>
 #include <optional>
 #include <string_view>
 
+#include "saccade/devices.hpp"
 #include "saccade/error.hpp"
+#include "vulkan/fault_injection.hpp"
 
 namespace saccade::vulkan {
 
 namespace {
+
+// The device memory every arena holds now, for the soak's leak check.
+std::atomic<std::uint64_t> bytes_in_use{0};
 
 constexpr VkMemoryPropertyFlags host_flags = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
 
@@ -38,7 +44,14 @@ bool unified_memory(const VkPhysicalDeviceMemoryProperties& memory) {
 struct BufferMemory {
     VkBuffer buffer = VK_NULL_HANDLE;
     VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize bytes = 0;  // of memory
 };
+
+void destroy_buffer(VkDevice device, VkBuffer buffer, VkDeviceMemory memory, VkDeviceSize bytes) {
+    vk.vkDestroyBuffer(device, buffer, nullptr);
+    vk.vkFreeMemory(device, memory, nullptr);  // unmaps
+    bytes_in_use -= bytes;
+}
 
 BufferMemory create_buffer(const Context& context, VkDeviceSize bytes, VkBufferUsageFlags usage,
                            VkMemoryPropertyFlags preferred, VkMemoryPropertyFlags required) {
@@ -55,14 +68,16 @@ BufferMemory create_buffer(const Context& context, VkDeviceSize bytes, VkBufferU
     VkMemoryAllocateInfo allocate{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     allocate.allocationSize = requirements.size;
     allocate.memoryTypeIndex = type.value_or(0);
-    VkResult status = type ? vk.vkAllocateMemory(context.device(), &allocate, nullptr, &result.memory)
-                           : VK_ERROR_FEATURE_NOT_PRESENT;
+    VkResult status = type ? injected_fault(FaultSite::allocate) : VK_ERROR_FEATURE_NOT_PRESENT;
+    if (status == VK_SUCCESS) status = vk.vkAllocateMemory(context.device(), &allocate, nullptr, &result.memory);
     if (status == VK_SUCCESS) status = vk.vkBindBufferMemory(context.device(), result.buffer, result.memory, 0);
     if (status != VK_SUCCESS) {
         if (result.memory) vk.vkFreeMemory(context.device(), result.memory, nullptr);
         vk.vkDestroyBuffer(context.device(), result.buffer, nullptr);
         check(status, "allocating " + std::to_string(bytes) + " bytes of device memory");
     }
+    result.bytes = requirements.size;
+    bytes_in_use += result.bytes;
     return result;
 }
 
@@ -94,26 +109,36 @@ Arena::Arena(const Context& context, uint32_t words) : device_(context.device())
         const BufferMemory arena = create_buffer(context, bytes, usage, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, host_flags);
         buffer_ = arena.buffer;
         memory_ = arena.memory;
-        host_ = map(context, memory_);
+        bytes_ = arena.bytes;
+        try {
+            host_ = map(context, memory_);
+        } catch (...) {
+            destroy_buffer(device_, buffer_, memory_, bytes_);
+            throw;
+        }
         return;
     }
     const BufferMemory arena = create_buffer(context, bytes, usage, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     buffer_ = arena.buffer;
     memory_ = arena.memory;
-    const BufferMemory staging = create_buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                               VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host_flags);
-    staging_ = staging.buffer;
-    staging_memory_ = staging.memory;
-    host_ = map(context, staging_memory_);
+    bytes_ = arena.bytes;
+    try {  // a constructor that throws runs no destructor: the arena buffer is freed here
+        const BufferMemory staging = create_buffer(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                   VK_MEMORY_PROPERTY_HOST_CACHED_BIT, host_flags);
+        staging_ = staging.buffer;
+        staging_memory_ = staging.memory;
+        staging_bytes_ = staging.bytes;
+        host_ = map(context, staging_memory_);
+    } catch (...) {
+        if (staging_) destroy_buffer(device_, staging_, staging_memory_, staging_bytes_);
+        destroy_buffer(device_, buffer_, memory_, bytes_);
+        throw;
+    }
 }
 
 Arena::~Arena() {
-    vk.vkDestroyBuffer(device_, buffer_, nullptr);
-    vk.vkFreeMemory(device_, memory_, nullptr);  // unmaps
-    if (staging_) {
-        vk.vkDestroyBuffer(device_, staging_, nullptr);
-        vk.vkFreeMemory(device_, staging_memory_, nullptr);
-    }
+    destroy_buffer(device_, buffer_, memory_, bytes_);
+    if (staging_) destroy_buffer(device_, staging_, staging_memory_, staging_bytes_);
 }
 
 void Arena::record_upload(VkCommandBuffer commands, uint32_t begin, uint32_t end) const {
@@ -141,3 +166,9 @@ void Arena::record_download(VkCommandBuffer commands, uint32_t begin, uint32_t e
 }
 
 }  // namespace saccade::vulkan
+
+namespace saccade {
+
+std::uint64_t vulkan_memory_in_use() { return vulkan::bytes_in_use.load(); }
+
+}  // namespace saccade

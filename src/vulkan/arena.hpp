@@ -32,6 +32,7 @@ private:
     uint32_t words_;
     VkBuffer buffer_ = VK_NULL_HANDLE, staging_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE, staging_memory_ = VK_NULL_HANDLE;
+    VkDeviceSize bytes_ = 0, staging_bytes_ = 0;  // of memory_, staging_memory_
     uint32_t* host_ = nullptr;
 };
 

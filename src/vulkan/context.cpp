@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "saccade/error.hpp"
+#include "vulkan/fault_injection.hpp"
 
 namespace saccade::vulkan {
 
@@ -197,9 +198,17 @@ void Context::submit_and_wait(const std::vector<VkCommandBuffer>& commands) cons
     submit.commandBufferCount = static_cast<uint32_t>(commands.size());
     submit.pCommandBuffers = commands.data();
     const std::lock_guard lock(queue_mutex_);
+    const std::string device = std::string("the Vulkan device ") + properties_.deviceName;
+    if (lost_) throw DeviceLost(device + " was lost at an earlier frame");
     check(vk.vkResetFences(device_, 1, &fence_), "resetting a fence");
-    check(vk.vkQueueSubmit(queue_, 1, &submit, fence_), "submitting a frame");
-    check(vk.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX), "waiting for a frame");
+    VkResult result = injected_fault(FaultSite::submit);
+    if (result == VK_SUCCESS) result = vk.vkQueueSubmit(queue_, 1, &submit, fence_);
+    if (result == VK_SUCCESS) result = vk.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX);
+    if (result == VK_ERROR_DEVICE_LOST) {
+        lost_ = true;
+        throw DeviceLost(device + " was lost while running a frame (VK_ERROR_DEVICE_LOST)");
+    }
+    check(result, "running a frame");
 }
 
 }  // namespace saccade::vulkan

@@ -2,6 +2,7 @@
 // The Vulkan instance and one logical device with its compute queue. With SACCADE_VK_VALIDATION=1
 // in the environment the instance enables VK_LAYER_KHRONOS_validation and counts every warning
 // and error it reports (validation_message_count), so that tests can require none.
+#include <atomic>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -52,8 +53,10 @@ public:
     // Nanoseconds per timestamp tick; 0 where the compute queue has no timestamps.
     double timestamp_period_ns() const { return timestamp_period_ns_; }
     // Submits command buffers in one submission and waits for them; serialised, since engines
-    // share the queue.
+    // share the queue. Throws saccade::DeviceLost when the device is lost, then and ever after.
     void submit_and_wait(const std::vector<VkCommandBuffer>& commands) const;
+    // The device was lost: nothing more runs on it; shared_gpu() makes a new one.
+    bool lost() const { return lost_.load(); }
 
 private:
     Instance instance_;
@@ -67,6 +70,7 @@ private:
     VkQueue queue_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     mutable std::mutex queue_mutex_;
+    mutable std::atomic<bool> lost_{false};
 };
 
 }  // namespace saccade::vulkan

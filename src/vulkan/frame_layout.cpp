@@ -1,6 +1,10 @@
 #include "vulkan/frame_layout.hpp"
 
+#include <limits>
+#include <string>
+
 #include "cpu/passes.hpp"
+#include "saccade/error.hpp"
 
 namespace saccade::vulkan {
 
@@ -12,16 +16,21 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
       feature_count(static_cast<int>(pairs.size()) * (3 + config.gabor.orientations)) {
     sizes.push_back(input);
     for (int l = 1; l < config.levels(); ++l) sizes.push_back(cpu::pyr_down_size(sizes.back()));
-    uint32_t next = header_words;
-    const auto take = [&next](uint32_t words) {
-        const uint32_t at = next;
+    // Counted in 64 bits: a frame whose planes need more words than 32-bit offsets reach is refused
+    // here, before a wrapped total could allocate a buffer smaller than the passes write.
+    uint64_t next = header_words;
+    const auto take = [&next, input](uint64_t words) {
+        const uint64_t at = next;
         next += words;
-        return at;
+        if (next > std::numeric_limits<uint32_t>::max())
+            throw Error("a " + std::to_string(input.width) + "×" + std::to_string(input.height) +
+                        " frame needs more than 2^32 words of device memory for its planes");
+        return static_cast<uint32_t>(at);
     };
     feature_table = take(entry_words * feature_count);
     orientation_groups = (orientations + 3) / 4;
     kernels = take(8 * orientation_groups * config.gabor.size * config.gabor.size);
-    frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
+    frame = take((3 * static_cast<uint64_t>(input.width) * static_cast<uint64_t>(input.height) + 3) / 4);
     upload_end = next;
 
     const int levels = static_cast<int>(sizes.size());
@@ -43,7 +52,7 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     surprise = take(map_words);
     maps_end = next;
     for (int k = 0; k < feature_count; ++k) features.push_back(take(plane_words(pairs[k % pairs.size()].center)));
-    total = next;
+    total = static_cast<uint32_t>(next);
 }
 
 }  // namespace saccade::vulkan

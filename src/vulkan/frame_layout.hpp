@@ -19,9 +19,13 @@ inline constexpr uint32_t entry_words = 8;
 enum EntryField : uint32_t { entry_raw, entry_normalised, entry_width, entry_height, entry_level };
 
 struct FrameLayout {
+    // Throws saccade::Error when the frame's planes need more than 2^32 words.
     FrameLayout(const Config& config, cv::Size input);
 
-    uint32_t plane_words(int level) const { return static_cast<uint32_t>(sizes[level].area()); }
+    // 64 bits, as the layout is summed: every offset is below 2^32 once the constructor returns.
+    uint64_t plane_words(int level) const {
+        return static_cast<uint64_t>(sizes[level].width) * static_cast<uint64_t>(sizes[level].height);
+    }
     cv::Size map_size() const { return sizes[map_level]; }
 
     std::vector<CenterSurroundPair> pairs;

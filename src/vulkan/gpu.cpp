@@ -38,7 +38,8 @@ std::shared_ptr<Gpu> shared_gpu(int requested_device) {
     const char* env = std::getenv("SACCADE_VK_DEVICE");
     const std::string key = requested_device >= 0 ? std::to_string(requested_device) : std::string("env:") + (env ? env : "");
     const std::lock_guard lock(mutex);
-    if (auto gpu = gpus[key].lock()) return gpu;
+    // A lost device is not handed out again: its users fail, a new pipeline gets a new device.
+    if (auto gpu = gpus[key].lock(); gpu && !gpu->context.lost()) return gpu;
     auto gpu = std::make_shared<Gpu>(requested_device);
     gpus[key] = gpu;
     return gpu;

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string_view>
 
 #include "vulkan/context.hpp"
 
@@ -24,6 +25,10 @@ enum class Kernel {
     special_functions_probe,
 };
 inline constexpr std::size_t kernel_count = 11;
+// The shaders/ file of each kernel, without .comp.
+inline constexpr std::array<std::string_view, kernel_count> kernel_names{
+    "channels_max", "channels", "pyr_down", "gabor", "center_surround", "normalize", "across_scale_sum",
+    "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe"};
 
 std::span<const uint32_t> spirv(Kernel kernel);
 

@@ -1,0 +1,36 @@
+# saccade configuration: every key at its default (docs/configuration.md explains each one).
+# A key left out keeps its default; an unknown key or a value out of range is an error.
+
+channels:
+  intensity_threshold: 0.1   # colour only where I > 0.1 · max(I)
+
+feature_maps:
+  centers: [2, 3, 4]         # center levels c
+  deltas: [3, 4]             # surround levels s = c + δ
+  map_level: 4               # level of the conspicuity, saliency and surprise maps
+
+gabor:
+  orientations: 4            # θ = 0°, 45°, 90°, 135°
+  size: 9                    # kernel side, pixels of the pyramid level (odd)
+  sigma: 2.0                 # Gaussian envelope, pixels
+  wavelength: 6.0            # carrier period, pixels
+
+normalize:
+  M: 1.0                     # N(·) scales every map to [0, M]
+  local_max_threshold: 0.1   # local maxima below 0.1 · M do not count in m̄
+  flat_range: 0.00001        # a map with max − min below this is flat: N(·) gives 0
+
+weights:                     # S = Σ w_f N(F̄_f) / Σ w_f: the top-down bias
+  intensity: 1.0
+  color: 1.0
+  orientation: 1.0
+
+surprise:
+  A: 1.0                     # initial shape α
+  B: 3.3333333               # initial inverse scale β: 1/(1 − ξ); leave out to derive it from xi
+  xi: 0.7                    # forgetting factor ξ
+  formula: exact             # exact | as_printed
+  memory: paper              # paper | accumulate
+
+fixations:
+  ior_radius: 0.16666667     # inhibition of return: 1/6 of min(width, height)

@@ -1,0 +1,2 @@
+surprise:
+  xi: 2

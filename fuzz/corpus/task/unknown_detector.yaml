@@ -1,0 +1,3 @@
+targets:
+  - name: x
+    detector: yolo

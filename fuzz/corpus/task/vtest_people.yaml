@@ -1,0 +1,13 @@
+# Walking people in vtest.avi (scripts/setup copies it to .cache/data):
+#   saccade run --input .cache/data/vtest.avi --task examples/tasks/vtest_people.yaml --out out
+targets:
+  - name: person
+    detector: cascade
+    cascade: /usr/share/opencv4/haarcascades/haarcascade_fullbody.xml
+    min_size: 32
+    upscale_below: 128      # people are small in vtest.avi: upscale a tight FOA
+operation_frames: 20
+foa:
+  map: surprise             # motion makes them surprising
+  margin: 0.6
+  max_side: 240

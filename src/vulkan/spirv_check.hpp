@@ -1,0 +1,16 @@
+#pragma once
+// A check of an embedded SPIR-V blob before the driver sees it: a blob that is empty, truncated
+// or not SPIR-V would otherwise be undefined behaviour in vkCreateShaderModule (drivers crash
+// on it rather than return an error).
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace saccade::vulkan {
+
+// Throws saccade::Error naming `name` unless `code` is a SPIR-V module of at most version 1.3
+// (what Vulkan 1.1 takes) whose instructions fill it exactly and that has a GLCompute entry
+// point "main".
+void check_spirv(std::span<const uint32_t> code, std::string_view name);
+
+}  // namespace saccade::vulkan
