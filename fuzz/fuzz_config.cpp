@@ -1,0 +1,11 @@
+// libFuzzer target: fuzz_inputs.hpp's config_input; saccade::Error is a refusal, not a finding.
+#include "fuzz_inputs.hpp"
+#include "saccade/error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    try {
+        saccade::fuzz::config_input({data, size});
+    } catch (const saccade::Error&) {
+    }
+    return 0;
+}
