@@ -31,7 +31,9 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(host)
-add_subdirectory(fuzz)
+if(SACCADE_BUILD_TESTS OR SACCADE_BUILD_FUZZ)
+  add_subdirectory(fuzz)  # the fuzz inputs, which the tests run too; the targets only with SACCADE_BUILD_FUZZ
+endif()
 
 if(SACCADE_BUILD_TESTS)
   enable_testing()
