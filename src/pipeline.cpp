@@ -1,5 +1,9 @@
 #include "saccade/pipeline.hpp"
 
+#include <malloc.h>
+
+#include <utility>
+
 #include "engine.hpp"
 #include "frame_input.hpp"
 #include "saccade/error.hpp"
@@ -51,6 +55,7 @@ public:
         : config(config), requested(requested), options(options), chosen(make_engine(config, requested, options)) {}
 
     Config config;
+    cv::Size size;  // of the last frame
     Backend requested;
     PipelineOptions options;
     ChosenEngine chosen;
@@ -70,7 +75,13 @@ const Maps& Pipeline::process(const cv::Mat& frame) {
     Implementation& p = *impl_;
     const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
     try {
-        return p.chosen.engine->process(bgr);
+        const Maps& maps = p.chosen.engine->process(bgr);
+        // A new frame size freed the old size's buffers; glibc keeps such blocks in its heap (its
+        // mmap threshold rises to their size), where the other size's blocks fragment it: a
+        // video whose size alternated every 500 frames grew by 5.5 MiB in 3,000 frames (scripts/soak).
+        // Given back here, once a change.
+        if (std::exchange(p.size, bgr.size()) != bgr.size()) malloc_trim(0);
+        return maps;
     } catch (const DeviceLost& lost) {
         if (p.requested != Backend::automatic) throw;
         // The frame is run again on the CPU; its surprise beliefs start anew from it.

@@ -10,7 +10,10 @@ target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
   SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
-add_dependencies(saccade_tests saccade_cli)
+# The sanitizer run (scripts/sanitize) leaves out the suites that run the program: not built there.
+if(NOT SACCADE_SANITIZE)
+  add_dependencies(saccade_tests saccade_cli)
+endif()
 # Every Vulkan test runs under the validation layer (tests/vulkan_test_support.hpp counts its messages).
 # (A second variable through ENVIRONMENT_MODIFICATION: gtest_discover_tests splits a list.)
 gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES

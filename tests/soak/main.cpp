@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     app.add_option("--video", options.video, "the video of --source video");
     app.add_option("--frames", options.frames, "frames in all")->check(CLI::PositiveNumber);
     app.add_option("--warmup", options.warmup, "frames before the start sample");
+    app.add_option("--resize-every", options.resize_every, "--source video: frames between size changes (0: never)");
     app.add_option("--limit", limit_percent, "the growth that fails, percent");
     CLI11_PARSE(app, argc, argv);
     options.source = source == "world" ? soak::Source::world : soak::Source::video;

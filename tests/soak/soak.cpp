@@ -1,5 +1,6 @@
 #include "soak/soak.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -24,7 +25,7 @@ double growth(std::uint64_t start, std::uint64_t end) {
     return start == 0 ? 0.0 : (static_cast<double>(end) - static_cast<double>(start)) / static_cast<double>(start);
 }
 
-MemorySample sample(long frame) { return {frame, resident_bytes(), vulkan_memory_in_use()}; }
+MemorySample sample(long frame) { return {frame, resident_bytes(), vulkan_memory_in_use(), heap_bytes()}; }
 
 // Steps `frame_step(i)` for every frame, sampling after the warm-up and at the end.
 SoakResult measure(const SoakOptions& options, const std::function<void(long)>& frame_step) {
@@ -79,15 +80,21 @@ std::uint64_t resident_bytes() {
     return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGE_SIZE));
 }
 
+std::uint64_t heap_bytes() {
+    const struct mallinfo2 info = mallinfo2();
+    return info.uordblks + info.hblkhd;
+}
+
 SoakResult run(const SoakOptions& options) {
     return options.source == Source::world ? soak_world(options) : soak_video(options);
 }
 
 std::string describe(const SoakOptions& options, const SoakResult& r) {
-    return fmt::format("{} on {}: frames {}–{}: resident {} → {} ({:+.2f} %), device {} → {} ({:+.2f} %)",
+    return fmt::format("{} on {}: frames {}–{}: resident {} → {} ({:+.2f} %), device {} → {} ({:+.2f} %), heap {} → {}",
                        options.source == Source::world ? "world" : "video", to_string(options.backend), r.start.frame,
                        r.end.frame, mib(r.start.resident_bytes), mib(r.end.resident_bytes), 100 * r.resident_growth(),
-                       mib(r.start.device_bytes), mib(r.end.device_bytes), 100 * r.device_growth());
+                       mib(r.start.device_bytes), mib(r.end.device_bytes), 100 * r.device_growth(),
+                       mib(r.start.heap_bytes), mib(r.end.heap_bytes));
 }
 
 }  // namespace saccade::soak

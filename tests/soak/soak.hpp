@@ -30,6 +30,9 @@ struct SoakOptions {
 struct MemorySample {
     long frame = 0;
     std::uint64_t resident_bytes = 0, device_bytes = 0;
+    // What malloc has handed out and not got back (glibc's mallinfo2): growing with the resident
+    // set, a leak; constant while the resident set grows, fragmentation.
+    std::uint64_t heap_bytes = 0;
 };
 
 struct SoakResult {
@@ -40,6 +43,7 @@ struct SoakResult {
 };
 
 std::uint64_t resident_bytes();  // this process's resident set, from /proc/self/statm
+std::uint64_t heap_bytes();
 SoakResult run(const SoakOptions& options);  // throws saccade::Error as the controller does
 std::string describe(const SoakOptions& options, const SoakResult& result);  // one line
 
