@@ -146,7 +146,8 @@ TEST(FrameFaults, AFrameTooLargeForMemoryIsRefusedBeforeAnythingIsAllocated) {
 }
 
 // working_bytes_per_pixel, the figure max_frame_pixels() rests on, holds on both backends for a
-// 1920×1080 frame: the device memory counted exactly, the CPU's as resident-set growth.
+// 1920×1080 frame: the device memory and, on the CPU, what malloc handed out, both counted
+// exactly (the resident set would add the thread pool's start and page-rounding noise).
 TEST_F(Faults, TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel) {
     cv::Mat frame;
     cv::resize(video_frame(0), frame, {1920, 1080});
@@ -158,14 +159,14 @@ TEST_F(Faults, TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel) {
     EXPECT_LE(device_per_pixel, working_bytes_per_pixel);
     EXPECT_GE(device_per_pixel, working_bytes_per_pixel / 2) << "the figure is not loose either";
 #if defined(__SANITIZE_ADDRESS__)
-    GTEST_SKIP() << "AddressSanitizer's shadow memory and red zones inflate the resident set";
+    GTEST_SKIP() << "AddressSanitizer's allocator replaces glibc's: mallinfo2 does not count it";
 #endif
+    const auto heap_before = static_cast<double>(soak::heap_bytes());
     Pipeline cpu(Config{});
-    const auto resident_before = static_cast<double>(soak::resident_bytes());
     cpu.process(frame);
-    const double resident_per_pixel = (static_cast<double>(soak::resident_bytes()) - resident_before) / pixels;
-    EXPECT_LE(resident_per_pixel, working_bytes_per_pixel);
-    EXPECT_GE(resident_per_pixel, working_bytes_per_pixel / 4);
+    const double heap_per_pixel = (static_cast<double>(soak::heap_bytes()) - heap_before) / pixels;
+    EXPECT_LE(heap_per_pixel, working_bytes_per_pixel);
+    EXPECT_GE(heap_per_pixel, working_bytes_per_pixel / 4);
 }
 
 TEST(FrameFaults, AFrameBeyondThirtyTwoBitOffsetsIsRefusedByTheDeviceLayout) {

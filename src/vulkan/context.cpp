@@ -198,15 +198,18 @@ void Context::submit_and_wait(const std::vector<VkCommandBuffer>& commands) cons
     submit.commandBufferCount = static_cast<uint32_t>(commands.size());
     submit.pCommandBuffers = commands.data();
     const std::lock_guard lock(queue_mutex_);
-    const std::string device = std::string("the Vulkan device ") + properties_.deviceName;
-    if (lost_) throw DeviceLost(device + " was lost at an earlier frame");
+    // Made only to throw: the per-frame path allocates nothing.
+    const auto lost = [this](const char* when) {
+        return DeviceLost(std::string("the Vulkan device ") + properties_.deviceName + " was lost " + when);
+    };
+    if (lost_) throw lost("at an earlier frame");
     check(vk.vkResetFences(device_, 1, &fence_), "resetting a fence");
     VkResult result = injected_fault(FaultSite::submit);
     if (result == VK_SUCCESS) result = vk.vkQueueSubmit(queue_, 1, &submit, fence_);
     if (result == VK_SUCCESS) result = vk.vkWaitForFences(device_, 1, &fence_, VK_TRUE, UINT64_MAX);
     if (result == VK_ERROR_DEVICE_LOST) {
         lost_ = true;
-        throw DeviceLost(device + " was lost while running a frame (VK_ERROR_DEVICE_LOST)");
+        throw lost("while running a frame (VK_ERROR_DEVICE_LOST)");
     }
     check(result, "running a frame");
 }
