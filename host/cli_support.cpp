@@ -6,9 +6,9 @@
 #include <limits>
 
 #include <opencv2/core/utils/logger.hpp>
+#include <spdlog/spdlog.h>
 
 #include "saccade/error.hpp"
-#include <spdlog/spdlog.h>
 
 namespace saccade::cli {
 
@@ -57,7 +57,9 @@ void add_backend_options(CLI::App& command, BackendOptions& options) {
         ->check(at_least(0));
 }
 
-void report_notice(const std::string& notice) {
+void NoticeLine::show(const std::string& notice) {
+    if (notice == shown_) return;
+    shown_ = notice;
     if (!notice.empty()) spdlog::warn("{}", notice);
 }
 
@@ -68,6 +70,16 @@ Config load_itti_config(const std::string& file, const std::string& command) {
         throw Error(file + ": model " + to_string(config.model) + ": `saccade " + command +
                     "` works on the Itti model's maps (S, LS, conspicuity); model itti expected");
     return config;
+}
+
+std::filesystem::path output_path(const std::filesystem::path& folder, const std::string& name) {
+    if (name.empty() || name == "." || name == ".." || name.find('/') != std::string::npos)
+        throw Error("'" + name + "' cannot be a name inside the output folder " + folder.string() +
+                    ": it would write elsewhere (rename the input)");
+    const std::filesystem::path path = folder / name;
+    if (std::filesystem::is_symlink(path))
+        throw Error(path.string() + " is a symbolic link: saccade writes only inside the output folder");
+    return path;
 }
 
 }  // namespace saccade::cli

@@ -1,5 +1,9 @@
 #include "saccade/pipeline.hpp"
 
+#include <malloc.h>
+
+#include <utility>
+
 #include "engine.hpp"
 #include "frame_input.hpp"
 #include "saccade/error.hpp"
@@ -39,12 +43,22 @@ ChosenEngine make_engine(const Config& config, Backend requested, const Pipeline
     return chosen;
 }
 
+namespace {
+Error out_of_memory(const cv::Mat& frame) {
+    return Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + ": out of memory allocating its maps");
+}
+}  // namespace
+
 class Pipeline::Implementation {
 public:
     Implementation(const Config& config, Backend requested, const PipelineOptions& options)
-        : config(config), chosen(make_engine(config, requested, options)), weights(config.weights) {}
+        : config(config), requested(requested), options(options), chosen(make_engine(config, requested, options)),
+          weights(config.weights) {}
 
     Config config;
+    cv::Size size;  // of the last frame
+    Backend requested;
+    PipelineOptions options;
     ChosenEngine chosen;
     WeightsConfig weights;  // in use: config.weights or the last set_weights()
     cv::Mat converted;
@@ -60,8 +74,30 @@ Pipeline::Pipeline(Pipeline&&) noexcept = default;
 Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 const Maps& Pipeline::process(const cv::Mat& frame) {
-    if (impl_->config.model == Model::goncalves) return process(frame, FoveaInputs{});
-    return impl_->chosen.engine->process(as_bgr8(frame, impl_->config, impl_->converted));
+    Implementation& p = *impl_;
+    if (p.config.model == Model::goncalves) return process(frame, FoveaInputs{});
+    const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
+    try {
+        const Maps& maps = p.chosen.engine->process(bgr);
+        // A new frame size freed the old size's buffers; glibc keeps such blocks in its heap (its
+        // mmap threshold rises to their size), where the other size's blocks fragment it: a
+        // video whose size alternated every 500 frames grew by 5.5 MiB in 3,000 frames (scripts/soak).
+        // Given back here, once a change.
+        if (std::exchange(p.size, bgr.size()) != bgr.size()) malloc_trim(0);
+        return maps;
+    } catch (const DeviceLost& lost) {
+        if (p.requested != Backend::automatic) throw;
+        // The frame is run again on the CPU; its surprise beliefs start anew from it.
+        p.chosen = {make_cpu_engine(p.config, p.options), Backend::cpu,
+                    std::string("the Vulkan device was lost, continuing on the CPU backend (") + lost.what() + ")"};
+        p.chosen.engine->set_weights(p.weights);
+        return p.chosen.engine->process(bgr);
+    } catch (const std::bad_alloc&) {
+        throw out_of_memory(bgr);
+    } catch (const cv::Exception& e) {  // cv::Mat's allocation failing
+        if (e.code != cv::Error::StsNoMem) throw;
+        throw out_of_memory(bgr);
+    }
 }
 
 const Maps& Pipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {

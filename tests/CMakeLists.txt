@@ -10,7 +10,10 @@ target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
   SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SACCADE_PROGRAM="$<TARGET_FILE:saccade_cli>")
-add_dependencies(saccade_tests saccade_cli)
+# The sanitizer run (scripts/sanitize) leaves out the suites that run the program: not built there.
+if(NOT SACCADE_SANITIZE)
+  add_dependencies(saccade_tests saccade_cli)
+endif()
 # Every Vulkan test runs under the validation layer (tests/vulkan_test_support.hpp counts its messages).
 # (A second variable through ENVIRONMENT_MODIFICATION: gtest_discover_tests splits a list.)
 gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES
@@ -21,3 +24,14 @@ gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES
 add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
   -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDATA_DIR=${SACCADE_DATA_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_embed.cmake)
+
+# The soak (tests/soak/): the short one is a suite of saccade_tests, the long one is
+# scripts/soak's saccade_soak.
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+add_library(saccade_soak_run STATIC soak/soak.cpp)
+target_include_directories(saccade_soak_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(saccade_soak_run PUBLIC saccade saccade_host PRIVATE opencv_videoio spdlog::spdlog)
+add_executable(saccade_soak soak/main.cpp)
+target_link_libraries(saccade_soak PRIVATE saccade_soak_run CLI11::CLI11)
+target_link_libraries(saccade_tests PRIVATE saccade_soak_run saccade_fuzz_inputs)

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,7 +52,9 @@ public:
     // plane of a frame), allocated at the first frame of each size; 0 before it and on the CPU.
     std::size_t device_memory_bytes() const;
     Backend backend() const;  // the backend that runs: cpu or vulkan, never automatic
-    // Why Backend::automatic fell back to the CPU, in one line; empty when it did not.
+    // Why Backend::automatic fell back to the CPU, in one line; empty when it did not. It falls
+    // back at construction when no device works, and at process() when the device is lost
+    // (Backend::vulkan then throws saccade::DeviceLost; a new Pipeline gets a fresh device).
     const std::string& notice() const;
     const Config& config() const;
 
@@ -60,6 +63,16 @@ public:
 private:
     std::unique_ptr<Implementation> impl_;
 };
+
+// The buffers of a frame (the float pyramid of I, RG and BY, the Gabor energy, the feature maps
+// and their N(·)) take at most this many bytes per input pixel with the default configuration:
+// for 1920×1080, 29.8 on the Vulkan device and 36.6 from malloc on the CPU
+// (Faults.TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel).
+inline constexpr double working_bytes_per_pixel = 40;
+// The most pixels a frame may have here: its maps must fit in the machine's physical memory.
+// Pipeline::process refuses larger frames with saccade::Error; a reader can refuse them before
+// it decodes them.
+std::uint64_t max_frame_pixels();
 
 // Several camera streams, each with its own surprise beliefs, one frame per stream in each call.
 // On the Vulkan backend the streams' frames go to the device in one submission.
