@@ -42,8 +42,11 @@ void check_memory(const cv::Mat& frame) {
 
 }  // namespace
 
+// Asked of the system once: every frame is checked against it.
 std::uint64_t physical_memory_bytes() {
-    return static_cast<std::uint64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(sysconf(_SC_PAGE_SIZE));
+    static const std::uint64_t bytes =
+        static_cast<std::uint64_t>(sysconf(_SC_PHYS_PAGES)) * static_cast<std::uint64_t>(sysconf(_SC_PAGE_SIZE));
+    return bytes;
 }
 
 std::uint64_t max_frame_pixels() {
