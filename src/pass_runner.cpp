@@ -13,7 +13,7 @@ using Compute = std::function<void(const cv::Mat& input, cv::Mat& out)>;
 }  // namespace
 
 PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
-    : config_(config), bgr_(bgr), engine_(config, PipelineOptions{.keep_features = true}),
+    : config_(config), bgr_(bgr), engine_(config, PipelineOptions{.keep_features = true}, vulkan::PlaneReuse::none),
       kernels_(cpu::make_gabor_kernels(config.gabor)) {
     engine_.process(bgr_);
     engine_.download_all();
@@ -21,14 +21,21 @@ PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
     const int levels = static_cast<int>(l.sizes.size());
     for (int level = 0; level < levels; ++level) {
         cv::Mat bgr;
-        cv::cvtColor(quads(l.pyramid[level], level), bgr, cv::COLOR_BGRA2BGR);
+        if (level > 0 || l.level0_on_device) cv::cvtColor(quads(l.pyramid[level], level), bgr, cv::COLOR_BGRA2BGR);
         pyramid_.push_back(bgr);
     }
     for (int k = 0; k < l.feature_count; ++k) normalised_.push_back(normalised(k));
 
-    add(Pass::channels, "level 0", pyramid_[0], bgr_,
-        [this](const cv::Mat& in, cv::Mat& out) { cpu::channels(in, config_.channels, out); });
-    for (int level = 1; level < levels; ++level)
+    if (l.level0_on_device)
+        add(Pass::channels, "level 0", pyramid_[0], bgr_,
+            [this](const cv::Mat& in, cv::Mat& out) { cpu::channels(in, config_.channels, out); });
+    else
+        add(Pass::channels, "level 1, with pyr_down", pyramid_[1], bgr_,
+            [this, level0 = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
+                cpu::channels(in, config_.channels, level0);
+                cpu::pyr_down(level0, out);
+            });
+    for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level)
         add(Pass::pyr_down, "level " + std::to_string(level), pyramid_[level], pyramid_[level - 1],
             [](const cv::Mat& in, cv::Mat& out) { cpu::pyr_down(in, out); });
     for (int level = l.first_gabor_level; level < levels; ++level)

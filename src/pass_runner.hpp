@@ -49,7 +49,8 @@ public:
     cv::Mat plane(uint32_t offset, int level) const { return engine_.plane(offset, layout().sizes[level]); }
     // The device keeps the pyramid and the Gabor energies as vec4 planes ((I, RG, BY, 0), four θ
     // at a time); these are copies as the CPU keeps them. Pyramid level `level`: CV_32FC3
-    // (I, RG, BY); channel `c` of it alone; θ's energy at `level`.
+    // (I, RG, BY), empty for level 0 where it is not on the device (FrameLayout::level0_on_device);
+    // channel `c` of it alone; θ's energy at `level`.
     const cv::Mat& pyramid(int level) const { return pyramid_[level]; }
     cv::Mat channel(int level, int c) const;
     cv::Mat gabor(int level, int theta) const;

@@ -157,7 +157,7 @@ TEST_F(Faults, TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel) {
     vulkan.process(frame);
     const double device_per_pixel = (static_cast<double>(vulkan_memory_in_use()) - device_before) / pixels;
     EXPECT_LE(device_per_pixel, working_bytes_per_pixel);
-    EXPECT_GE(device_per_pixel, working_bytes_per_pixel / 2) << "the figure is not loose either";
+    EXPECT_GE(device_per_pixel, 3 + 16.0 / 4) << "the BGR8 frame and level 1's vec4s at least";
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "AddressSanitizer's allocator replaces glibc's: mallinfo2 does not count it";
 #endif
@@ -166,13 +166,13 @@ TEST_F(Faults, TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel) {
     cpu.process(frame);
     const double heap_per_pixel = (static_cast<double>(soak::heap_bytes()) - heap_before) / pixels;
     EXPECT_LE(heap_per_pixel, working_bytes_per_pixel);
-    EXPECT_GE(heap_per_pixel, working_bytes_per_pixel / 4);
+    EXPECT_GE(heap_per_pixel, working_bytes_per_pixel * 3 / 4) << "the figure is not loose either";
 }
 
 TEST(FrameFaults, AFrameBeyondThirtyTwoBitOffsetsIsRefusedByTheDeviceLayout) {
     EXPECT_THROW(vulkan::FrameLayout(Config{}, {70000, 70000}), Error);
     const vulkan::FrameLayout fits(Config{}, {640, 480});
-    EXPECT_GT(fits.total, 4u * 640 * 480) << "the pyramid's level 0 alone is a plane of vec4s";
+    EXPECT_GT(fits.total, 4u * 320 * 240) << "the pyramid's level 1 alone is a plane of vec4s";
 }
 
 TEST(ShaderBlobs, EveryEmbeddedShaderPassesTheCheck) {

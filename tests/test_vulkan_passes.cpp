@@ -64,6 +64,7 @@ struct ConformanceCase {
     std::string image;  // "synthetic" or a sample file
     cv::Size size;
     GaborConfig gabor{};  // other kernels: more than one group of four θ, a partial group, wide kernels
+    std::vector<int> centers = FeatureMapsConfig{}.centers;  // a centre at level 0: channels writes level 0
 };
 
 std::string case_name(const testing::TestParamInfo<ConformanceCase>& info) {
@@ -72,6 +73,10 @@ std::string case_name(const testing::TestParamInfo<ConformanceCase>& info) {
     const GaborConfig& g = info.param.gabor;
     if (g.orientations != GaborConfig{}.orientations || g.size != GaborConfig{}.size)
         name += "_gabor" + std::to_string(g.orientations) + "x" + std::to_string(g.size);
+    if (info.param.centers != FeatureMapsConfig{}.centers) {
+        name += "_c";
+        for (const int c : info.param.centers) name += std::to_string(c);
+    }
     return name;
 }
 
@@ -80,6 +85,7 @@ protected:
     void SetUp() override {
         VulkanTest::SetUp();
         config_.gabor = GetParam().gabor;
+        config_.feature_maps.centers = GetParam().centers;
         const cv::Mat frame =
             GetParam().image == "synthetic" ? synthetic_image(GetParam().size) : sample_image(GetParam().image, GetParam().size);
         runner_ = std::make_unique<PassRunner>(config_, frame);
@@ -136,7 +142,8 @@ INSTANTIATE_TEST_SUITE_P(Images, VulkanPasses,
                                          ConformanceCase{"smarties.png", {333, 257}}, ConformanceCase{"vtest.avi", {640, 480}},
                                          ConformanceCase{"vtest.avi", {641, 479}}, ConformanceCase{"vtest.avi", {333, 257}},
                                          ConformanceCase{"fruits.jpg", {333, 257}, {6, 19, 4.0f, 9.0f}},
-                                         ConformanceCase{"smarties.png", {333, 257}, {3, 5, 1.0f, 3.0f}}),
+                                         ConformanceCase{"smarties.png", {333, 257}, {3, 5, 1.0f, 3.0f}},
+                                         ConformanceCase{"vtest.avi", {641, 479}, {}, {0, 1, 2}}),
                          case_name);
 
 // surprise over a short sequence, each mode and formula: the CPU pass fed the Vulkan S of every

@@ -66,7 +66,7 @@ private:
 
 // The buffers of a frame (the float pyramid of I, RG and BY, the Gabor energy, the feature maps
 // and their N(·)) take at most this many bytes per input pixel with the default configuration:
-// for 1920×1080, 29.8 on the Vulkan device and 36.6 from malloc on the CPU
+// for 1920×1080, 13.5 on the Vulkan device and 36.6 from malloc on the CPU
 // (Faults.TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel).
 inline constexpr double working_bytes_per_pixel = 40;
 // The most pixels a frame may have here: its maps must fit in the machine's physical memory.

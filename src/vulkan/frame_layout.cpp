@@ -1,5 +1,6 @@
 #include "vulkan/frame_layout.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -8,7 +9,7 @@
 
 namespace saccade::vulkan {
 
-FrameLayout::FrameLayout(const Config& config, cv::Size input)
+FrameLayout::FrameLayout(const Config& config, cv::Size input, PlaneReuse reuse)
     : pairs(center_surround_pairs(config.feature_maps)),
       orientations(config.gabor.orientations),
       map_level(config.feature_maps.map_level),
@@ -35,20 +36,37 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     frame = take(3 * ((static_cast<uint64_t>(input.width) * static_cast<uint64_t>(input.height) + 3) / 4));
     upload_end = next;
 
+    const uint32_t map_words = plane_words(map_level);
+    n_previous = take(map_words);
+    alpha = take(map_words);
+    beta = take(map_words);
+
+    // The Gabor and centre-surround passes read the levels from first_gabor_level on; a level
+    // before it is read only to make the next one. So level 0 is on the device only where a
+    // centre is at level 0 (channels_pyr_down otherwise makes level 1 straight from the frame),
+    // and the level just before first_gabor_level, live with it while pyr_down makes it, is dead
+    // after that: it comes last, and every plane written later starts where it starts.
     const int levels = static_cast<int>(sizes.size());
-    for (int l = 0; l < levels; ++l) pyramid.push_back(take(4 * plane_words(l)));
+    level0_on_device = first_gabor_level == 0;
+    pyramid.assign(levels, 0);
+    const int reused = reuse == PlaneReuse::dead_planes && first_gabor_level >= 2 ? first_gabor_level - 1 : -1;
+    for (int l = level0_on_device ? 0 : 1; l <= first_gabor_level; ++l)
+        if (l != reused) pyramid[l] = take(4 * plane_words(l));
+    uint64_t reused_end = 0;
+    if (reused > 0) {
+        pyramid[reused] = take(4 * plane_words(reused));
+        reused_end = next;
+        next = pyramid[reused];
+    }
+    for (int l = first_gabor_level + 1; l < levels; ++l) pyramid[l] = take(4 * plane_words(l));
     gabor_rows.assign(levels, 0);
     gabor.assign(levels, 0);
     for (int l = first_gabor_level; l < levels; ++l) {
         gabor_rows[l] = take((8 * orientation_groups + 1) * plane_words(l));
         gabor[l] = take(4 * orientation_groups * plane_words(l));
     }
-    const uint32_t map_words = plane_words(map_level);
     orientation_sums = take(orientations * map_words);
     saliency_scratch = take(3 * map_words);
-    n_previous = take(map_words);
-    alpha = take(map_words);
-    beta = take(map_words);
 
     download_begin = next;
     conspicuity = take(3 * map_words);
@@ -56,7 +74,8 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input)
     surprise = take(map_words);
     maps_end = next;
     for (int k = 0; k < feature_count; ++k) features.push_back(take(plane_words(pairs[k % pairs.size()].center)));
-    total = static_cast<uint32_t>(next);
+    features_end = static_cast<uint32_t>(next);
+    total = static_cast<uint32_t>(std::max(next, reused_end));
 }
 
 }  // namespace saccade::vulkan

@@ -2,7 +2,11 @@
 // Where every plane of a frame lives in the arena, in 32-bit words: computed once per frame size.
 // The order groups what crosses to the host: first what is uploaded every frame (the header, the
 // feature table, the Gabor taps, the BGR8 frame), last what is downloaded (Ī, C̄, Ō, S, LS,
-// then the raw feature maps, downloaded only with keep_features).
+// then the raw feature maps, downloaded only with keep_features). Pyramid levels that no centre
+// or surround is at are only there to make the next level: level 0, the largest, is not on the
+// device at all unless a centre is at level 0, and the planes written after the first centre
+// level is made lie over the level before it (PlaneReuse::dead_planes). For 1920×1080 with the
+// default configuration that is 26 MiB instead of 66.
 #include <cstdint>
 #include <vector>
 
@@ -23,9 +27,13 @@ enum EntryField : uint32_t { entry_raw, entry_width, entry_height, entry_level, 
 inline constexpr uint32_t gabor_tap_words = 24;
 enum GaborTap : uint32_t { tap_row_cos, tap_row_sin, tap_col_cos, tap_col_sin, tap_col_dc, tap_envelope };
 
+// PlaneReuse::none keeps every plane of the last frame readable, for the conformance tests
+// (src/pass_runner.hpp), which compare each pass's inputs and outputs after the whole frame.
+enum class PlaneReuse { dead_planes, none };
+
 struct FrameLayout {
     // Throws saccade::Error when the frame's planes need more than 2^32 words.
-    FrameLayout(const Config& config, cv::Size input);
+    FrameLayout(const Config& config, cv::Size input, PlaneReuse reuse = PlaneReuse::dead_planes);
 
     // 64 bits, as the layout is summed: every offset is below 2^32 once the constructor returns.
     uint64_t plane_words(int level) const {
@@ -43,19 +51,21 @@ struct FrameLayout {
     uint32_t frame = 0;          // BGR8, four bytes a word
     uint32_t upload_end = 0;
 
+    uint32_t n_previous = 0, alpha = 0, beta = 0;  // the surprise beliefs, kept from frame to frame
+    bool level0_on_device = false;  // else pyramid[0] is not a plane: channels makes level 1
     std::vector<uint32_t> pyramid;  // per level: a plane of vec4s (I, RG, BY, 0)
     std::vector<uint32_t> gabor_rows;  // per level from first_gabor_level: shaders/gabor.glsl's planes
     std::vector<uint32_t> gabor;       // per level from first_gabor_level: a vec4 plane per group of four θ
     uint32_t orientation_sums = 0;  // one plane per θ at the map level
     uint32_t saliency_scratch = 0;  // three planes
-    uint32_t n_previous = 0, alpha = 0, beta = 0;
 
     uint32_t download_begin = 0;
     uint32_t conspicuity = 0;  // Ī, C̄, Ō
     uint32_t saliency = 0, surprise = 0;
     std::vector<uint32_t> features;  // raw feature maps, k = channel · pairs + pair
     uint32_t maps_end = 0;           // the end of the download without the feature maps
-    uint32_t total = 0;
+    uint32_t features_end = 0;       // with them
+    uint32_t total = 0;              // the arena's words: features_end, or level 0's end where that is later
 };
 
 }  // namespace saccade::vulkan

@@ -12,6 +12,7 @@
 #include "shaders/gaussian_derivatives.h"
 #include "shaders/channels.h"
 #include "shaders/channels_max.h"
+#include "shaders/channels_pyr_down.h"
 #include "shaders/gabor_columns.h"
 #include "shaders/gabor_rows.h"
 #include "shaders/normalize.h"
@@ -31,6 +32,7 @@ std::span<const uint32_t> spirv(Kernel kernel) {
     switch (kernel) {
         case Kernel::channels_max: return spirv_channels_max;
         case Kernel::channels: return spirv_channels;
+        case Kernel::channels_pyr_down: return spirv_channels_pyr_down;
         case Kernel::pyr_down: return spirv_pyr_down;
         case Kernel::gabor_rows: return spirv_gabor_rows;
         case Kernel::gabor_columns: return spirv_gabor_columns;

@@ -14,6 +14,7 @@ namespace saccade::vulkan {
 enum class Kernel {
     channels_max,
     channels,
+    channels_pyr_down,
     pyr_down,
     gabor_rows,
     gabor_columns,
@@ -28,11 +29,11 @@ enum class Kernel {
     gaussian_derivatives,
     salience,
 };
-inline constexpr std::size_t kernel_count = 15;
+inline constexpr std::size_t kernel_count = 16;
 // The shaders/ file of each kernel, without .comp.
 inline constexpr std::array<std::string_view, kernel_count> kernel_names{
-    "channels_max", "channels", "pyr_down", "gabor_rows", "gabor_columns", "center_surround", "normalize",
-    "across_scale_sum", "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe",
+    "channels_max", "channels", "channels_pyr_down", "pyr_down", "gabor_rows", "gabor_columns", "center_surround",
+    "normalize", "across_scale_sum", "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe",
     "fovea", "gaussian_derivatives", "salience"};
 
 std::span<const uint32_t> spirv(Kernel kernel);

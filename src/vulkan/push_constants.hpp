@@ -32,6 +32,14 @@ struct PyrDownParams {  // shaders/pyr_down.comp
 };
 static_assert(offsetof(PyrDownParams, src_size) == 8 && offsetof(PyrDownParams, dst_size) == 16);
 
+struct ChannelsPyrDownParams {  // shaders/channels_pyr_down.comp
+    uint32_t frame, dst;
+    alignas(8) glm::uvec2 src_size;
+    alignas(8) glm::uvec2 dst_size;
+    float intensity_threshold;
+};
+static_assert(offsetof(ChannelsPyrDownParams, dst_size) == 16 && offsetof(ChannelsPyrDownParams, intensity_threshold) == 24);
+
 struct GaborParams {  // shaders/gabor.glsl: both stages of gabor
     uint32_t src, dst;
     alignas(8) glm::uvec2 size;

@@ -13,6 +13,7 @@ namespace {
 constexpr uint32_t tile = 16;              // 2-D passes: 16 × 16 workgroups
 constexpr uint32_t reduction_group = 256;  // 1-D passes
 constexpr uint32_t max_reduction_groups = 64;
+constexpr uint32_t pyr_down_block = 4;    // pyr_down and channels_pyr_down: `block` of shaders/pyr_down.glsl
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
@@ -22,8 +23,8 @@ NormalizeParams normalize_params(const NormalizeConfig& config) {
 
 }  // namespace
 
-VulkanEngine::VulkanEngine(const Config& config, const PipelineOptions& options)
-    : config_(config), options_(options), gpu_(shared_gpu(options.device)), timer_(gpu_->context) {}
+VulkanEngine::VulkanEngine(const Config& config, const PipelineOptions& options, PlaneReuse reuse)
+    : config_(config), options_(options), reuse_(reuse), gpu_(shared_gpu(options.device)), timer_(gpu_->context) {}
 
 void VulkanEngine::reset() {
     primed_ = false;
@@ -68,7 +69,7 @@ void VulkanEngine::allocate(cv::Size input) {
     recorder_.reset();
     arena_.reset();
     try {
-        layout_ = std::make_unique<FrameLayout>(config_, input);
+        layout_ = std::make_unique<FrameLayout>(config_, input, reuse_);
         arena_ = std::make_unique<Arena>(gpu_->context, layout_->total);
         recorder_ = std::make_unique<Recorder>(*gpu_, *arena_);
         write_constants();
@@ -141,22 +142,30 @@ void VulkanEngine::record() {
     arena_->record_upload(r.commands(), 0, l.upload_end);
     timer_.record_start(r.commands());
 
-    // 1. channels: max(I), then the planes.
+    // 1. channels: max(I), then the planes: level 0, or level 1 straight from the frame where no
+    // centre is at level 0 (its time then includes that of pyr_down to level 1).
     const auto pixels = static_cast<uint32_t>(input.area());
     r.dispatch(Kernel::channels_max, ChannelsMaxParams{l.frame, pixels},
                std::min(groups(pixels, reduction_group), max_reduction_groups));
     r.pass_barrier();
-    r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], pixels, config_.channels.intensity_threshold},
-               groups(groups(pixels, 4), reduction_group));
+    const float threshold = config_.channels.intensity_threshold;
+    if (l.level0_on_device) {
+        r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], pixels, threshold},
+                   groups(groups(pixels, 4), reduction_group));
+    } else {
+        const cv::Size size = l.sizes[1];
+        r.dispatch(Kernel::channels_pyr_down, ChannelsPyrDownParams{l.frame, l.pyramid[1], extent(input), extent(size), threshold},
+                   groups(groups(size.width, pyr_down_block), tile), groups(groups(size.height, pyr_down_block), tile));
+    }
     r.pass_barrier();
 
     timer_.record_end_of(r.commands(), Pass::channels);
 
-    // 2. pyr_down, level by level.
-    for (int level = 1; level < levels; ++level) {
+    // 2. pyr_down, level by level from the first that channels did not make.
+    for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
-                   groups(groups(size.width, 2), tile), groups(groups(size.height, 2), tile));  // 2 × 2 pixels each
+                   groups(groups(size.width, pyr_down_block), tile), groups(groups(size.height, pyr_down_block), tile));
         r.pass_barrier();
     }
 
@@ -236,7 +245,7 @@ void VulkanEngine::record() {
                               s.memory == SurpriseMemory::accumulate ? 1u : 0u},
                1);
     timer_.record_end_of(r.commands(), Pass::surprise);
-    arena_->record_download(r.commands(), l.download_begin, options_.keep_features ? l.total : l.maps_end);
+    arena_->record_download(r.commands(), l.download_begin, options_.keep_features ? l.features_end : l.maps_end);
     r.end();
 }
 

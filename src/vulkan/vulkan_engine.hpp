@@ -15,7 +15,7 @@ namespace saccade::vulkan {
 
 class VulkanEngine final : public Engine {
 public:
-    VulkanEngine(const Config& config, const PipelineOptions& options);
+    VulkanEngine(const Config& config, const PipelineOptions& options, PlaneReuse reuse = PlaneReuse::dead_planes);
     const Maps& process(const cv::Mat& bgr) override;
     void reset() override;
     std::size_t device_memory_bytes() const override { return arena_ ? std::size_t{arena_->words()} * 4 : 0; }
@@ -30,7 +30,7 @@ public:
     const Maps& collect();
     const Gpu& gpu() const { return *gpu_; }
 
-    // For the conformance tests: the last frame's planes. download_all() brings the whole arena
+    // For the conformance tests (with PlaneReuse::none): the last frame's planes. download_all() brings the whole arena
     // to the host (a copy only where the arena is staged); plane() wraps one of them (CV_32FC4
     // for the vec4 planes).
     void download_all();
@@ -47,6 +47,7 @@ private:
 
     Config config_;
     PipelineOptions options_;
+    PlaneReuse reuse_;
     std::shared_ptr<Gpu> gpu_;
     std::unique_ptr<FrameLayout> layout_;
     std::unique_ptr<Arena> arena_;
