@@ -96,7 +96,7 @@ void bench(const BenchOptions& options) {
     ProgressLine progress("bench", 2 * static_cast<long>(backends.size()) + 2);
     long step = 0;
     BenchResults results;
-    // First, while the process holds nothing else: the bench's own frames would count.
+    // First, before the bench has made threads or frames: each stream is forked from here.
     for_each_backend(backends, "memory", progress, step,
                      [&](Backend b) { results.memory.push_back(memory_row(b, input, warmup_frames + options.frames)); });
 
@@ -130,8 +130,9 @@ void add_bench_command(CLI::App& app) {
         "pass <name> (device time on Vulkan, wall time on the CPU), controller step, search 1|3 target(s) in FOA|whole "
         "image (Haar cascades; found: share of frames with a detection), opencv peers (vs_cpu, vs_vulkan: their median "
         "over saccade's maps median). Median, min and max over N frames after a warm-up of 3. device_MiB: the "
-        "stream's Vulkan memory. Memory: a 1920x1080 stream through the pipeline and the controller, run first; the "
-        "process's resident memory (rss) and its peak, the stream's share of it, its device memory.");
+        "stream's Vulkan memory. Memory: a 1920x1080 stream through the pipeline and the controller, each in a process "
+        "of its own forked first; that process's resident memory (rss) and its peak, the stream's share of it (rss "
+        "after minus before the stream was made), its device memory.");
     command->add_option("--size", options->size, "the frame size the video is scaled to")->type_name("WxH")->capture_default_str();
     command->add_option("--frames", options->frames, "frames timed per row")->type_name("N")->check(at_least(1))->capture_default_str();
     command->add_option("--backend", options->backend, "cpu, vulkan or all (vulkan rows are skipped, with a warning, without a device)")

@@ -1,6 +1,11 @@
 #include "bench/memory_rows.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -10,6 +15,7 @@
 #include "bench/timing_row.hpp"
 #include "host_config.hpp"
 #include "saccade/config.hpp"
+#include "saccade/error.hpp"
 
 namespace saccade::cli {
 
@@ -38,9 +44,12 @@ Resident resident() {
 // process's since its start: still an upper bound.
 void reset_peak() { std::ofstream("/proc/self/clear_refs") << "5"; }
 
-}  // namespace
+struct Measured {
+    Resident after;
+    double stream_rss_mib, device_mib;
+};
 
-MemoryRow memory_row(Backend backend, const std::filesystem::path& input, int frames) {
+Measured measure(Backend backend, const std::filesystem::path& input, int frames) {
     LoopingVideo video(input, stream_size);
     reset_peak();
     const Resident before = resident();
@@ -52,14 +61,58 @@ MemoryRow memory_row(Backend backend, const std::filesystem::path& input, int fr
         controller.step(frame, pipeline.process(frame));
     }
     const Resident after = resident();
+    return {after, after.rss_mib - before.rss_mib, mebibytes(static_cast<double>(pipeline.device_memory_bytes()))};
+}
+
+// In the child: the figures, or the error's text and status 1.
+[[noreturn]] void measure_and_exit(int out, Backend backend, const std::filesystem::path& input, int frames) {
+    int status = 0;
+    try {
+        const Measured measured = measure(backend, input, frames);
+        if (write(out, &measured, sizeof measured) != static_cast<ssize_t>(sizeof measured)) status = 2;
+    } catch (const std::exception& error) {
+        const std::string what = error.what();
+        status = write(out, what.data(), what.size()) == static_cast<ssize_t>(what.size()) ? 1 : 2;
+    }
+    _exit(status);  // not the parent's exit handlers
+}
+
+}  // namespace
+
+MemoryRow memory_row(Backend backend, const std::filesystem::path& input, int frames) {
+    int pipe_ends[2];
+    if (pipe(pipe_ends) != 0) throw Error(fmt::format("bench: no pipe for the memory stream: {}", std::strerror(errno)));
+    const pid_t child = fork();
+    if (child < 0) throw Error(fmt::format("bench: cannot start the memory stream's process: {}", std::strerror(errno)));
+    if (child == 0) {
+        close(pipe_ends[0]);
+        measure_and_exit(pipe_ends[1], backend, input, frames);
+    }
+    close(pipe_ends[1]);
+    std::string reply;
+    char buffer[4096];
+    for (ssize_t n; (n = read(pipe_ends[0], buffer, sizeof buffer)) != 0;) {
+        if (n > 0) reply.append(buffer, static_cast<std::size_t>(n));
+        else if (errno != EINTR) break;
+    }
+    close(pipe_ends[0]);
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 1) throw Error(reply);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || reply.size() != sizeof(Measured))
+        throw Error(fmt::format("bench: the memory stream's process ended {}",
+                                WIFSIGNALED(status) ? fmt::format("on signal {}", WTERMSIG(status)) : "without its figures"));
+    Measured measured;
+    std::memcpy(&measured, reply.data(), sizeof measured);
     return {.task = "stream through pipeline and controller",
             .backend = to_string(backend),
             .size = fmt::format("{}x{}", stream_size.width, stream_size.height),
             .frames = frames,
-            .rss_mib = after.rss_mib,
-            .peak_rss_mib = after.peak_mib,
-            .stream_rss_mib = after.rss_mib - before.rss_mib,
-            .device_mib = mebibytes(static_cast<double>(pipeline.device_memory_bytes()))};
+            .rss_mib = measured.after.rss_mib,
+            .peak_rss_mib = measured.after.peak_mib,
+            .stream_rss_mib = measured.stream_rss_mib,
+            .device_mib = measured.device_mib};
 }
 
 }  // namespace saccade::cli

@@ -20,8 +20,10 @@ struct MemoryRow {
     double device_mib = 0;     // Pipeline::device_memory_bytes: the Vulkan arena; 0 on the CPU
 };
 
-// Run first in a process, so that nothing else the bench holds counts. Throws saccade::Error for
-// an unreadable video or a backend that cannot run.
+// The stream runs in a child process forked for it, so that its figures are those of a program
+// that runs one stream and nothing else, whatever ran before in the bench: call it before the
+// bench has made threads (fork keeps only the calling one). Throws saccade::Error for an
+// unreadable video or a backend that cannot run (the child's error), or a child that died.
 MemoryRow memory_row(Backend backend, const std::filesystem::path& input, int frames);
 
 }  // namespace saccade::cli
