@@ -126,7 +126,7 @@ void VulkanEngine::write_constants() {
             at[4 * tap_envelope] = kernels.envelope[j];
             for (int lane = 0; lane < 4 && 4 * group + lane < l.orientations; ++lane) {
                 const cpu::GaborKernels::Separable& s = kernels.separable[4 * group + lane];
-                for (const auto [field, values] : {std::pair{tap_row_cos, &s.row_cos}, {tap_row_sin, &s.row_sin},
+                for (const auto& [field, values] : {std::pair{tap_row_cos, &s.row_cos}, {tap_row_sin, &s.row_sin},
                                                    {tap_col_cos, &s.col_cos}, {tap_col_sin, &s.col_sin}, {tap_col_dc, &s.col_dc}})
                     at[4 * field + lane] = (*values)[j];
             }
