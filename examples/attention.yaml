@@ -7,6 +7,8 @@ goncalves:                   # model goncalves only
   levels: 4                  # fovea levels: 0 the whole image … 3 an unsampled 16 × 16 window
   size: 16                   # cells a level side
   sigma: 1.0                 # Gaussian-derivative kernels, in cells; radius ceil(4σ)
+  disparity_range: 2         # stereo disparity D: largest shift sought, in cells of level 0
+  disparity_patch: 1         # radius of the compared patch of I^(2), in cells of a level
   profile: monitor           # the task profile of S when the caller gives no weights
   profiles:                  # w of S = Σ w·map (Gonçalves eq. 7, Fig. 5)
     monitor: {D: 1, I0: 1, I1: 1, I2: 1, M: 1, E: 3, P: 0, T: 1, H: 0}

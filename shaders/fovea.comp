@@ -4,6 +4,7 @@
 // One invocation per cell; the 8-bit sum is an exact integer, divided once as on the CPU.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "fovea_cells.glsl"
 #include "frame.glsl"
 
 layout(local_size_x = 64) in;
@@ -17,16 +18,15 @@ layout(push_constant) uniform Params {
     uint primed;    // 1.0 where `previous` holds the F of the same windows, else 0.0
 } pc;
 
-int cell_start(int start, int side, int i) { return start + i * side / int(pc.size); }
-
 void main() {
     const uint cell = gl_GlobalInvocationID.x, per_level = pc.size * pc.size;
     if (cell >= pc.levels * per_level) return;
     const uint k = cell / per_level, j = (cell % per_level) / pc.size, i = cell % pc.size;
     const uint w = pc.windows + 4u * k;
     const int wx = int(ld(w)), wy = int(ld(w + 1u)), ww = int(ld(w + 2u)), wh = int(ld(w + 3u));
-    const int x0 = cell_start(wx, ww, int(i)), x1 = cell_start(wx, ww, int(i) + 1);
-    const int y0 = cell_start(wy, wh, int(j)), y1 = cell_start(wy, wh, int(j) + 1);
+    const int n = int(pc.size);
+    const int x0 = cell_start(wx, ww, n, int(i)), x1 = cell_start(wx, ww, n, int(i) + 1);
+    const int y0 = cell_start(wy, wh, n, int(j)), y1 = cell_start(wy, wh, n, int(j) + 1);
     uint sum = 0u;
     for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x) {

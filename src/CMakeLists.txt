@@ -43,6 +43,7 @@ add_library(saccade SHARED
   fovea.cpp
   cpu/fovea.cpp
   cpu/gaussian_derivatives.cpp
+  cpu/disparity.cpp
   cpu/salience.cpp
   cpu/fovea_engine.cpp
   vulkan/loader.cpp

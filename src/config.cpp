@@ -123,6 +123,10 @@ void validate_goncalves(const GoncalvesConfig& g, const Checker& check) {
     check("goncalves.size", g.size, 2 <= g.size && g.size <= 64, "2 <= size <= 64");
     check("goncalves.sigma", g.sigma, 0.25f <= g.sigma && g.radius() <= g.size - 1,
           "0.25 <= sigma, ceil(4·sigma) <= size − 1 = " + format(g.size - 1) + " (the kernel fits in a level)");
+    check("goncalves.disparity_range", g.disparity_range, 1 <= g.disparity_range && g.disparity_range <= g.size - 1,
+          "1 <= disparity_range <= size − 1 = " + format(g.size - 1) + " (a shift within level 0)");
+    check("goncalves.disparity_patch", g.disparity_patch, 0 <= g.disparity_patch && 2 * g.disparity_patch + 1 <= g.size,
+          "0 <= disparity_patch, 2·disparity_patch + 1 <= size = " + format(g.size) + " (the patch fits in a level)");
     for (const Profile profile : all_profiles) {
         const TaskWeights& w = g.profiles[profile];
         const std::string prefix = "goncalves.profiles." + to_string(profile) + ".";
@@ -185,6 +189,8 @@ const std::vector<yaml::Field<Config>>& sections() {
                                          {field<GoncalvesConfig>("levels", [](auto& g) -> auto& { return g.levels; }),
                                           field<GoncalvesConfig>("size", [](auto& g) -> auto& { return g.size; }),
                                           field<GoncalvesConfig>("sigma", [](auto& g) -> auto& { return g.sigma; }),
+                                          field<GoncalvesConfig>("disparity_range", [](auto& g) -> auto& { return g.disparity_range; }),
+                                          field<GoncalvesConfig>("disparity_patch", [](auto& g) -> auto& { return g.disparity_patch; }),
                                           field<GoncalvesConfig>("profile", [](auto& g) -> auto& { return g.profile; }), profiles_section()},
                                          [](Config& c) -> auto& { return c.goncalves; }),
         section<Config, ChannelsConfig>("channels", {field<ChannelsConfig>("intensity_threshold", [](auto& c) -> auto& { return c.intensity_threshold; })},

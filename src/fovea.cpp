@@ -28,8 +28,8 @@ int cell_middle(int window_start, int window_side, int size, int i) {
     return (cell_start(window_start, window_side, size, i) + cell_start(window_start, window_side, size, i + 1) - 1) / 2;
 }
 
-// The level-0 cell i with ⌊i·side/size⌋ <= pixel < ⌊(i+1)·side/size⌋.
-int region_index(int pixel, int side, int size) { return ((pixel + 1) * size + side - 1) / side - 1; }
+// The cell i of a window with ⌊i·side/size⌋ <= pixel (from the window's start) < ⌊(i+1)·side/size⌋.
+int cell_index(int pixel, int side, int size) { return ((pixel + 1) * size + side - 1) / side - 1; }
 
 void check_region_map(const cv::Mat& map, const char* name, int size, bool binary) {
     if (map.empty()) return;
@@ -68,11 +68,15 @@ cv::Point2f cell_centre(const std::vector<cv::Rect>& windows, int size, int leve
     return {middle(w.x, w.width, cell.x), middle(w.y, w.height, cell.y)};
 }
 
-cv::Point region_of(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell) {
+cv::Point cell_holding(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell, int coarser) {
     const cv::Rect& w = windows[level];
-    const cv::Rect& image = windows.front();
-    return {region_index(cell_middle(w.x, w.width, size, cell.x), image.width, size),
-            region_index(cell_middle(w.y, w.height, size, cell.y), image.height, size)};
+    const cv::Rect& c = windows[coarser];
+    return {cell_index(cell_middle(w.x, w.width, size, cell.x) - c.x, c.width, size),
+            cell_index(cell_middle(w.y, w.height, size, cell.y) - c.y, c.height, size)};
+}
+
+cv::Point region_of(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell) {
+    return cell_holding(windows, size, level, cell, 0);
 }
 
 cv::Point2f fovea_centre(const FoveaInputs& inputs, cv::Size input) {
@@ -81,6 +85,12 @@ cv::Point2f fovea_centre(const FoveaInputs& inputs, cv::Size input) {
         throw Error("fovea centre (" + std::to_string(centre.x) + ", " + std::to_string(centre.y) + ") is outside the " +
                     describe(input) + " frame");
     return centre;
+}
+
+void check_right(const cv::Mat& right, const cv::Mat& frame) {
+    if (right.size() != frame.size() || right.type() != frame.type())
+        throw Error("fovea input right is " + describe(right.size()) + " " + cv::typeToString(right.type()) + ": the frame's " +
+                    describe(frame.size()) + " " + cv::typeToString(frame.type()) + " expected (a rectified stereo pair)");
 }
 
 void check_inputs(const FoveaInputs& inputs, int size) {

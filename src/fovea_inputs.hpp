@@ -9,6 +9,9 @@ namespace saccade {
 // Throws saccade::Error naming the input: a region map of the wrong size or type, a value out of
 // its range, a negative weight, a centre outside the frame.
 void check_inputs(const FoveaInputs& inputs, int size);
+// The right image of a stereo pair must be the frame's size and type (before either is
+// converted to BGR8): throws saccade::Error naming it otherwise.
+void check_right(const cv::Mat& right, const cv::Mat& frame);
 cv::Point2f fovea_centre(const FoveaInputs& inputs, cv::Size input);
 // Per cell of every level, the value of the region that holds the cell's centre (`fallback`
 // everywhere when `regions` is empty).

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "engine.hpp"
+#include "fovea_inputs.hpp"
 #include "frame_input.hpp"
 #include "saccade/error.hpp"
 
@@ -61,7 +62,8 @@ public:
     PipelineOptions options;
     ChosenEngine chosen;
     WeightsConfig weights;  // in use: config.weights or the last set_weights()
-    cv::Mat converted;
+    cv::Mat converted, converted_right;
+    FoveaInputs stereo;  // the caller's inputs with the right image as BGR8
 };
 
 Pipeline::Pipeline(const Config& config, Backend backend, PipelineOptions options) {
@@ -104,9 +106,17 @@ const Maps& Pipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {
     if (impl_->config.model != Model::goncalves)
         throw Error("Pipeline::process: fovea inputs are for model goncalves, the configuration's model is " +
                     to_string(impl_->config.model));
-    const cv::Mat& bgr = as_bgr8(frame, impl_->config, impl_->converted);
-    impl_->chosen.engine->set_fovea_inputs(inputs);
-    return impl_->chosen.engine->process(bgr);
+    Implementation& p = *impl_;
+    const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
+    if (inputs.right.empty()) {
+        p.chosen.engine->set_fovea_inputs(inputs);
+    } else {
+        check_right(inputs.right, frame);
+        p.stereo = inputs;
+        p.stereo.right = as_bgr8(inputs.right, p.config, p.converted_right);
+        p.chosen.engine->set_fovea_inputs(p.stereo);
+    }
+    return p.chosen.engine->process(bgr);
 }
 
 void Pipeline::set_weights(const WeightsConfig& weights) {

@@ -40,6 +40,8 @@ void expect_same(const Config& a, const Config& b) {
     EXPECT_EQ(a.goncalves.levels, b.goncalves.levels);
     EXPECT_EQ(a.goncalves.size, b.goncalves.size);
     EXPECT_EQ(a.goncalves.sigma, b.goncalves.sigma);
+    EXPECT_EQ(a.goncalves.disparity_range, b.goncalves.disparity_range);
+    EXPECT_EQ(a.goncalves.disparity_patch, b.goncalves.disparity_patch);
     EXPECT_EQ(a.goncalves.profile, b.goncalves.profile);
     for (const Profile p : all_profiles) expect_same(a.goncalves.profiles[p], b.goncalves.profiles[p], p);
     EXPECT_EQ(a.channels.intensity_threshold, b.channels.intensity_threshold);
@@ -362,6 +364,8 @@ goncalves:
   levels: 3
   size: 8
   sigma: 1.5
+  disparity_range: 3
+  disparity_patch: 2
   profile: reach
   profiles:
     search: {D: 0, I0: 2, I1: 0.5, I2: 4, M: 0, E: 1, P: 0.25, T: 2, H: 1}
@@ -370,6 +374,8 @@ goncalves:
     EXPECT_EQ(config.goncalves.levels, 3);
     EXPECT_EQ(config.goncalves.size, 8);
     EXPECT_EQ(config.goncalves.radius(), 6);
+    EXPECT_EQ(config.goncalves.disparity_range, 3);
+    EXPECT_EQ(config.goncalves.disparity_patch, 2);
     EXPECT_EQ(config.goncalves.profile, Profile::reach);
     expect_same(config.goncalves.profiles.search, TaskWeights{0, 2, 0.5f, 4, 0, 1, 0.25f, 2, 1}, Profile::search);
     expect_same(config.goncalves.profiles.reach, TaskWeights{1, 1, 1, 1, 1, 3, 3, 0, 3}, Profile::reach);  // Fig. 5
@@ -380,6 +386,9 @@ TEST(Config, GoncalvesRangeErrorsNameTheKey) {
     EXPECT_EQ(parse_error("goncalves:\n  size: 1\n"), "test.yaml: goncalves.size = 1 is out of range: allowed 2 <= size <= 64");
     EXPECT_EQ(parse_error("goncalves:\n  levels: 0\n"), "test.yaml: goncalves.levels = 0 is out of range: allowed 1 <= levels <= 8");
     EXPECT_TRUE(Contains(parse_error("goncalves:\n  sigma: 4\n"), "goncalves.sigma = 4 is out of range"));
+    EXPECT_EQ(parse_error("goncalves:\n  disparity_range: 16\n"),
+              "test.yaml: goncalves.disparity_range = 16 is out of range: allowed 1 <= disparity_range <= size − 1 = 15 (a shift within level 0)");
+    EXPECT_TRUE(Contains(parse_error("goncalves:\n  size: 8\n  disparity_patch: 4\n"), "goncalves.disparity_patch = 4 is out of range"));
     EXPECT_EQ(parse_error("goncalves:\n  profiles:\n    avoid: {T: -1}\n"),
               "test.yaml: goncalves.profiles.avoid.T = -1 is out of range: allowed a weight >= 0");
     EXPECT_TRUE(Contains(parse_error("model: koch\n"), "model"));

@@ -86,6 +86,11 @@ struct GoncalvesConfig {
     int levels = 4;      // fovea levels: 0 covers the whole image, levels−1 is an unsampled size × size window
     int size = 16;       // every level is size × size cells
     float sigma = 1.0f;  // σ of the Gaussian-derivative kernels, in cells; radius ceil(4σ)
+    // Stereo disparity D (cascade correlation of I^(2), docs/model-goncalves.md): the largest
+    // disparity sought, in cells of level 0 (the same pixels on every level), and the radius of
+    // the compared patch, in cells of a level.
+    int disparity_range = 2;
+    int disparity_patch = 1;
     Profile profile = Profile::monitor;  // the task profile that Pipeline::process(frame) weights S with
     Profiles profiles;
 

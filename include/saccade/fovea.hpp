@@ -19,7 +19,9 @@ namespace saccade {
 std::vector<cv::Rect> fovea_windows(cv::Size input, cv::Point2f centre, const GoncalvesConfig& config);
 // Cell i of a window along one side: its first pixel (i = size gives the end).
 int cell_start(int window_start, int window_side, int size, int i);
-// The region of the image (a cell of level 0) that holds the centre of cell (i, j) of level k.
+// The cell of level `coarser` (<= level; the windows nest) that holds the centre of cell (i, j)
+// of level k; with coarser = 0, the region of the image.
+cv::Point cell_holding(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell, int coarser);
 cv::Point region_of(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell);
 // The centre of cell (i, j) of level k in input pixels.
 cv::Point2f cell_centre(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell);
@@ -34,6 +36,10 @@ struct FoveaInputs {
     cv::Mat E;  // interest
     cv::Mat H;  // haptic: a binary map, 1 where a contact sensor reports a touch
     std::optional<TaskWeights> weights;  // w of S; default the profile of config.goncalves.profile
+    // The right camera's image of a rectified stereo pair whose left image is the frame (a point
+    // at column x of the frame is at x − d in it, d >= 0): the same size and type as the frame.
+    // Empty: no stereo, D = 0.
+    cv::Mat right;
 };
 
 // What the goncalves model gives back per frame (owned by the pipeline, as the Maps are).
@@ -44,8 +50,12 @@ struct FoveaMaps {
     cv::Mat difference;  // ΔF = F − F of the previous frame; 0 on a first frame and after the fovea moved
     cv::Mat I0, I1, I2;  // I^(k) = (G_x^(k))² + (G_y^(k))², k = 0, 1, 2
     cv::Mat M;   // motion: (G_x^(1) * ΔF)² + (G_y^(1) * ΔF)²
+    // Stereo disparity: the cascade's shift per cell as a share of the largest sought,
+    // d·(window width of the level) / (disparity_range·image width), in [0, 1]; 0 without a right image.
+    cv::Mat D;
+    cv::Mat I2_right;  // I^(2) of the right image over the same windows; empty without one
     cv::Mat P, T, E, H;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
-    cv::Mat S;   // salience, eq. 7: I^(k) and M divided by their maxima over the fovea, the rest as they are
+    cv::Mat S;   // salience, eq. 7: I^(k) and M divided by their maxima over the fovea, D and the rest as they are
     int size = 0;
     bool empty() const { return S.empty(); }
     cv::Mat level(const cv::Mat& map, int k) const { return map.rowRange(k * size, (k + 1) * size); }

@@ -56,16 +56,20 @@ void magnitude(const cv::Mat& src, const DerivativeKernels& kernels, int order, 
 
 }  // namespace
 
+void magnitudes(const cv::Mat& stack, int size, const DerivativeKernels& kernels, int order, cv::Mat& out, std::array<cv::Mat, 2>& scratch) {
+    out.create(stack.size(), CV_32F);
+    for (int k = 0; k < stack.rows / size; ++k) {
+        const cv::Range rows(k * size, (k + 1) * size);
+        magnitude(stack.rowRange(rows), kernels, order, out.rowRange(rows), scratch);
+    }
+}
+
 void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
                           std::array<cv::Mat, 2>& scratch) {
-    for (cv::Mat* map : {&out.I0, &out.I1, &out.I2, &out.M}) map->create(F.size(), CV_32F);
-    for (int k = 0; k < F.rows / size; ++k) {
-        const cv::Range rows(k * size, (k + 1) * size);
-        magnitude(F.rowRange(rows), kernels, 0, out.I0.rowRange(rows), scratch);
-        magnitude(F.rowRange(rows), kernels, 1, out.I1.rowRange(rows), scratch);
-        magnitude(F.rowRange(rows), kernels, 2, out.I2.rowRange(rows), scratch);
-        magnitude(difference.rowRange(rows), kernels, 1, out.M.rowRange(rows), scratch);
-    }
+    magnitudes(F, size, kernels, 0, out.I0, scratch);
+    magnitudes(F, size, kernels, 1, out.I1, scratch);
+    magnitudes(F, size, kernels, 2, out.I2, scratch);
+    magnitudes(difference, size, kernels, 1, out.M, scratch);
 }
 
 }  // namespace saccade::cpu

@@ -2,8 +2,8 @@
 
 namespace saccade::cpu {
 
-void salience(const DerivativeMaps& features, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T, const cv::Mat& H,
-              const TaskWeights& w, cv::Mat& S) {
+void salience(const DerivativeMaps& features, const cv::Mat& D, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T,
+              const cv::Mat& H, const TaskWeights& w, cv::Mat& S) {
     const std::array<std::pair<const cv::Mat*, float>, 4> normalised{
         {{&features.I0, w.I0}, {&features.I1, w.I1}, {&features.I2, w.I2}, {&features.M, w.M}}};
     std::array<float, 4> scale{};  // w / max, 0 for a map without a maximum
@@ -12,7 +12,7 @@ void salience(const DerivativeMaps& features, const cv::Mat& E, const cv::Mat& P
         cv::minMaxLoc(*normalised[f].first, nullptr, &hi);
         scale[f] = hi > 0 ? normalised[f].second / static_cast<float>(hi) : 0.0f;
     }
-    const std::array<std::pair<const cv::Mat*, float>, 4> plain{{{&E, w.E}, {&P, w.P}, {&T, w.T}, {&H, w.H}}};
+    const std::array<std::pair<const cv::Mat*, float>, 5> plain{{{&D, w.D}, {&E, w.E}, {&P, w.P}, {&T, w.T}, {&H, w.H}}};
     S.create(features.I0.size(), CV_32F);
     for (int y = 0; y < S.rows; ++y)
         for (int x = 0; x < S.cols; ++x) {

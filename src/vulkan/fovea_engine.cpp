@@ -1,6 +1,8 @@
-// The Vulkan backend of the goncalves model: the passes fovea, gaussian_derivatives and salience
-// as compute shaders over one arena, recorded once per frame size into one command buffer.
-// The previous frame's fovea stays on the device for the frame difference.
+// The Vulkan backend of the goncalves model: the passes fovea, gaussian_derivatives, disparity and
+// salience as compute shaders over one arena, recorded once per frame size into one command
+// buffer, and again when a right image starts or stops coming with the frames (the right image's
+// fovea and I^(2) are then recorded or left out). The previous frame's fovea stays on the device
+// for the frame difference.
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -19,8 +21,8 @@ namespace saccade::vulkan {
 namespace {
 
 // Where the planes live in the arena, in words. First what is uploaded every frame (the primed
-// flag, the windows, the kernel taps, the weights, E, P, T, H, the BGR8 frame), last what is
-// downloaded.
+// flag, the windows, the kernel taps, the weights, E, P, T, H, the BGR8 frame and the right
+// one), then what stays on the device, last what is downloaded.
 // Numbers the shaders read are floats, read through ld().
 struct FoveaLayout {
     FoveaLayout(const GoncalvesConfig& config, cv::Size input) {
@@ -32,21 +34,32 @@ struct FoveaLayout {
             return at;
         };
         primed = take(1);
+        unprimed = take(1);  // 0.0: the right image's fovea has no frame difference
         windows = take(4 * config.levels);
         taps = take(3 * (2 * config.radius() + 1));
-        weights = take(8);
+        weights = take(9);
         maps = take(4 * cells);  // E, P, T, H
-        frame = take((3 * static_cast<uint32_t>(input.area()) + 3) / 4);
+        const uint32_t frame_words = (3 * static_cast<uint32_t>(input.area()) + 3) / 4;
+        frame = take(frame_words);
+        right = take(frame_words);
         upload_end = next;
         previous = take(cells);
+        F_right = take(cells);
+        difference_right = take(cells);  // 0
+        previous_right = take(cells);
+        shift = take(cells);
         download_begin = next;
         F = take(cells);
         difference = take(cells);
         features = take(4 * cells);  // I0, I1, I2, M
+        features_right = take(4 * cells);  // of them only I2 is used
+        D = take(cells);
         S = take(cells);
         total = next;
     }
-    uint32_t cells, primed, windows, taps, weights, maps, frame, upload_end, previous, download_begin, F, difference, features, S, total;
+    uint32_t I2(uint32_t stack) const { return stack + 2 * cells; }
+    uint32_t cells, primed, unprimed, windows, taps, weights, maps, frame, right, upload_end, previous, F_right, difference_right,
+        previous_right, shift, download_begin, F, difference, features, features_right, D, S, total;
 };
 
 class VulkanFoveaEngine final : public Engine {
@@ -63,6 +76,12 @@ public:
         FoveaMaps& f = maps_.fovea;
         prepare_fovea(inputs_, config_, bgr.size(), f);
         if (!layout_ || bgr.size() != maps_.input_size) allocate(bgr.size());
+        const bool stereo = !inputs_.right.empty();
+        if (stereo != stereo_) {
+            stereo_ = stereo;
+            record(bgr.size());  // the previous submission has completed: process() waits for it
+        }
+        f.I2_right = stereo ? plane(layout_->I2(layout_->features_right)) : cv::Mat();
         upload(bgr, primed_ && f.windows == previous_windows_);
         recorder_->submit_and_wait();
         timer_.read(maps_.pass_times);
@@ -90,6 +109,7 @@ private:
         arena_ = std::make_unique<Arena>(gpu_->context, layout->total);
         recorder_ = std::make_unique<Recorder>(*gpu_, *arena_);
         layout_ = std::move(layout);
+        *arena_->host_float(layout_->unprimed) = 0.0f;
         float* taps = arena_->host_float(layout_->taps);
         for (const std::vector<float>& order : kernels_.taps) taps = std::copy(order.begin(), order.end(), taps);
         record(input);
@@ -101,6 +121,13 @@ private:
         f.F = plane(l.F), f.difference = plane(l.difference), f.S = plane(l.S);
         f.I0 = plane(l.features), f.I1 = plane(l.features + l.cells), f.I2 = plane(l.features + 2 * l.cells);
         f.M = plane(l.features + 3 * l.cells);
+        f.D = plane(l.D);
+    }
+
+    void upload_frame(const cv::Mat& bgr, uint32_t at) {
+        auto* frame = reinterpret_cast<uchar*>(arena_->host() + at);
+        const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
+        for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
     }
 
     void upload(const cv::Mat& bgr, bool primed) {
@@ -111,12 +138,11 @@ private:
         for (const cv::Rect& w : f.windows)
             for (const int v : {w.x, w.y, w.width, w.height}) *window++ = static_cast<float>(v);
         const TaskWeights w = inputs_.weights.value_or(config_.profiles[config_.profile]);
-        std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
+        std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.D, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
         for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H})
             map->copyTo(plane(l.maps + static_cast<uint32_t>(m++) * l.cells));
-        auto* frame = reinterpret_cast<uchar*>(arena_->host() + l.frame);
-        const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
-        for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
+        upload_frame(bgr, l.frame);
+        if (stereo_) upload_frame(inputs_.right, l.right);
     }
 
     void record(cv::Size input) {
@@ -126,17 +152,30 @@ private:
         r.begin();
         arena_->record_upload(r.commands(), 0, l.upload_end);
         timer_.record_start(r.commands());
-        r.dispatch(Kernel::fovea,
-                   FoveaParams{l.frame, static_cast<uint32_t>(input.width), l.windows, size, levels, l.F, l.difference, l.previous, l.primed},
+        const auto width = static_cast<uint32_t>(input.width);
+        r.dispatch(Kernel::fovea, FoveaParams{l.frame, width, l.windows, size, levels, l.F, l.difference, l.previous, l.primed},
                    groups(l.cells, 64));
+        if (stereo_)
+            r.dispatch(Kernel::fovea,
+                       FoveaParams{l.right, width, l.windows, size, levels, l.F_right, l.difference_right, l.previous_right, l.unprimed},
+                       groups(l.cells, 64));
         r.pass_barrier();
         timer_.record_end_of(r.commands(), Pass::fovea);
-        r.dispatch(Kernel::gaussian_derivatives,
-                   GaussianDerivativesParams{l.F, l.difference, l.features, l.taps, kernels_.radius, size, levels}, groups(size, 16),
-                   groups(size * levels, 16));
+        const auto derivatives = [&](uint32_t F, uint32_t difference, uint32_t features) {
+            r.dispatch(Kernel::gaussian_derivatives, GaussianDerivativesParams{F, difference, features, l.taps, kernels_.radius, size, levels},
+                       groups(size, 16), groups(size * levels, 16));
+        };
+        derivatives(l.F, l.difference, l.features);
+        if (stereo_) derivatives(l.F_right, l.difference_right, l.features_right);
         r.pass_barrier();
         timer_.record_end_of(r.commands(), Pass::gaussian_derivatives);
-        r.dispatch(Kernel::salience, SalienceParams{l.features, l.maps, l.S, l.cells, l.weights}, 1);
+        r.dispatch(Kernel::disparity,
+                   DisparityParams{l.I2(l.features), l.I2(l.features_right), l.windows, l.shift, l.D, size, levels, config_.disparity_range,
+                                   config_.disparity_patch, stereo_ ? 1u : 0u},
+                   1);
+        r.pass_barrier();
+        timer_.record_end_of(r.commands(), Pass::disparity);
+        r.dispatch(Kernel::salience, SalienceParams{l.features, l.D, l.maps, l.S, l.cells, l.weights}, 1);
         timer_.record_end_of(r.commands(), Pass::salience);
         arena_->record_download(r.commands(), l.download_begin, l.total);
         r.end();
@@ -152,6 +191,7 @@ private:
     FoveaInputs inputs_;
     std::vector<cv::Rect> previous_windows_;
     bool primed_ = false;
+    bool stereo_ = false;  // as recorded
     long frame_index_ = 0;
     Maps maps_;
 };

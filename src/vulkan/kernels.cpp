@@ -9,6 +9,7 @@
 #include "shaders/across_scale_sum_orientation.h"
 #include "shaders/center_surround.h"
 #include "shaders/fovea.h"
+#include "shaders/disparity.h"
 #include "shaders/gaussian_derivatives.h"
 #include "shaders/channels.h"
 #include "shaders/channels_max.h"
@@ -43,6 +44,7 @@ std::span<const uint32_t> spirv(Kernel kernel) {
         case Kernel::special_functions_probe: return spirv_special_functions_probe;
         case Kernel::fovea: return spirv_fovea;
         case Kernel::gaussian_derivatives: return spirv_gaussian_derivatives;
+        case Kernel::disparity: return spirv_disparity;
         case Kernel::salience: return spirv_salience;
     }
     return {};

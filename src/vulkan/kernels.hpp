@@ -26,14 +26,15 @@ enum class Kernel {
     special_functions_probe,
     fovea,
     gaussian_derivatives,
+    disparity,
     salience,
 };
-inline constexpr std::size_t kernel_count = 15;
+inline constexpr std::size_t kernel_count = 16;
 // The shaders/ file of each kernel, without .comp.
 inline constexpr std::array<std::string_view, kernel_count> kernel_names{
     "channels_max", "channels", "pyr_down", "gabor_rows", "gabor_columns", "center_surround", "normalize",
     "across_scale_sum", "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe",
-    "fovea", "gaussian_derivatives", "salience"};
+    "fovea", "gaussian_derivatives", "disparity", "salience"};
 
 std::span<const uint32_t> spirv(Kernel kernel);
 

@@ -101,10 +101,17 @@ struct GaussianDerivativesParams {  // shaders/gaussian_derivatives.comp
 };
 static_assert(sizeof(GaussianDerivativesParams) == 28);
 
-struct SalienceParams {  // shaders/salience.comp
-    uint32_t features, maps, out_plane, cells, weights;
+struct DisparityParams {  // shaders/disparity.comp
+    uint32_t I2, I2_right, windows, shift, out_plane, size, levels;
+    int32_t range, radius;
+    uint32_t stereo;
 };
-static_assert(sizeof(SalienceParams) == 20);
+static_assert(sizeof(DisparityParams) == 40);
+
+struct SalienceParams {  // shaders/salience.comp
+    uint32_t features, D, maps, out_plane, cells, weights;
+};
+static_assert(sizeof(SalienceParams) == 24);
 
 struct SpecialFunctionsProbeParams {  // shaders/special_functions_probe.comp
     uint32_t points, results, count;
