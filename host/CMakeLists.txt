@@ -50,6 +50,7 @@ add_executable(saccade_cli
   devices_command.cpp
   input_file.cpp
   heatmap.cpp
+  fovea_outputs.cpp
   bench_command.cpp
   bench/bench_frames.cpp
   bench/timing_row.cpp

@@ -22,6 +22,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "program_fixture.hpp"
+#include "program_video.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -67,25 +68,6 @@ void expect_record(const json& record, const fs::path& input, long frame, cv::Si
         EXPECT_LT(fixation["y"], input_size.height);
         EXPECT_GE(fixation["value"], 0.0);
     }
-}
-
-// The first `count` frames of vtest.avi as an MJPG AVI: a short video keeps the tests fast.
-cv::Size write_test_video(const fs::path& file, int count) {
-    cv::VideoCapture source(saccade::test::data_file("vtest.avi").string());
-    cv::VideoWriter writer;
-    cv::Mat frame;
-    for (int i = 0; i < count && source.read(frame); ++i) {
-        if (!writer.isOpened())
-            writer.open(file.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, frame.size());
-        writer.write(frame);
-    }
-    return frame.size();
-}
-
-fs::path frame_file(const fs::path& folder, int frame, const std::string& map_name) {
-    char name[64];
-    std::snprintf(name, sizeof name, "frame_%06d_%s.tiff", frame, map_name.c_str());
-    return folder / name;
 }
 
 class ProgramTest : public saccade::test::ProgramFixture {
@@ -214,13 +196,6 @@ TEST_F(ProgramTest, RefusesAConfigurationValueOutOfRange) {
     expect_failure(result, "surprise.xi");
 }
 
-TEST_F(ProgramTest, RefusesTheGoncalvesModelForTheIttiMaps) {
-    write_text(temp("attention.yaml"), "model: goncalves\n");
-    const ProgramResult result =
-        saliency({saccade::test::data_file("fruits.jpg")}, "--config " + quoted(temp("attention.yaml")));
-    expect_failure(result, "model goncalves: `saccade saliency` works on the Itti model's maps");
-}
-
 TEST_F(ProgramTest, RefusesAnUnknownBackend) {
     expect_failure(saliency({saccade::test::data_file("fruits.jpg")}, "--backend abacus"), "abacus");
 }
@@ -297,7 +272,7 @@ TEST_F(ProgramTest, HelpNamesTheSubcommands) {
 TEST_F(ProgramTest, SaliencyHelpExplainsEveryOption) {
     const ProgramResult result = run("saliency --help");
     EXPECT_EQ(result.status, 0) << result.err;
-    for (const char* option : {"INPUT", "--out", "--backend", "--device", "--config", "--fixations", "--every"})
+    for (const char* option : {"INPUT", "--out", "--backend", "--device", "--config", "--right", "--fixations", "--every"})
         EXPECT_NE(result.out.find(option), std::string::npos) << option << " in:\n" << result.out;
 }
 

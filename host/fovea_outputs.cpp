@@ -1,0 +1,35 @@
+#include "fovea_outputs.hpp"
+
+namespace saccade::cli {
+
+cv::Mat fovea_picture(const FoveaMaps& maps, const cv::Mat& stack) {
+    const cv::Rect& image = maps.windows.front();
+    cv::Mat picture(image.size(), CV_32F, cv::Scalar(0));
+    const int n = maps.size;
+    for (int k = 0; k < static_cast<int>(maps.windows.size()); ++k) {
+        const cv::Rect& w = maps.windows[k];
+        const cv::Mat level = maps.level(stack, k);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const int x0 = cell_start(w.x, w.width, n, i), y0 = cell_start(w.y, w.height, n, j);
+                const cv::Rect cell(x0, y0, cell_start(w.x, w.width, n, i + 1) - x0, cell_start(w.y, w.height, n, j + 1) - y0);
+                picture(cell).setTo(level.at<float>(j, i));
+            }
+    }
+    return picture;
+}
+
+std::vector<Fixation> as_fixations(const std::vector<FoveaFixation>& fixations) {
+    std::vector<Fixation> marks;
+    for (const FoveaFixation& f : fixations) marks.push_back({f.position, f.salience});
+    return marks;
+}
+
+nlohmann::ordered_json describe_fixations(const std::vector<FoveaFixation>& fixations) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const FoveaFixation& f : fixations)
+        list.push_back({{"x", f.position.x}, {"y", f.position.y}, {"value", f.salience}, {"level", f.level}});
+    return list;
+}
+
+}  // namespace saccade::cli
