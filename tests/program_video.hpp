@@ -1,9 +1,11 @@
 #pragma once
-// Videos and frame files for the tests that run the `saccade` program on a video.
+// Videos, frame files and positions for the tests that run the `saccade` program on images and videos.
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "test_data.hpp"
@@ -27,6 +29,14 @@ inline std::filesystem::path frame_file(const std::filesystem::path& folder, int
     char name[64];
     std::snprintf(name, sizeof name, "frame_%06d_%s.tiff", frame, map_name.c_str());
     return folder / name;
+}
+
+// A position of the program's JSON lines, {"x", "y"} in input pixels, inside the input.
+inline void expect_inside(const nlohmann::json& point, cv::Size input_size) {
+    EXPECT_GE(point["x"], 0.0);
+    EXPECT_LT(point["x"], input_size.width);
+    EXPECT_GE(point["y"], 0.0);
+    EXPECT_LT(point["y"], input_size.height);
 }
 
 }  // namespace saccade::test

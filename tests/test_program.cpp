@@ -62,10 +62,7 @@ void expect_record(const json& record, const fs::path& input, long frame, cv::Si
     ASSERT_TRUE(record["fixations"].is_array());
     EXPECT_FALSE(record["fixations"].empty());
     for (const json& fixation : record["fixations"]) {
-        EXPECT_GE(fixation["x"], 0.0);
-        EXPECT_LT(fixation["x"], input_size.width);
-        EXPECT_GE(fixation["y"], 0.0);
-        EXPECT_LT(fixation["y"], input_size.height);
+        expect_inside(fixation, input_size);
         EXPECT_GE(fixation["value"], 0.0);
     }
 }
@@ -131,10 +128,7 @@ TEST_F(ProgramTest, VideoWritesEveryFrameAndItsSurprisePeak) {
         }
         ASSERT_TRUE(record["surprise_peak"].is_object());
         EXPECT_GE(record["surprise_peak"]["bits"], 0.0);
-        EXPECT_GE(record["surprise_peak"]["x"], 0.0);
-        EXPECT_LT(record["surprise_peak"]["x"], size.width);
-        EXPECT_GE(record["surprise_peak"]["y"], 0.0);
-        EXPECT_LT(record["surprise_peak"]["y"], size.height);
+        expect_inside(record["surprise_peak"], size);
     }
 }
 

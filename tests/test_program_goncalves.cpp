@@ -58,10 +58,7 @@ cv::Mat read_float(const fs::path& file) {
 
 void expect_fixations_inside(const json& record, cv::Size size) {
     for (const json& f : record["fixations"]) {
-        EXPECT_GE(f["x"], 0.0);
-        EXPECT_LT(f["x"], size.width);
-        EXPECT_GE(f["y"], 0.0);
-        EXPECT_LT(f["y"], size.height);
+        expect_inside(f, size);
         EXPECT_GT(f["value"], 0.0);
         EXPECT_GE(f["level"], 0);
         EXPECT_LT(f["level"], 4);
