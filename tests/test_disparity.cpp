@@ -115,6 +115,28 @@ TEST(FoveaDisparity, AShiftOfAQuarterCellIsRefinedOnTheFinerLevels) {
                       {2, {9, 11}, 0.125f, "found"}});
 }
 
+// A real scene, where cells do not fall on whole pixels: the default 4 levels of a 640 × 480
+// frame (cells 40, 11.7, 3.4 and 1 pixels wide) shifted 4 pixels, D = 4/80. Level 0 cannot tell
+// 4 pixels from 0; the finer levels refine it. Measured shares within 0.02 (1.6 pixels) of 0.05:
+// 0.79 on level 2 and 0.97 on level 3 (docs/model-goncalves.md has the other shifts).
+TEST(FoveaDisparity, OnARealSceneTheFinestLevelsRefineASmallShift) {
+    cv::Mat frame, right;
+    cv::resize(cv::imread(test::data_file("fruits.jpg").string(), cv::IMREAD_COLOR), frame, {640, 480}, 0, 0, cv::INTER_AREA);
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -4, 0, 1, 0);
+    cv::warpAffine(frame, right, shift, frame.size(), cv::INTER_NEAREST, cv::BORDER_REFLECT_101);
+    Pipeline pipeline(test::goncalves_config(), Backend::cpu);
+    FoveaInputs inputs;
+    inputs.right = right;
+    const FoveaMaps& f = pipeline.process(frame, inputs).fovea;
+    const auto share_near = [&](int k) {
+        const cv::Mat error = cv::abs(f.level(f.D, k) - 0.05f);
+        return cv::countNonZero(error < 0.02f) / static_cast<double>(error.total());
+    };
+    EXPECT_EQ(cv::countNonZero(f.level(f.D, 0)), 0);
+    EXPECT_GE(share_near(2), 0.75);
+    EXPECT_GE(share_near(3), 0.9);
+}
+
 TEST(FoveaDisparity, NoShiftAndNoRightImageGiveZero) {
     const Config config = test::goncalves_config();  // the default 4 levels
     cv::Mat frame;
