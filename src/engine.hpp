@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "saccade/config.hpp"
+#include "saccade/error.hpp"
 #include "saccade/maps.hpp"
 #include "saccade/pipeline.hpp"
 
@@ -42,6 +43,9 @@ struct ChosenEngine {
     std::string notice;
 };
 ChosenEngine make_engine(const Config& config, Backend requested, const PipelineOptions& options);
+// What Backend::automatic goes on with when the Vulkan device is lost: a CPU engine (whose
+// surprise beliefs start anew: the device's are gone with it) and the one-line notice that says so.
+ChosenEngine cpu_engine_after(const DeviceLost& lost, const Config& config, const PipelineOptions& options);
 
 // One frame for each engine, all made by make_vulkan_engine with the same device: every
 // engine's commands go to the device in one submission.

@@ -43,6 +43,11 @@ ChosenEngine make_engine(const Config& config, Backend requested, const Pipeline
     return chosen;
 }
 
+ChosenEngine cpu_engine_after(const DeviceLost& lost, const Config& config, const PipelineOptions& options) {
+    return {make_cpu_engine(config, options), Backend::cpu,
+            std::string("the Vulkan device was lost, continuing on the CPU backend (") + lost.what() + ")"};
+}
+
 namespace {
 Error out_of_memory(const cv::Mat& frame) {
     return Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + ": out of memory allocating its maps");
@@ -88,8 +93,7 @@ const Maps& Pipeline::process(const cv::Mat& frame) {
     } catch (const DeviceLost& lost) {
         if (p.requested != Backend::automatic) throw;
         // The frame is run again on the CPU; its surprise beliefs start anew from it.
-        p.chosen = {make_cpu_engine(p.config, p.options), Backend::cpu,
-                    std::string("the Vulkan device was lost, continuing on the CPU backend (") + lost.what() + ")"};
+        p.chosen = cpu_engine_after(lost, p.config, p.options);
         p.chosen.engine->set_weights(p.weights);
         return p.chosen.engine->process(bgr);
     } catch (const std::bad_alloc&) {

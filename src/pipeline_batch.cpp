@@ -8,7 +8,7 @@ namespace saccade {
 class PipelineBatch::Implementation {
 public:
     Implementation(const Config& config, int streams, Backend requested, const PipelineOptions& options)
-        : config(config) {
+        : config(config), requested(requested), options(options) {
         if (streams < 1) throw Error("PipelineBatch: at least one stream expected, got " + std::to_string(streams));
         if (config.model != Model::itti)
             throw Error("PipelineBatch: model " + to_string(config.model) + " runs one Pipeline per stream; model itti expected");
@@ -21,8 +21,21 @@ public:
         inputs.resize(streams);
     }
 
+    // Backend::automatic after a lost device: every stream goes on on the CPU (its beliefs start
+    // anew, the device's are gone), and the notice says so once for the batch.
+    void continue_on_cpu(const DeviceLost& lost) {
+        for (auto& engine : engines) {
+            ChosenEngine cpu = cpu_engine_after(lost, config, options);
+            engine = std::move(cpu.engine);
+            notice = std::move(cpu.notice);
+        }
+        backend = Backend::cpu;
+    }
+
     Config config;
-    Backend backend;
+    Backend requested;
+    PipelineOptions options;
+    Backend backend;  // that runs: cpu or vulkan
     std::string notice;
     std::vector<std::unique_ptr<Engine>> engines;
     std::vector<cv::Mat> converted, inputs;
@@ -50,11 +63,18 @@ std::vector<const Maps*> PipelineBatch::process(const std::vector<cv::Mat>& fram
             throw Error("stream " + std::to_string(i) + ": " + error.what());
         }
     }
-    std::vector<Engine*> engines;
-    for (const auto& engine : batch.engines) engines.push_back(engine.get());
-    if (batch.backend == Backend::vulkan) return process_vulkan_batch(engines, batch.inputs);
+    if (batch.backend == Backend::vulkan) {
+        std::vector<Engine*> engines;
+        for (const auto& engine : batch.engines) engines.push_back(engine.get());
+        try {
+            return process_vulkan_batch(engines, batch.inputs);
+        } catch (const DeviceLost& lost) {
+            if (batch.requested != Backend::automatic) throw;
+            batch.continue_on_cpu(lost);  // and the frames that were lost with the device run again there
+        }
+    }
     std::vector<const Maps*> maps;
-    for (std::size_t i = 0; i < engines.size(); ++i) maps.push_back(&engines[i]->process(batch.inputs[i]));
+    for (std::size_t i = 0; i < batch.engines.size(); ++i) maps.push_back(&batch.engines[i]->process(batch.inputs[i]));
     return maps;
 }
 

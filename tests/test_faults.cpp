@@ -84,6 +84,46 @@ TEST_F(Faults, AutoContinuesOnTheCpuWhenTheDeviceIsLostAndSaysSo) {
     EXPECT_EQ(pipeline.process(frame).frame_index, 1) << "and the next goes on there";
 }
 
+// A batch's streams share the device and its one submission: when it is lost, every stream of an
+// auto batch goes on on the CPU, starting with the frames the lost submission held.
+TEST_F(Faults, AnAutoBatchContinuesEveryStreamOnTheCpuWhenTheDeviceIsLost) {
+    const cv::Mat still = video_frame(30);
+    PipelineBatch batch(Config{}, 2, Backend::automatic);
+    ASSERT_EQ(batch.backend(), Backend::vulkan) << batch.notice();
+    batch.process({video_frame(10), still});
+    EXPECT_TRUE(batch.notice().empty());
+    inject_fault(FaultSite::submit, 1);
+    Pipeline first(Config{}), second(Config{});
+    for (int i = 0; i < 2; ++i) {
+        const cv::Mat frame = video_frame(11 + i);
+        const std::vector<const Maps*> maps = batch.process({frame, still});
+        EXPECT_EQ(batch.backend(), Backend::cpu);
+        const Maps& a = first.process(frame);
+        const Maps& b = second.process(still);
+        EXPECT_EQ(maps[0]->frame_index, i) << "the beliefs start anew on the CPU with the lost frame";
+        EXPECT_EQ(maps[1]->frame_index, i);
+        EXPECT_EQ(cv::norm(maps[0]->surprise, a.surprise, cv::NORM_INF), 0.0) << "call " << i << ": stream 0 runs on the CPU";
+        EXPECT_EQ(cv::norm(maps[1]->surprise, b.surprise, cv::NORM_INF), 0.0) << "call " << i << ": stream 1 runs on the CPU";
+        EXPECT_EQ(cv::norm(maps[1]->saliency, b.saliency, cv::NORM_INF), 0.0) << "call " << i;
+    }
+    EXPECT_NE(batch.notice().find("lost, continuing on the CPU backend"), std::string::npos) << batch.notice();
+    EXPECT_NE(batch.notice().find("VK_ERROR_DEVICE_LOST"), std::string::npos) << "the notice gives the cause";
+    EXPECT_EQ(batch.notice().find('\n'), std::string::npos) << "one line";
+}
+
+TEST_F(Faults, AVulkanBatchThrowsDeviceLostUntilANewBatchGetsAFreshDevice) {
+    const std::vector<cv::Mat> frames{video_frame(10), video_frame(30)};
+    PipelineBatch batch(Config{}, 2, Backend::vulkan);
+    const cv::Mat before = batch.process(frames)[1]->saliency.clone();
+    inject_fault(FaultSite::submit, 1);
+    EXPECT_THROW(batch.process(frames), DeviceLost);
+    EXPECT_THROW(batch.process(frames), DeviceLost) << "lost for good";
+    EXPECT_EQ(batch.backend(), Backend::vulkan);
+    EXPECT_TRUE(batch.notice().empty());
+    PipelineBatch fresh(Config{}, 2, Backend::vulkan);
+    EXPECT_EQ(cv::norm(fresh.process(frames)[1]->saliency, before, cv::NORM_INF), 0.0) << "a new batch gives the same maps";
+}
+
 TEST_F(Faults, TheControllerIsRebuiltAfterALostDeviceAndGoesOn) {
     const auto marker = std::make_shared<ArucoDetector>(ArucoDetectorConfig{});
     const std::vector<TaskTarget> task{{"marker", marker, 0}};

@@ -89,7 +89,9 @@ public:
     std::vector<const Maps*> process(const std::vector<cv::Mat>& frames);
     void reset();  // every stream
     int streams() const;
-    Backend backend() const;
+    Backend backend() const;  // cpu or vulkan, as Pipeline::backend()
+    // As Pipeline::notice(): when the device is lost, Backend::automatic runs that call's frames
+    // again on the CPU and every stream goes on there; Backend::vulkan throws saccade::DeviceLost.
     const std::string& notice() const;
 
     class Implementation;
