@@ -38,17 +38,27 @@ target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohman
 # GCC 12 would warn about each.
 target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
+# What `saccade run` does, without its command line: the frame sources, the run of the controller
+# over one and its outputs, and what the subcommands share. A library of its own so that the
+# tests can drive a run in the process, with a capture of their own (a camera that stops).
+add_library(saccade_run STATIC
+  cli_support.cpp
+  input_file.cpp
+  frame_source.cpp
+  run_outputs.cpp
+  run_session.cpp
+)
+target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(saccade_run PUBLIC saccade saccade_host opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
+target_compile_options(saccade_run PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+
 # The `saccade` program.
 add_executable(saccade_cli
   main.cpp
-  cli_support.cpp
-  frame_source.cpp
-  run_outputs.cpp
   run_command.cpp
   demo_command.cpp
   saliency_command.cpp
   devices_command.cpp
-  input_file.cpp
   heatmap.cpp
   bench_command.cpp
   bench/bench_frames.cpp
@@ -64,7 +74,7 @@ add_executable(saccade_cli
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_cli PRIVATE saccade saccade_host opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade saccade_host saccade_run opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 # `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
 target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

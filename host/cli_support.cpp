@@ -32,9 +32,9 @@ void ProgressLine::show(long done, const std::string& extra) {
 namespace {
 
 template <class Source>
-cv::VideoCapture open_quietly(const Source& source) {
+cv::VideoCapture open_quietly(const Source& source, int api = cv::CAP_ANY) {
     const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
-    cv::VideoCapture video(source);
+    cv::VideoCapture video(source, api);
     cv::utils::logging::setLogLevel(level);
     return video;
 }
@@ -42,7 +42,16 @@ cv::VideoCapture open_quietly(const Source& source) {
 }  // namespace
 
 cv::VideoCapture open_video(const std::string& path) { return open_quietly(path); }
-cv::VideoCapture open_camera(int index) { return open_quietly(index); }
+
+// V4L2 first, where there is one: its read waits at most OPENCV_VIDEOIO_V4L_SELECT_TIMEOUT
+// seconds (10 by default) for a frame and then fails, so a camera that hangs ends the run like
+// one that is unplugged. GStreamer, first in OpenCV's camera order on Debian, has no read
+// timeout in OpenCV 4.6 (CAP_PROP_READ_TIMEOUT_MSEC is FFmpeg's only) and can wait for ever on a
+// camera that stalls.
+cv::VideoCapture open_camera(int index) {
+    cv::VideoCapture camera = open_quietly(index, cv::CAP_V4L2);
+    return camera.isOpened() ? camera : open_quietly(index);
+}
 
 CLI::Validator at_least(int minimum) { return CLI::Range(minimum, std::numeric_limits<int>::max()).description(""); }
 

@@ -33,6 +33,7 @@ private:
 // OpenCV logs every backend that fails to open the file (GStreamer, image sequences, ...): for a
 // file that is not a video the one message that matters is the program's.
 cv::VideoCapture open_video(const std::string& path);
+// A camera's read gives up after OpenCV's V4L2 timeout where V4L2 can open it (cli_support.cpp).
 cv::VideoCapture open_camera(int index);
 
 // --config FILE (the defaults without one) for a subcommand that works on the Itti model's maps;

@@ -34,8 +34,8 @@ std::optional<int> camera_index(const std::string& input) {
 FrameSource::FrameSource(const std::string& input) : input_(input) {
     if (const auto index = camera_index(input)) {
         camera_ = true;
-        video_ = open_camera(*index);
-        if (!video_.isOpened()) throw Error(input + ": camera " + std::to_string(*index) + " cannot be opened");
+        video_ = std::make_unique<cv::VideoCapture>(open_camera(*index));
+        if (!video_->isOpened()) throw Error(input + ": camera " + std::to_string(*index) + " cannot be opened");
         return;
     }
     if (fs::is_directory(input)) {
@@ -51,9 +51,14 @@ FrameSource::FrameSource(const std::string& input) : input_(input) {
     } catch (const Error& e) {
         throw Error(input + ": " + e.what());
     }
-    video_ = open_video(input);
-    if (!video_.isOpened()) throw Error(input + ": not a video that OpenCV can open");
-    declared_ = std::lround(video_.get(cv::CAP_PROP_FRAME_COUNT));
+    video_ = std::make_unique<cv::VideoCapture>(open_video(input));
+    if (!video_->isOpened()) throw Error(input + ": not a video that OpenCV can open");
+    declared_ = std::lround(video_->get(cv::CAP_PROP_FRAME_COUNT));
+}
+
+FrameSource::FrameSource(const std::string& name, std::unique_ptr<cv::VideoCapture> camera)
+    : input_(name), video_(std::move(camera)), camera_(true) {
+    if (!video_ || !video_->isOpened()) throw Error(name + ": the camera is not open");
 }
 
 bool FrameSource::read(cv::Mat& frame) {
@@ -64,7 +69,7 @@ bool FrameSource::read(cv::Mat& frame) {
         } catch (const Error& e) {
             throw Error(images_[read_].string() + ": " + e.what());
         }
-    } else if (!video_.read(frame)) {
+    } else if (!video_->read(frame) || frame.empty()) {
         return false;
     }
     ++read_;

@@ -2,6 +2,7 @@
 // The frames `saccade run` works on: a video file, a folder of images (in name order) or a camera
 // (`camera:N`, OpenCV's device N).
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,12 @@ class FrameSource {
 public:
     // Throws saccade::Error for a missing input, an empty folder, a file or camera OpenCV cannot open.
     explicit FrameSource(const std::string& input);
-    // The next frame; false at the end. Throws for an image in the folder that cannot be read.
+    // A camera opened by the caller: `name` is what errors call it. The seam through which a test
+    // gives the run a capture that stops delivering, as an unplugged camera does.
+    FrameSource(const std::string& name, std::unique_ptr<cv::VideoCapture> camera);
+    // The next frame; false at the end (also for a capture that says it read an empty image, as
+    // some camera drivers do when the device goes away). Throws for an image in the folder that
+    // cannot be read.
     bool read(cv::Mat& frame);
     long declared_frames() const { return declared_; }  // <= 0: unknown
     long frames_read() const { return read_; }
@@ -25,7 +31,7 @@ public:
 private:
     std::filesystem::path input_;
     std::vector<std::filesystem::path> images_;
-    cv::VideoCapture video_;
+    std::unique_ptr<cv::VideoCapture> video_;  // none for a folder
     long declared_ = 0, read_ = 0;
     bool camera_ = false;
 };

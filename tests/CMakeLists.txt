@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(saccade_tests ${test_sources})
 target_include_directories(saccade_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_tests PRIVATE saccade saccade_host saccade_pass_runner GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
+target_link_libraries(saccade_tests PRIVATE saccade saccade_host saccade_run saccade_pass_runner GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
 target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
   SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "program_fixture.hpp"
+#include "run_output_checks.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -25,26 +25,12 @@ protected:
                    quoted(out()) + " --quiet --backend " + backend + " --max-frames " + std::to_string(frames),
                    "SACCADE_VK_FAULT=submit:" + std::to_string(nth_submit));
     }
-    std::vector<json> timeline() const { return json_lines(read_text(out() / "timeline.jsonl")); }
-    int video_frames() const {
-        cv::VideoCapture video((out() / (fs::exists(out() / "annotated.mp4") ? "annotated.mp4" : "annotated.avi")).string());
-        int frames = 0;
-        for (cv::Mat frame; video.read(frame);) ++frames;
-        return frames;
-    }
 };
 
 TEST_F(ProgramFaults, ALostDeviceStopsTheRunWithEveryOutputOfTheFramesBeforeComplete) {
     const ProgramResult result = run_losing_device("vulkan", 6, 10);
     expect_failure(result, "was lost while running a frame (VK_ERROR_DEVICE_LOST)");
-    const std::vector<json> lines = timeline();
-    ASSERT_EQ(lines.size(), 4u) << "frames 0–3 ran, frame 4 lost the device";
-    for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_EQ(lines[i]["frame"], static_cast<long>(i));
-    const json summary = json::parse(read_text(out() / "summary.json"));
-    EXPECT_EQ(summary["frames"], 4);
-    EXPECT_EQ(video_frames(), 4) << "the annotated video is finalised up to the loss";
-    EXPECT_FALSE(cv::imread((out() / "timeline.png").string()).empty());
-    EXPECT_FALSE(cv::imread((out() / "contact_sheet.png").string()).empty());
+    expect_complete_outputs(out(), 4);  // frames 0–3 ran, frame 4 lost the device
 }
 
 TEST_F(ProgramFaults, AutoFallsBackToTheCpuWhenTheDeviceIsLostAndSaysSoInOneLine) {
@@ -52,9 +38,7 @@ TEST_F(ProgramFaults, AutoFallsBackToTheCpuWhenTheDeviceIsLostAndSaysSoInOneLine
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
     EXPECT_NE(result.err.find("the Vulkan device was lost, continuing on the CPU backend"), std::string::npos) << result.err;
-    EXPECT_EQ(timeline().size(), 10u);
-    EXPECT_EQ(json::parse(read_text(out() / "summary.json"))["frames"], 10);
-    EXPECT_EQ(video_frames(), 10);
+    expect_complete_outputs(out(), 10);
 }
 
 TEST_F(ProgramFaults, AnInputNameThatWouldLeaveTheOutputFolderIsRefused) {

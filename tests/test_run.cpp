@@ -8,6 +8,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "program_fixture.hpp"
+#include "run_output_checks.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -57,14 +58,7 @@ TEST_F(RunTest, FindsTheFaceInMegamindAndEveryStateChangeHasItsTransition) {
     for (const json& line : lines) transitions += static_cast<long>(line["transitions"].size());
     EXPECT_EQ(per_state, 80);
     EXPECT_EQ(static_cast<long>(summary["transitions"].size()), transitions);
-    fs::path video = out() / "annotated.mp4";
-    if (!fs::exists(video)) video = out() / "annotated.avi";
-    cv::VideoCapture annotated(video.string());
-    ASSERT_TRUE(annotated.isOpened()) << video;
-    int frames = 0;
-    for (cv::Mat frame; annotated.read(frame);) ++frames;
-    EXPECT_EQ(frames, 80);
-    EXPECT_TRUE(fs::file_size(out() / "timeline.png") > 0 && fs::file_size(out() / "contact_sheet.png") > 0);
+    expect_complete_outputs(out(), 80);
 }
 
 std::vector<std::string> states_of(const std::vector<json>& lines) {
@@ -115,9 +109,7 @@ TEST_F(RunTest, AFolderOfImagesIsASequenceInNameOrder) {
     write_text(folder / "notes.txt", "not an image: skipped");
     const ProgramResult result = run_task(folder, face_task, "--quiet");
     ASSERT_EQ(result.status, 0) << result.err;
-    const auto lines = timeline();
-    ASSERT_EQ(lines.size(), 12u);
-    for (std::size_t i = 0; i < lines.size(); ++i) EXPECT_EQ(lines[i]["frame"], static_cast<long>(i));
+    expect_complete_outputs(out(), 12);
     fs::create_directories(temp("empty"));
     expect_failure(run_task(temp("empty"), face_task), "the folder holds no images");
 }
@@ -145,12 +137,7 @@ TEST_F(RunTest, ATruncatedVideoStopsWithCompleteOutputsForTheFramesBefore) {
     const auto lines = timeline();
     EXPECT_GT(lines.size(), 5u);
     EXPECT_LT(lines.size(), 30u);
-    const json summary = json::parse(read_text(out() / "summary.json"));
-    EXPECT_EQ(summary["frames"], static_cast<long>(lines.size()));
-    cv::VideoCapture annotated((out() / (fs::exists(out() / "annotated.mp4") ? "annotated.mp4" : "annotated.avi")).string());
-    int frames = 0;
-    for (cv::Mat frame; annotated.read(frame);) ++frames;
-    EXPECT_EQ(frames, static_cast<int>(lines.size())) << "the video is finalised up to the break";
+    expect_complete_outputs(out(), static_cast<long>(lines.size()));
 }
 
 }  // namespace
