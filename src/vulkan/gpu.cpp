@@ -34,12 +34,17 @@ Gpu::Gpu(int requested_device) : context(requested_device), kernels(context) { w
 
 std::shared_ptr<Gpu> shared_gpu(int requested_device) {
     static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<Gpu>> gpus;
+    // A device, once made, stays for the process, also while no pipeline uses it: made anew for
+    // each pipeline (the world soak makes one per experiment), lavapipe's threads left 3.3 MiB
+    // resident in a new malloc arena each time, which malloc_trim does not give back, and the
+    // 10,000-frame world soak grew by 7.1 %. Never destroyed (a leaked map): at exit, static
+    // destruction would tear it down while the loader and the driver tear down themselves.
+    static auto& gpus = *new std::map<std::string, std::shared_ptr<Gpu>>;
     const char* env = std::getenv("SACCADE_VK_DEVICE");
     const std::string key = requested_device >= 0 ? std::to_string(requested_device) : std::string("env:") + (env ? env : "");
     const std::lock_guard lock(mutex);
     // A lost device is not handed out again: its users fail, a new pipeline gets a new device.
-    if (auto gpu = gpus[key].lock(); gpu && !gpu->context.lost()) return gpu;
+    if (auto& gpu = gpus[key]; gpu && !gpu->context.lost()) return gpu;
     auto gpu = std::make_shared<Gpu>(requested_device);
     gpus[key] = gpu;
     return gpu;

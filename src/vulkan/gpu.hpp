@@ -15,7 +15,8 @@ struct Gpu {
 };
 
 // requested_device < 0: SACCADE_VK_DEVICE or the default choice. Throws saccade::Error when no
-// device is usable. Once a device is lost, the next call creates a new one.
+// device is usable. The device stays for the process; once it is lost, the next call creates a
+// new one.
 std::shared_ptr<Gpu> shared_gpu(int requested_device);
 
 }  // namespace saccade::vulkan
