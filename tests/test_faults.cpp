@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 #include "test_data.hpp"
 #include "vulkan/fault_injection.hpp"
 #include "vulkan/frame_layout.hpp"
+#include "vulkan/gpu.hpp"
 #include "vulkan/kernels.hpp"
 #include "vulkan/spirv_check.hpp"
 #include "vulkan_test_support.hpp"
@@ -122,6 +124,28 @@ TEST_F(Faults, AVulkanBatchThrowsDeviceLostUntilANewBatchGetsAFreshDevice) {
     EXPECT_TRUE(batch.notice().empty());
     PipelineBatch fresh(Config{}, 2, Backend::vulkan);
     EXPECT_EQ(cv::norm(fresh.process(frames)[1]->saliency, before, cv::NORM_INF), 0.0) << "a new batch gives the same maps";
+}
+
+// A device outlives its pipelines until it is lost: made anew for each pipeline, lavapipe's
+// threads left 3.3 MiB resident each time, and the world soak (a pipeline per experiment) grew 7 %.
+TEST_F(Faults, TheDeviceOutlivesItsPipelinesUntilItIsLost) {
+    const cv::Mat frame = video_frame(10);
+    std::weak_ptr<vulkan::Gpu> device;
+    {
+        Pipeline pipeline(Config{}, Backend::vulkan);
+        pipeline.process(frame);
+        device = vulkan::shared_gpu(-1);
+    }
+    EXPECT_FALSE(device.expired()) << "the device went with its last pipeline";
+    {
+        Pipeline pipeline(Config{}, Backend::vulkan);
+        EXPECT_EQ(vulkan::shared_gpu(-1), device.lock()) << "a new pipeline gets the same device";
+        inject_fault(FaultSite::submit, 1);
+        EXPECT_THROW(pipeline.process(frame), DeviceLost);
+    }
+    Pipeline fresh(Config{}, Backend::vulkan);
+    EXPECT_TRUE(device.expired()) << "the lost device is replaced, not kept";
+    EXPECT_EQ(fresh.process(frame).frame_index, 0);
 }
 
 TEST_F(Faults, TheControllerIsRebuiltAfterALostDeviceAndGoesOn) {
