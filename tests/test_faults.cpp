@@ -4,6 +4,7 @@
 #include <sys/mman.h>
 
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 #include "test_data.hpp"
 #include "vulkan/fault_injection.hpp"
 #include "vulkan/frame_layout.hpp"
+#include "vulkan/gpu.hpp"
 #include "vulkan/kernels.hpp"
 #include "vulkan/spirv_check.hpp"
 #include "vulkan_test_support.hpp"
@@ -82,6 +84,68 @@ TEST_F(Faults, AutoContinuesOnTheCpuWhenTheDeviceIsLostAndSaysSo) {
     Pipeline cpu(Config{});
     EXPECT_EQ(cv::norm(after, cpu.process(frame).saliency, cv::NORM_INF), 0.0) << "the frame itself ran on the CPU";
     EXPECT_EQ(pipeline.process(frame).frame_index, 1) << "and the next goes on there";
+}
+
+// A batch's streams share the device and its one submission: when it is lost, every stream of an
+// auto batch goes on on the CPU, starting with the frames the lost submission held.
+TEST_F(Faults, AnAutoBatchContinuesEveryStreamOnTheCpuWhenTheDeviceIsLost) {
+    const cv::Mat still = video_frame(30);
+    PipelineBatch batch(Config{}, 2, Backend::automatic);
+    ASSERT_EQ(batch.backend(), Backend::vulkan) << batch.notice();
+    batch.process({video_frame(10), still});
+    EXPECT_TRUE(batch.notice().empty());
+    inject_fault(FaultSite::submit, 1);
+    Pipeline first(Config{}), second(Config{});
+    for (int i = 0; i < 2; ++i) {
+        const cv::Mat frame = video_frame(11 + i);
+        const std::vector<const Maps*> maps = batch.process({frame, still});
+        EXPECT_EQ(batch.backend(), Backend::cpu);
+        const Maps& a = first.process(frame);
+        const Maps& b = second.process(still);
+        EXPECT_EQ(maps[0]->frame_index, i) << "the beliefs start anew on the CPU with the lost frame";
+        EXPECT_EQ(maps[1]->frame_index, i);
+        EXPECT_EQ(cv::norm(maps[0]->surprise, a.surprise, cv::NORM_INF), 0.0) << "call " << i << ": stream 0 runs on the CPU";
+        EXPECT_EQ(cv::norm(maps[1]->surprise, b.surprise, cv::NORM_INF), 0.0) << "call " << i << ": stream 1 runs on the CPU";
+        EXPECT_EQ(cv::norm(maps[1]->saliency, b.saliency, cv::NORM_INF), 0.0) << "call " << i;
+    }
+    EXPECT_NE(batch.notice().find("lost, continuing on the CPU backend"), std::string::npos) << batch.notice();
+    EXPECT_NE(batch.notice().find("VK_ERROR_DEVICE_LOST"), std::string::npos) << "the notice gives the cause";
+    EXPECT_EQ(batch.notice().find('\n'), std::string::npos) << "one line";
+}
+
+TEST_F(Faults, AVulkanBatchThrowsDeviceLostUntilANewBatchGetsAFreshDevice) {
+    const std::vector<cv::Mat> frames{video_frame(10), video_frame(30)};
+    PipelineBatch batch(Config{}, 2, Backend::vulkan);
+    const cv::Mat before = batch.process(frames)[1]->saliency.clone();
+    inject_fault(FaultSite::submit, 1);
+    EXPECT_THROW(batch.process(frames), DeviceLost);
+    EXPECT_THROW(batch.process(frames), DeviceLost) << "lost for good";
+    EXPECT_EQ(batch.backend(), Backend::vulkan);
+    EXPECT_TRUE(batch.notice().empty());
+    PipelineBatch fresh(Config{}, 2, Backend::vulkan);
+    EXPECT_EQ(cv::norm(fresh.process(frames)[1]->saliency, before, cv::NORM_INF), 0.0) << "a new batch gives the same maps";
+}
+
+// A device outlives its pipelines until it is lost: made anew for each pipeline, lavapipe's
+// threads left 3.3 MiB resident each time, and the world soak (a pipeline per experiment) grew 7 %.
+TEST_F(Faults, TheDeviceOutlivesItsPipelinesUntilItIsLost) {
+    const cv::Mat frame = video_frame(10);
+    std::weak_ptr<vulkan::Gpu> device;
+    {
+        Pipeline pipeline(Config{}, Backend::vulkan);
+        pipeline.process(frame);
+        device = vulkan::shared_gpu(-1);
+    }
+    EXPECT_FALSE(device.expired()) << "the device went with its last pipeline";
+    {
+        Pipeline pipeline(Config{}, Backend::vulkan);
+        EXPECT_EQ(vulkan::shared_gpu(-1), device.lock()) << "a new pipeline gets the same device";
+        inject_fault(FaultSite::submit, 1);
+        EXPECT_THROW(pipeline.process(frame), DeviceLost);
+    }
+    Pipeline fresh(Config{}, Backend::vulkan);
+    EXPECT_TRUE(device.expired()) << "the lost device is replaced, not kept";
+    EXPECT_EQ(fresh.process(frame).frame_index, 0);
 }
 
 TEST_F(Faults, TheControllerIsRebuiltAfterALostDeviceAndGoesOn) {
