@@ -7,14 +7,9 @@ cv::Mat fovea_picture(const FoveaMaps& maps, const cv::Mat& stack) {
     cv::Mat picture(image.size(), CV_32F, cv::Scalar(0));
     const int n = maps.size;
     for (int k = 0; k < static_cast<int>(maps.windows.size()); ++k) {
-        const cv::Rect& w = maps.windows[k];
         const cv::Mat level = maps.level(stack, k);
         for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) {
-                const int x0 = cell_start(w.x, w.width, n, i), y0 = cell_start(w.y, w.height, n, j);
-                const cv::Rect cell(x0, y0, cell_start(w.x, w.width, n, i + 1) - x0, cell_start(w.y, w.height, n, j + 1) - y0);
-                picture(cell).setTo(level.at<float>(j, i));
-            }
+            for (int i = 0; i < n; ++i) picture(cell_rect(maps.windows[k], n, {i, j})).setTo(level.at<float>(j, i));
     }
     return picture;
 }

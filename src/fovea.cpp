@@ -50,6 +50,11 @@ void check_region_map(const cv::Mat& map, const char* name, int size, bool binar
 
 int cell_start(int window_start, int window_side, int size, int i) { return window_start + i * window_side / size; }
 
+cv::Rect cell_rect(const cv::Rect& window, int size, cv::Point cell) {
+    const int x0 = cell_start(window.x, window.width, size, cell.x), y0 = cell_start(window.y, window.height, size, cell.y);
+    return {x0, y0, cell_start(window.x, window.width, size, cell.x + 1) - x0, cell_start(window.y, window.height, size, cell.y + 1) - y0};
+}
+
 std::vector<cv::Rect> fovea_windows(cv::Size input, cv::Point2f centre, const GoncalvesConfig& config) {
     std::vector<cv::Rect> windows;
     for (int k = 0; k < config.levels; ++k) {

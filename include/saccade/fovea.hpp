@@ -19,6 +19,8 @@ namespace saccade {
 std::vector<cv::Rect> fovea_windows(cv::Size input, cv::Point2f centre, const GoncalvesConfig& config);
 // Cell i of a window along one side: its first pixel (i = size gives the end).
 int cell_start(int window_start, int window_side, int size, int i);
+// The pixels of cell (i, j) of a window.
+cv::Rect cell_rect(const cv::Rect& window, int size, cv::Point cell);
 // The cell of level `coarser` (<= level; the windows nest) that holds the centre of cell (i, j)
 // of level k; with coarser = 0, the region of the image.
 cv::Point cell_holding(const std::vector<cv::Rect>& windows, int size, int level, cv::Point cell, int coarser);

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <cstring>
 #include <optional>
 #include <string_view>
 
@@ -154,6 +155,12 @@ void Arena::release() {
         if (view) vk.vkDestroyBufferView(device_, view, nullptr);
     destroy_buffer(device_, buffer_, memory_, bytes_);
     if (staging_) destroy_buffer(device_, staging_, staging_memory_, staging_bytes_);
+}
+
+void Arena::write_bgr8(uint32_t offset, const cv::Mat& bgr) const {
+    auto* frame = reinterpret_cast<uchar*>(host_ + offset);
+    const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
+    for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
 }
 
 void Arena::record_upload(VkCommandBuffer commands, uint32_t begin, uint32_t end) const {

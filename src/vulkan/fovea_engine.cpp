@@ -5,7 +5,6 @@
 // for the frame difference.
 #include <algorithm>
 #include <array>
-#include <cstring>
 
 #include "cpu/fovea_passes.hpp"
 #include "engine.hpp"
@@ -124,12 +123,6 @@ private:
         f.D = plane(l.D);
     }
 
-    void upload_frame(const cv::Mat& bgr, uint32_t at) {
-        auto* frame = reinterpret_cast<uchar*>(arena_->host() + at);
-        const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
-        for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
-    }
-
     void upload(const cv::Mat& bgr, bool primed) {
         const FoveaLayout& l = *layout_;
         const FoveaMaps& f = maps_.fovea;
@@ -141,8 +134,8 @@ private:
         std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.D, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
         for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H})
             map->copyTo(plane(l.maps + static_cast<uint32_t>(m++) * l.cells));
-        upload_frame(bgr, l.frame);
-        if (stereo_) upload_frame(inputs_.right, l.right);
+        arena_->write_bgr8(l.frame, bgr);
+        if (stereo_) arena_->write_bgr8(l.right, inputs_.right);
     }
 
     void record(cv::Size input) {

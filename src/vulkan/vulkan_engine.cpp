@@ -1,7 +1,6 @@
 #include "vulkan/vulkan_engine.hpp"
 
 #include <algorithm>
-#include <cstring>
 
 #include "cpu/passes.hpp"
 #include "vulkan/push_constants.hpp"
@@ -60,9 +59,7 @@ void VulkanEngine::upload(const cv::Mat& bgr) {
     uint32_t* host = arena_->host();
     host[max_sum_word] = 0;
     host[primed_word] = primed_ ? 1 : 0;
-    auto* frame = reinterpret_cast<uchar*>(host + layout_->frame);
-    const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
-    for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
+    arena_->write_bgr8(layout_->frame, bgr);
 }
 
 void VulkanEngine::allocate(cv::Size input) {
