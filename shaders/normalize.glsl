@@ -90,7 +90,8 @@ Normalisation normalisation(uint src, uint width, uint height, NormalizeParams p
     float sum = 0.0, largest = 0.0;
     uint count = 0u;
     // A local maximum is ≥ each of its 8 neighbours; outside the map there are none (rows clamp
-    // like the columns of load_strip_row).
+    // like the columns of load_strip_row). The strip's loop has a constant count and selects
+    // instead of branching: with a branch, lavapipe took 2 of normalize's 3.4 ms on this scan.
     const int w = int(width), h = int(height);
     for (int x0 = int(l) * strip; x0 < w; x0 += int(normalize_group_size) * strip) {
         float above[strip + 2], row[strip + 2], below[strip + 2];
@@ -98,15 +99,15 @@ Normalisation normalisation(uint src, uint width, uint height, NormalizeParams p
         above = row;
         for (int y = 0; y < h; ++y) {
             load_strip_row(src, w, x0, min(y + 1, h - 1), below);
-            for (int k = 0; k < strip && x0 + k < w; ++k) {
+            for (int k = 0; k < strip; ++k) {
                 const float v = row[k + 1];
                 precise float value = (v - lo) * scale;
                 const float neighbours = max(max(max(above[k], above[k + 1]), max(above[k + 2], row[k])),
                                              max(max(row[k + 2], below[k]), max(below[k + 1], below[k + 2])));
-                if (value < threshold || v < neighbours) continue;
-                sum += value;
-                largest = max(largest, value);
-                ++count;
+                const bool is_max = x0 + k < w && !(value < threshold || v < neighbours);
+                sum += is_max ? value : 0.0;
+                largest = max(largest, is_max ? value : 0.0);
+                count += is_max ? 1u : 0u;
             }
             above = row;
             row = below;
