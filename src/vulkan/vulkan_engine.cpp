@@ -11,7 +11,9 @@ namespace {
 
 constexpr uint32_t tile = 16;              // 2-D passes: 16 × 16 workgroups
 constexpr uint32_t reduction_group = 256;  // 1-D passes
-constexpr uint32_t max_reduction_groups = 64;
+// channels_max's grid: lavapipe pays about 8 µs per workgroup for the barriers of its
+// reduction, so 64 workgroups cost 0.3 ms more than 16 on 640 × 480.
+constexpr uint32_t max_reduction_groups = 16;
 constexpr uint32_t pyr_down_block = 4;    // pyr_down and channels_pyr_down: `block` of shaders/pyr_down.glsl
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
