@@ -2,7 +2,7 @@
 // center_surround: |F(c) ⊖ F(s)| for one (c, s) pair, all its feature maps in one dispatch, four
 // channels at a time from the vec4 planes: z = 0 is (I, RG, BY), z ≥ 1 the group z − 1 of four θ.
 // Feature map k = channel · pairs + pair (channel 0, 1, 2: I, RG, BY; 3 + θ: the orientations),
-// as the CPU engine orders them; its offset comes from the feature table.
+// as the CPU engine orders them.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 
@@ -12,8 +12,8 @@ layout(push_constant) uniform Params {
     uint center_orientation, surround_orientation;  // vec4 planes, one per group of four θ
     uvec2 center_size, surround_size;
     float scale;  // surround pixels per center pixel: 2^−(s − c)
-    uint feature_table;
-    uint pair, pairs;
+    uint first_map;       // the pair's intensity map; its map of channel c is at first_map + c · feature_stride
+    uint feature_stride;  // FrameLayout::feature_stride
     uint orientations;
 } pc;
 
@@ -28,8 +28,10 @@ void main() {
     const uint first_channel = colour ? 0u : 3u + 4u * group;
     const uint channels = colour ? 3u : min(4u, pc.orientations - 4u * group);
     const vec4 difference = abs(ld4(center + 4u * i) - interpolate4(surround, ss, pc.scale, p));
-    for (uint lane = 0u; lane < channels; ++lane) {
-        const uint map = ldu(pc.feature_table + ((first_channel + lane) * pc.pairs + pc.pair) * entry_words + entry_raw);
-        st(map + i, difference[lane]);
+    // A constant count, so that the lanes are unrolled: lavapipe indexes a vec4 by a variable
+    // through memory, which took a fifth of this pass.
+    for (int lane = 0; lane < 4; ++lane) {
+        if (uint(lane) >= channels) break;
+        st(pc.first_map + (first_channel + uint(lane)) * pc.feature_stride + i, difference[lane]);
     }
 }

@@ -103,6 +103,21 @@ TEST(FrameLayout, PlanesShareWordsOnlyWithALevelThatIsDead) {
     }
 }
 
+// center_surround writes channel c of pair p at features[p] + c · feature_stride.
+TEST(FrameLayout, APairsFeatureMapsAreFeatureStrideApart) {
+    Config six_orientations;
+    six_orientations.gabor.orientations = 6;
+    for (const Config& config : {Config{}, six_orientations})
+    for (const cv::Size size : sizes) {
+        const FrameLayout l(config, size);
+        const int pairs = static_cast<int>(l.pairs.size());
+        ASSERT_EQ(l.features.size(), static_cast<std::size_t>(pairs * (3 + config.gabor.orientations)));
+        EXPECT_GE(l.feature_stride, l.plane_words(l.pairs.front().center)) << size;
+        for (int k = 0; k < l.feature_count; ++k)
+            EXPECT_EQ(l.features[k], l.features[k % pairs] + static_cast<uint64_t>(k / pairs) * l.feature_stride) << size << " map " << k;
+    }
+}
+
 TEST(FrameLayout, Level0IsOnTheDeviceOnlyWhereACentreIsAtIt) {
     EXPECT_FALSE(FrameLayout(Config{}, {640, 480}).level0_on_device);
     Config config;

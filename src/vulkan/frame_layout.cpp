@@ -73,7 +73,10 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input, PlaneReuse reuse)
     saliency = take(map_words);
     surprise = take(map_words);
     maps_end = next;
+    // Channel by channel, the pairs' maps in the same order each time: a pair's maps are evenly
+    // spaced, and center_surround addresses them without reading the feature table.
     for (int k = 0; k < feature_count; ++k) features.push_back(take(plane_words(pairs[k % pairs.size()].center)));
+    feature_stride = features[pairs.size()] - features[0];
     features_end = static_cast<uint32_t>(next);
     total = static_cast<uint32_t>(std::max(next, reused_end));
 }

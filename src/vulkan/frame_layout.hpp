@@ -63,6 +63,7 @@ struct FrameLayout {
     uint32_t conspicuity = 0;  // Ī, C̄, Ō
     uint32_t saliency = 0, surprise = 0;
     std::vector<uint32_t> features;  // raw feature maps, k = channel · pairs + pair
+    uint32_t feature_stride = 0;     // words from a pair's map of one channel to its map of the next
     uint32_t maps_end = 0;           // the end of the download without the feature maps
     uint32_t features_end = 0;       // with them
     uint32_t total = 0;              // the arena's words: features_end, or level 0's end where that is later

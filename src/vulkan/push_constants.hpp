@@ -54,10 +54,10 @@ struct CenterSurroundParams {  // shaders/center_surround.comp
     alignas(8) glm::uvec2 center_size;
     alignas(8) glm::uvec2 surround_size;
     float scale;
-    uint32_t feature_table, pair, pairs, orientations;
+    uint32_t first_map, feature_stride, orientations;
 };
 static_assert(offsetof(CenterSurroundParams, center_size) == 16 && offsetof(CenterSurroundParams, surround_size) == 24 &&
-              offsetof(CenterSurroundParams, scale) == 32 && offsetof(CenterSurroundParams, orientations) == 48);
+              offsetof(CenterSurroundParams, scale) == 32 && offsetof(CenterSurroundParams, orientations) == 44);
 
 struct NormalizeMapsParams {  // shaders/normalize.comp
     uint32_t feature_table;

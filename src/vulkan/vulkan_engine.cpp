@@ -195,7 +195,8 @@ void VulkanEngine::record() {
     for (uint32_t p = 0; p < pairs; ++p) {
         const auto [c, s] = l.pairs[p];
         const CenterSurroundParams params{l.pyramid[c], l.pyramid[s], l.gabor[c], l.gabor[s], extent(l.sizes[c]),
-                                          extent(l.sizes[s]), std::ldexp(1.0f, c - s), l.feature_table, p, pairs, orientations};
+                                          extent(l.sizes[s]), std::ldexp(1.0f, c - s), l.features[p],
+                                          l.feature_stride, orientations};
         r.dispatch(Kernel::center_surround, params, groups(l.sizes[c].width, tile), groups(l.sizes[c].height, tile),
                    1 + theta_groups);
     }
