@@ -20,7 +20,9 @@ void main() {
     for (uint q = gl_GlobalInvocationID.x; 4u * q < pc.pixels; q += stride) {
         uvec3 bgr[4];
         frame_quad(pc.frame, q, bgr);
-        for (uint k = 0u; k < 4u && 4u * q + k < pc.pixels; ++k) best = max(best, bgr[k].x + bgr[k].y + bgr[k].z);
+        // A constant count, so that bgr[k] is unrolled: lavapipe keeps an array indexed by a
+        // variable in memory, which made this pass twice as slow.
+        for (uint k = 0u; k < 4u; ++k) best = max(best, 4u * q + k < pc.pixels ? bgr[k].x + bgr[k].y + bgr[k].z : 0u);
     }
     const uint l = gl_LocalInvocationIndex;
     partial[l] = best;
