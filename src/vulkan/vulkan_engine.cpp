@@ -14,6 +14,7 @@ constexpr uint32_t reduction_group = 256;  // 1-D passes
 // channels_max's grid: lavapipe pays about 8 µs per workgroup for the barriers of its
 // reduction, so 64 workgroups cost 0.3 ms more than 16 on 640 × 480.
 constexpr uint32_t max_reduction_groups = 16;
+constexpr uint32_t gabor_run = 4;         // gabor_rows and gabor_columns: `run` of shaders/gabor.glsl
 constexpr uint32_t pyr_down_block = 4;    // pyr_down and channels_pyr_down: `block` of shaders/pyr_down.glsl
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
@@ -177,14 +178,14 @@ void VulkanEngine::record() {
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::gabor_rows, GaborParams{l.pyramid[level], l.gabor_rows[level], extent(size), l.gabor_taps, radius, theta_groups},
-                   groups(size.width, tile), groups(size.height, tile), theta_groups);
+                   groups(groups(size.width, gabor_run), tile), groups(size.height, tile), theta_groups);
     }
     r.pass_barrier();
     for (int level = l.first_gabor_level; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::gabor_columns,
                    GaborParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups},
-                   groups(size.width, tile), groups(size.height, tile), theta_groups);
+                   groups(size.width, tile), groups(groups(size.height, gabor_run), tile), theta_groups);
     }
     r.pass_barrier();
 
