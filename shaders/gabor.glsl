@@ -2,14 +2,41 @@
 // gabor_taps): per group of four θ (one per vec4 lane), per offset j = 0 … radius, six vec4s.
 // exp(i·k·(x cos θ + y sin θ)) = exp(i·k·cos θ·x) · exp(i·k·sin θ·y): a complex filter along the
 // rows, then one along the columns, less the DC term (the Gaussian alone, scaled per θ).
+// Both stages make every level from first_gabor_level in one dispatch (up to
+// gabor_levels_per_dispatch; GaborParams in src/vulkan/push_constants.hpp mirrors this block):
+// the small levels' dispatches cost lavapipe more than their work.
+const uint gabor_levels_per_dispatch = 7u;
 layout(push_constant) uniform Params {
-    uint src;  // rows: the level's vec4 plane (I, RG, BY, 0), of which I is read; columns: the rows' planes
-    uint dst;  // rows: the row-filtered planes (below); columns: the energies, a vec4 plane per group of four θ
-    uvec2 size;
     uint taps;
     int radius;
-    uint groups;
+    uint groups;  // of four θ: z
+    uint levels;  // in this dispatch
+    // Per level: rows: src = the level's vec4 plane (I, RG, BY, 0), of which I is read, and dst =
+    // the row-filtered planes (below); columns: src = those planes, dst = the energies, a vec4
+    // plane per group of four θ.
+    uint src[gabor_levels_per_dispatch];
+    uint dst[gabor_levels_per_dispatch];
+    uint width[gabor_levels_per_dispatch];
+    uint height[gabor_levels_per_dispatch];
 } pc;
+
+// The level and the first pixel of this workgroup's tile: the host numbers the workgroups level
+// by level, each level's tiles of `span` pixels row by row, and dispatches exactly that many.
+struct Tile {
+    uint level;
+    ivec2 origin;
+};
+
+Tile locate_tile(uvec2 span) {
+    uint first = 0u;
+    for (uint k = 0u; k < pc.levels; ++k) {
+        const uvec2 tiles = (uvec2(pc.width[k], pc.height[k]) + span - 1u) / span;
+        const uint t = gl_WorkGroupID.x - first;
+        if (t < tiles.x * tiles.y) return Tile(k, ivec2(uvec2(t % tiles.x, t / tiles.x) * span));
+        first += tiles.x * tiles.y;
+    }
+    return Tile(0u, ivec2(pc.width[0], pc.height[0]));  // not reached: outside level 0, so nothing is written
+}
 
 const uint taps_per_offset = 24u;  // words
 

@@ -35,17 +35,20 @@ void add(inout Sums t, Planes planes, int x, int y, int j, ivec2 size, vec4 c, v
     t = Sums(re, im, dc);
 }
 
-void store(Sums t, uint i, uint group, uint n) {
+void store(Sums t, uint dst, uint i, uint group, uint n) {
     precise vec4 even = t.re - t.dc;
     precise vec4 energy = sqrt(even * even + t.im * t.im);
-    st4(pc.dst + 4u * (group * n + i), energy);
+    st4(dst + 4u * (group * n + i), energy);
 }
 
 void main() {
-    const ivec2 p0 = ivec2(int(gl_GlobalInvocationID.x), run * int(gl_GlobalInvocationID.y)), size = ivec2(pc.size);
+    const Tile tile = locate_tile(uvec2(gl_WorkGroupSize.x, run * gl_WorkGroupSize.y));
+    const uint src = pc.src[tile.level], dst = pc.dst[tile.level];
+    const ivec2 size = ivec2(pc.width[tile.level], pc.height[tile.level]);
+    const ivec2 p0 = tile.origin + ivec2(int(gl_LocalInvocationID.x), run * int(gl_LocalInvocationID.y));
     if (p0.x >= size.x || p0.y >= size.y) return;
-    const uint group = gl_GlobalInvocationID.z, n = pc.size.x * pc.size.y;
-    const Planes planes = Planes(rows_a(pc.src, group, n), rows_b(pc.src, group, pc.groups, n), rows_d(pc.src, pc.groups, n));
+    const uint group = gl_GlobalInvocationID.z, n = uint(size.x * size.y);
+    const Planes planes = Planes(rows_a(src, group, n), rows_b(src, group, pc.groups, n), rows_d(src, pc.groups, n));
     // Past the column's end, the last pixel stands in: its outputs are not stored.
     const int x = p0.x, y0 = p0.y, y1 = min(p0.y + 1, size.y - 1), y2 = min(p0.y + 2, size.y - 1), y3 = min(p0.y + 3, size.y - 1);
     const vec4 cos0 = gabor_tap(pc.taps, group, pc.radius, 0, tap_col_cos);
@@ -61,8 +64,8 @@ void main() {
         add(t2, planes, x, y2, j, size, c, s, e);
         add(t3, planes, x, y3, j, size, c, s, e);
     }
-    store(t0, uint(y0 * size.x + x), group, n);
-    if (p0.y + 1 < size.y) store(t1, uint(y1 * size.x + x), group, n);
-    if (p0.y + 2 < size.y) store(t2, uint(y2 * size.x + x), group, n);
-    if (p0.y + 3 < size.y) store(t3, uint(y3 * size.x + x), group, n);
+    store(t0, dst, uint(y0 * size.x + x), group, n);
+    if (p0.y + 1 < size.y) store(t1, dst, uint(y1 * size.x + x), group, n);
+    if (p0.y + 2 < size.y) store(t2, dst, uint(y2 * size.x + x), group, n);
+    if (p0.y + 3 < size.y) store(t3, dst, uint(y3 * size.x + x), group, n);
 }

@@ -2,6 +2,7 @@
 // The push-constant blocks of the shaders, member for member. Push constants use the std430
 // layout: a uvec2 is aligned to 8 bytes, a vec3 to 16; the alignas and static_asserts keep the
 // C++ structs on the same offsets.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -40,14 +41,16 @@ struct ChannelsPyrDownParams {  // shaders/channels_pyr_down.comp
 };
 static_assert(offsetof(ChannelsPyrDownParams, dst_size) == 16 && offsetof(ChannelsPyrDownParams, intensity_threshold) == 24);
 
-struct GaborParams {  // shaders/gabor.glsl: both stages of gabor
-    uint32_t src, dst;
-    alignas(8) glm::uvec2 size;
+inline constexpr uint32_t gabor_levels_per_dispatch = 7;  // shaders/gabor.glsl
+
+struct GaborParams {  // shaders/gabor.glsl: both stages of gabor, for up to 7 levels
     uint32_t taps;
     int32_t radius;
-    uint32_t groups;
+    uint32_t groups, levels;
+    std::array<uint32_t, gabor_levels_per_dispatch> src, dst, width, height;
 };
-static_assert(offsetof(GaborParams, size) == 8 && offsetof(GaborParams, taps) == 16 && offsetof(GaborParams, groups) == 24);
+static_assert(offsetof(GaborParams, src) == 16 && offsetof(GaborParams, height) == 16 + 3 * 4 * gabor_levels_per_dispatch &&
+              sizeof(GaborParams) <= 128);  // 128 bytes: the least maxPushConstantsSize that Vulkan allows
 
 struct CenterSurroundParams {  // shaders/center_surround.comp
     uint32_t center_colour, surround_colour, center_orientation, surround_orientation;

@@ -175,19 +175,25 @@ void VulkanEngine::record() {
     const auto orientations = static_cast<uint32_t>(l.orientations);
     const auto theta_groups = static_cast<uint32_t>(l.orientation_groups);
     const int radius = config_.gabor.size / 2;
-    for (int level = l.first_gabor_level; level < levels; ++level) {
-        const cv::Size size = l.sizes[level];
-        r.dispatch(Kernel::gabor_rows, GaborParams{l.pyramid[level], l.gabor_rows[level], extent(size), l.gabor_taps, radius, theta_groups},
-                   groups(groups(size.width, gabor_run), tile), groups(size.height, tile), theta_groups);
-    }
-    r.pass_barrier();
-    for (int level = l.first_gabor_level; level < levels; ++level) {
-        const cv::Size size = l.sizes[level];
-        r.dispatch(Kernel::gabor_columns,
-                   GaborParams{l.gabor_rows[level], l.gabor[level], extent(size), l.gabor_taps, radius, theta_groups},
-                   groups(size.width, tile), groups(groups(size.height, gabor_run), tile), theta_groups);
-    }
-    r.pass_barrier();
+    const auto gabor = [&](Kernel kernel, const std::vector<uint32_t>& src, const std::vector<uint32_t>& dst, cv::Size span) {
+        for (int first = l.first_gabor_level; first < levels; first += static_cast<int>(gabor_levels_per_dispatch)) {
+            GaborParams params{l.gabor_taps, radius, theta_groups, 0, {}, {}, {}, {}};
+            uint32_t tiles = 0;
+            for (int level = first; level < std::min(levels, first + static_cast<int>(gabor_levels_per_dispatch)); ++level) {
+                const cv::Size size = l.sizes[level];
+                const uint32_t k = params.levels++;
+                params.src[k] = src[level];
+                params.dst[k] = dst[level];
+                params.width[k] = static_cast<uint32_t>(size.width);
+                params.height[k] = static_cast<uint32_t>(size.height);
+                tiles += groups(params.width[k], span.width) * groups(params.height[k], span.height);
+            }
+            r.dispatch(kernel, params, tiles, 1, theta_groups);
+        }
+        r.pass_barrier();
+    };
+    gabor(Kernel::gabor_rows, l.pyramid, l.gabor_rows, {static_cast<int>(gabor_run * tile), static_cast<int>(tile)});
+    gabor(Kernel::gabor_columns, l.gabor_rows, l.gabor, {static_cast<int>(tile), static_cast<int>(gabor_run * tile)});
 
     timer_.record_end_of(r.commands(), Pass::gabor);
 
