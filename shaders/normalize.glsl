@@ -69,15 +69,26 @@ void load_strip_row(uint map, int w, int x0, int y, out float row[strip + 2]) {
     for (int j = 0; j < strip + 2; ++j) row[j] = ld(map + uint(y * w + clamp(x0 - 1 + j, 0, w - 1)));
 }
 
+void include_in_range(inout float lo, inout float hi, float v, uint word, uint begin, uint end) {
+    const bool inside = word >= begin && word < end;
+    lo = min(lo, inside ? v : 1.0 / 0.0);
+    hi = max(hi, inside ? v : -1.0 / 0.0);
+}
+
 // N(·) of the map at src (every invocation of the group calls it and gets the result).
 Normalisation normalisation(uint src, uint width, uint height, NormalizeParams params) {
     const float M = params.M;
     const uint n = width * height, l = gl_LocalInvocationIndex;
+    // The range four words at a time (lavapipe fetches a vec4 for little more than a word),
+    // over the whole vec4s that hold the map: their words outside it are left out.
     float lo = 1.0 / 0.0, hi = -1.0 / 0.0;
-    for (uint i = l; i < n; i += normalize_group_size) {
-        const float v = ld(src + i);
-        lo = min(lo, v);
-        hi = max(hi, v);
+    const uint end = src + n;
+    for (uint word = (src / 4u + l) * 4u; word < end; word += 4u * normalize_group_size) {
+        const vec4 v = ld4(word);
+        include_in_range(lo, hi, v.x, word, src, end);
+        include_in_range(lo, hi, v.y, word + 1u, src, end);
+        include_in_range(lo, hi, v.z, word + 2u, src, end);
+        include_in_range(lo, hi, v.w, word + 3u, src, end);
     }
     const vec2 range = reduce_min_max(lo, hi);
     lo = range.x;
