@@ -35,11 +35,15 @@ void main() {
     const uint count = z == 1u ? 2u * pc.pairs : pc.pairs;
     precise float sum = 0.0;
     for (uint k = first; k < first + count; ++k) {
+        // The entry as two vec4s (entries are 8 words, on whole vec4s): fewer fetches.
         const uint entry = pc.feature_table + k * entry_words;
-        const uint map = ldu(entry + entry_raw);
-        const ivec2 size = ivec2(ldu(entry + entry_width), ldu(entry + entry_height));
-        const int level = int(ldu(entry + entry_level));
-        const Normalisation N = Normalisation(ld(entry + entry_lo), ld(entry + entry_scale), ld(entry + entry_factor));
+        const uvec4 plane = ldu4(entry + entry_raw);
+        const vec4 normalisation = ld4(entry + entry_lo);
+        const uint map = plane[entry_raw];
+        const ivec2 size = ivec2(plane[entry_width], plane[entry_height]);
+        const int level = int(plane[entry_level]);
+        const Normalisation N = Normalisation(normalisation[entry_lo - 4u], normalisation[entry_scale - 4u],
+                                              normalisation[entry_factor - 4u]);
         sum += level == pc.map_level ? apply(N, ld(map + uint(p.y * size.x + p.x)))
                                      : interpolate_normalised(map, N, size, ldexp(1.0, pc.map_level - level), p);
     }

@@ -38,7 +38,8 @@ uint ldu(uint i) { return texelFetch(arena_words, int(i)).x; }
 float ld(uint i) { return uintBitsToFloat(ldu(i)); }
 float ld_coherent(uint i) { return uintBitsToFloat(words[i]); }
 void st(uint i, float v) { words[i] = floatBitsToUint(v); }
-vec4 ld4(uint i) { return uintBitsToFloat(texelFetch(arena_quads, int(i / 4u))); }
+uvec4 ldu4(uint i) { return texelFetch(arena_quads, int(i / 4u)); }
+vec4 ld4(uint i) { return uintBitsToFloat(ldu4(i)); }
 void st4(uint i, vec4 v) { quads[i / 4u] = floatBitsToUint(v); }
 
 // OpenCV's BORDER_REFLECT_101 (borderInterpolate), repeated for kernels wider than the level.
