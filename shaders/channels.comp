@@ -8,7 +8,7 @@
 
 layout(local_size_x = 256) in;
 layout(push_constant) uniform Params {
-    uint frame;      // word offset of the BGR8 bytes
+    uint frame;      // word offset of the frame (shaders/frame.glsl)
     uint out_plane;  // vec4s (I, RG, BY, 0), one per pixel
     uint pixels;
     float intensity_threshold;
@@ -20,5 +20,6 @@ void main() {
     const float threshold = intensity_cut(pc.intensity_threshold);
     uvec3 quad[4];
     frame_quad(pc.frame, q, quad);
-    for (uint k = 0u; k < 4u && 4u * q + k < pc.pixels; ++k) st4(pc.out_plane + 4u * (4u * q + k), opponency(quad[k], threshold));
+    for (uint k = 0u; k < 4u; ++k)  // a constant count: lavapipe keeps quad[k] in memory otherwise
+        if (4u * q + k < pc.pixels) st4(pc.out_plane + 4u * (4u * q + k), opponency(quad[k], threshold));
 }

@@ -8,7 +8,7 @@
 
 layout(local_size_x = 256) in;
 layout(push_constant) uniform Params {
-    uint frame;   // word offset of the BGR8 bytes
+    uint frame;   // word offset of the frame (shaders/frame.glsl)
     uint pixels;
 } pc;
 

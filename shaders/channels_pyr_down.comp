@@ -11,7 +11,7 @@
 
 layout(local_size_x = 16, local_size_y = 16) in;
 layout(push_constant) uniform Params {
-    uint frame;  // word offset of the BGR8 bytes, of src_size
+    uint frame;  // word offset of the frame (shaders/frame.glsl), of src_size
     uint dst;    // vec4s (I, RG, BY, 0) of level 1, of dst_size
     uvec2 src_size;
     uvec2 dst_size;

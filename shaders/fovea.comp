@@ -9,7 +9,7 @@
 
 layout(local_size_x = 64) in;
 layout(push_constant) uniform Params {
-    uint frame;     // BGR8 bytes
+    uint frame;     // shaders/frame.glsl
     uint width;     // of the frame, pixels
     uint windows;   // per level x, y, w, h as floats
     uint size;      // cells a level side

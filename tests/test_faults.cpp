@@ -221,7 +221,7 @@ TEST_F(Faults, TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel) {
     vulkan.process(frame);
     const double device_per_pixel = (static_cast<double>(vulkan_memory_in_use()) - device_before) / pixels;
     EXPECT_LE(device_per_pixel, working_bytes_per_pixel);
-    EXPECT_GE(device_per_pixel, 3 + 16.0 / 4) << "the BGR8 frame and level 1's vec4s at least";
+    EXPECT_GE(device_per_pixel, 4 + 16.0 / 4) << "the frame's word per pixel and level 1's vec4s at least";
 #if defined(__SANITIZE_ADDRESS__)
     GTEST_SKIP() << "AddressSanitizer's allocator replaces glibc's: mallinfo2 does not count it";
 #endif

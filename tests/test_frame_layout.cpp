@@ -33,7 +33,7 @@ std::vector<Span> spans(const FrameLayout& l) {
     const int after = static_cast<int>(l.sizes.size());
     std::vector<Span> s{
         {"feature table", l.feature_table, vulkan::entry_words * static_cast<uint64_t>(l.feature_count), 0},
-        {"frame", l.frame, 3 * ((l.plane_words(0) + 3) / 4), 0},
+        {"frame", l.frame, l.plane_words(0), 0},
         {"N previous", l.n_previous, map, 0},
         {"alpha", l.alpha, map, 0},
         {"beta", l.beta, map, 0},

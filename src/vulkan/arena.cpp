@@ -2,9 +2,10 @@
 
 #include <atomic>
 #include <cstdlib>
-#include <cstring>
 #include <optional>
 #include <string_view>
+
+#include <opencv2/imgproc.hpp>
 
 #include "saccade/devices.hpp"
 #include "saccade/error.hpp"
@@ -157,10 +158,9 @@ void Arena::release() {
     if (staging_) destroy_buffer(device_, staging_, staging_memory_, staging_bytes_);
 }
 
-void Arena::write_bgr8(uint32_t offset, const cv::Mat& bgr) const {
-    auto* frame = reinterpret_cast<uchar*>(host_ + offset);
-    const std::size_t row_bytes = 3 * static_cast<std::size_t>(bgr.cols);
-    for (int y = 0; y < bgr.rows; ++y) std::memcpy(frame + y * row_bytes, bgr.ptr(y), row_bytes);
+void Arena::write_bgrx8(uint32_t offset, const cv::Mat& bgr) const {
+    cv::Mat frame(bgr.size(), CV_8UC4, host_ + offset);  // the arena's words: cvtColor writes there
+    cv::cvtColor(bgr, frame, cv::COLOR_BGR2BGRA);
 }
 
 void Arena::record_upload(VkCommandBuffer commands, uint32_t begin, uint32_t end) const {

@@ -29,9 +29,9 @@ public:
     // What the host reads and writes: the arena itself or its staging mirror.
     uint32_t* host() const { return host_; }
     float* host_float(uint32_t offset) const { return reinterpret_cast<float*>(host_ + offset); }
-    // An 8-bit BGR frame from word `offset` on, as the shaders read it (shaders/frame.glsl):
-    // rows packed without padding, four bytes to a word.
-    void write_bgr8(uint32_t offset, const cv::Mat& bgr) const;
+    // An 8-bit BGR frame from word `offset` on, as the shaders read it (shaders/frame.glsl): a
+    // word per pixel, B, G, R and a fourth byte, rows packed without padding.
+    void write_bgrx8(uint32_t offset, const cv::Mat& bgr) const;
     bool staged() const { return staging_ != VK_NULL_HANDLE; }
     // Copies words [begin, end) between the mirror and the arena, with the barriers that order
     // them against the host and the compute passes; nothing without staging.

@@ -38,7 +38,7 @@ struct FoveaLayout {
         taps = take(3 * (2 * config.radius() + 1));
         weights = take(9);
         maps = take(4 * cells);  // E, P, T, H
-        const uint32_t frame_words = (3 * static_cast<uint32_t>(input.area()) + 3) / 4;
+        const auto frame_words = static_cast<uint32_t>(input.area());  // a word per pixel (shaders/frame.glsl)
         frame = take(frame_words);
         right = take(frame_words);
         upload_end = next;
@@ -134,8 +134,8 @@ private:
         std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.D, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
         for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H})
             map->copyTo(plane(l.maps + static_cast<uint32_t>(m++) * l.cells));
-        arena_->write_bgr8(l.frame, bgr);
-        if (stereo_) arena_->write_bgr8(l.right, inputs_.right);
+        arena_->write_bgrx8(l.frame, bgr);
+        if (stereo_) arena_->write_bgrx8(l.right, inputs_.right);
     }
 
     void record(cv::Size input) {

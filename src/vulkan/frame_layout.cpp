@@ -32,8 +32,8 @@ FrameLayout::FrameLayout(const Config& config, cv::Size input, PlaneReuse reuse)
     feature_table = take(entry_words * feature_count);
     orientation_groups = (orientations + 3) / 4;
     gabor_taps = take(gabor_tap_words * orientation_groups * (config.gabor.size / 2 + 1));
-    // Whole quads of pixels (shaders/frame.glsl).
-    frame = take(3 * ((static_cast<uint64_t>(input.width) * static_cast<uint64_t>(input.height) + 3) / 4));
+    // A word per pixel (shaders/frame.glsl).
+    frame = take(static_cast<uint64_t>(input.width) * static_cast<uint64_t>(input.height));
     upload_end = next;
 
     const uint32_t map_words = plane_words(map_level);

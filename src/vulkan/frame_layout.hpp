@@ -48,7 +48,7 @@ struct FrameLayout {
     uint32_t feature_table = 0;  // entry_words per feature map
     int orientation_groups = 0;  // θ in fours: the Gabor pass works on vec4s
     uint32_t gabor_taps = 0;     // the separable taps, as shaders/gabor.glsl reads them
-    uint32_t frame = 0;          // BGR8, four bytes a word
+    uint32_t frame = 0;          // BGR8, a word per pixel
     uint32_t upload_end = 0;
 
     uint32_t n_previous = 0, alpha = 0, beta = 0;  // the surprise beliefs, kept from frame to frame

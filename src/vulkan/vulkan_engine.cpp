@@ -62,7 +62,7 @@ void VulkanEngine::upload(const cv::Mat& bgr) {
     uint32_t* host = arena_->host();
     host[max_sum_word] = 0;
     host[primed_word] = primed_ ? 1 : 0;
-    arena_->write_bgr8(layout_->frame, bgr);
+    arena_->write_bgrx8(layout_->frame, bgr);
 }
 
 void VulkanEngine::allocate(cv::Size input) {
