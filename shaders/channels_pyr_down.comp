@@ -9,7 +9,7 @@
 #include "channels.glsl"
 #include "pyr_down.glsl"
 
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(push_constant) uniform Params {
     uint frame;  // word offset of the frame (shaders/frame.glsl), of src_size
     uint dst;    // vec4s (I, RG, BY, 0) of level 1, of dst_size
@@ -23,7 +23,7 @@ float threshold;
 vec4 source(uint pixel) { return opponency(frame_pixel(pc.frame, pixel), threshold); }
 
 void main() {
-    const ivec2 p0 = block * ivec2(gl_GlobalInvocationID.xy);
+    const ivec2 p0 = ivec2(block_width, block_height) * ivec2(gl_GlobalInvocationID.xy);
     if (p0.x >= int(pc.dst_size.x) || p0.y >= int(pc.dst_size.y)) return;
     threshold = intensity_cut(pc.intensity_threshold);
     pyr_down_block(p0, ivec2(pc.src_size), ivec2(pc.dst_size), pc.dst);

@@ -5,7 +5,7 @@
 #include "common.glsl"
 #include "pyr_down.glsl"
 
-layout(local_size_x = 16, local_size_y = 16) in;
+layout(local_size_x = 8, local_size_y = 8) in;
 layout(push_constant) uniform Params {
     uint src;  // vec4s (I, RG, BY, 0) of src_size
     uint dst;  // vec4s of dst_size
@@ -16,7 +16,7 @@ layout(push_constant) uniform Params {
 vec4 source(uint pixel) { return ld4(pc.src + 4u * pixel); }
 
 void main() {
-    const ivec2 p0 = block * ivec2(gl_GlobalInvocationID.xy);
+    const ivec2 p0 = ivec2(block_width, block_height) * ivec2(gl_GlobalInvocationID.xy);
     if (p0.x >= int(pc.dst_size.x) || p0.y >= int(pc.dst_size.y)) return;
     pyr_down_block(p0, ivec2(pc.src_size), ivec2(pc.dst_size), pc.dst);
 }

@@ -4,37 +4,73 @@
 // level above, wherever it comes from.
 vec4 source(uint pixel);
 
-// The side of the square of outputs that one invocation makes (pyr_down_block in
-// src/vulkan/vulkan_engine.cpp): the larger, the fewer source pixels are read, or made by
-// channels_pyr_down, more than once. 4 × 4 was faster than 2 × 2 on lavapipe.
-const int block = 4;
-const int footprint = 2 * block + 3;  // source pixels along each side of a block
+// One invocation makes a block of block_width × block_height outputs (pyr_down_block_width and
+// pyr_down_block_height in src/vulkan/vulkan_engine.cpp), walking down it: each source row that
+// the block reads is filtered along x once, and the column filter slides over the last five, so
+// that a source pixel is read, or made by channels_pyr_down, 1.4 times instead of 1.9 with 4 × 4
+// blocks. On lavapipe, 4 × 32 took channels_pyr_down and pyr_down 0.4 ms less than 4 × 4 at
+// 640 × 480, and 4 × 64 no less than 4 × 32. The rows are named variables, not arrays.
+const int block_width = 4, block_height = 32;
 
-// The block × block outputs from p0 (coordinates inside ds): their 5 × 5 footprints overlap in
-// footprint × footprint source pixels.
+// A source row filtered along x, at the block's four output columns.
+struct Row {
+    vec4 o0, o1, o2, o3;
+};
+
+// The 11 source columns of a block, reflected at the borders.
+struct Columns {
+    uint c0, c1, c2, c3, c4, c5, c6, c7, c8, c9, c10;
+};
+
+Columns block_columns(int x0, int width) {
+    const int x = 2 * x0 - 2;
+    return Columns(uint(reflect101(x, width)), uint(reflect101(x + 1, width)), uint(reflect101(x + 2, width)),
+                   uint(reflect101(x + 3, width)), uint(reflect101(x + 4, width)), uint(reflect101(x + 5, width)),
+                   uint(reflect101(x + 6, width)), uint(reflect101(x + 7, width)), uint(reflect101(x + 8, width)),
+                   uint(reflect101(x + 9, width)), uint(reflect101(x + 10, width)));
+}
+
+vec4 taps_1_4_6_4_1(vec4 v0, vec4 v1, vec4 v2, vec4 v3, vec4 v4) {
+    precise vec4 r = v2 * 6.0 + (v1 + v3) * 4.0 + v0 + v4;
+    return r;
+}
+
+// Source row y (reflected), filtered along x.
+Row filter_row(int y, ivec2 ss, Columns c) {
+    const uint start = uint(reflect101(y, ss.y) * ss.x);
+    const vec4 v0 = source(start + c.c0), v1 = source(start + c.c1), v2 = source(start + c.c2), v3 = source(start + c.c3),
+               v4 = source(start + c.c4), v5 = source(start + c.c5), v6 = source(start + c.c6), v7 = source(start + c.c7),
+               v8 = source(start + c.c8), v9 = source(start + c.c9), v10 = source(start + c.c10);
+    return Row(taps_1_4_6_4_1(v0, v1, v2, v3, v4), taps_1_4_6_4_1(v2, v3, v4, v5, v6), taps_1_4_6_4_1(v4, v5, v6, v7, v8),
+               taps_1_4_6_4_1(v6, v7, v8, v9, v10));
+}
+
+void store_output(vec4 r0, vec4 r1, vec4 r2, vec4 r3, vec4 r4, ivec2 p, ivec2 ds, uint dst) {
+    if (p.x >= ds.x) return;
+    precise vec4 v = taps_1_4_6_4_1(r0, r1, r2, r3, r4) * (1.0 / 256.0);
+    st4(dst + 4u * uint(p.y * ds.x + p.x), v);
+}
+
+// The block's outputs from p0 (coordinates inside ds): output row y filters source rows
+// 2y − 2 … 2y + 2, the last three of which the next output row filters again.
 void pyr_down_block(ivec2 p0, ivec2 ss, ivec2 ds, uint dst) {
-    uint cols[footprint];
-    uint row_starts[footprint];  // in pixels
-    for (int k = 0; k < footprint; ++k) {
-        cols[k] = uint(reflect101(2 * p0.x + k - 2, ss.x));
-        row_starts[k] = uint(reflect101(2 * p0.y + k - 2, ss.y) * ss.x);
+    const Columns c = block_columns(p0.x, ss.x);
+    int y = 2 * p0.y - 2;
+    Row r0 = filter_row(y, ss, c), r1 = filter_row(y + 1, ss, c), r2 = filter_row(y + 2, ss, c), r3 = filter_row(y + 3, ss, c),
+        r4 = filter_row(y + 4, ss, c);
+    for (int oy = 0; oy < block_height; ++oy) {
+        const ivec2 p = p0 + ivec2(0, oy);
+        if (p.y >= ds.y) return;
+        store_output(r0.o0, r1.o0, r2.o0, r3.o0, r4.o0, p, ds, dst);
+        store_output(r0.o1, r1.o1, r2.o1, r3.o1, r4.o1, p + ivec2(1, 0), ds, dst);
+        store_output(r0.o2, r1.o2, r2.o2, r3.o2, r4.o2, p + ivec2(2, 0), ds, dst);
+        store_output(r0.o3, r1.o3, r2.o3, r3.o3, r4.o3, p + ivec2(3, 0), ds, dst);
+        if (oy + 1 == block_height || p.y + 1 >= ds.y) return;
+        y += 2;
+        r0 = r2;
+        r1 = r3;
+        r2 = r4;
+        r3 = filter_row(y + 3, ss, c);
+        r4 = filter_row(y + 4, ss, c);
     }
-    vec4 rows[block][footprint];  // per output column, the source rows filtered along x
-    for (int k = 0; k < footprint; ++k) {
-        vec4 v[footprint];
-        for (int j = 0; j < footprint; ++j) v[j] = source(row_starts[k] + cols[j]);
-        for (int o = 0; o < block; ++o) {
-            precise vec4 r = v[2 * o + 2] * 6.0 + (v[2 * o + 1] + v[2 * o + 3]) * 4.0 + v[2 * o] + v[2 * o + 4];
-            rows[o][k] = r;
-        }
-    }
-    for (int oy = 0; oy < block; ++oy)
-        for (int ox = 0; ox < block; ++ox) {
-            const ivec2 p = p0 + ivec2(ox, oy);
-            if (p.x >= ds.x || p.y >= ds.y) continue;
-            const int k = 2 * oy;
-            precise vec4 v = (rows[ox][k + 2] * 6.0 + (rows[ox][k + 1] + rows[ox][k + 3]) * 4.0 + rows[ox][k] + rows[ox][k + 4]) *
-                             (1.0 / 256.0);
-            st4(dst + 4u * uint(p.y * ds.x + p.x), v);
-        }
 }

@@ -15,7 +15,9 @@ constexpr uint32_t reduction_group = 256;  // 1-D passes
 // reduction, so 64 workgroups cost 0.3 ms more than 16 on 640 × 480.
 constexpr uint32_t max_reduction_groups = 16;
 constexpr uint32_t gabor_run = 4;         // gabor_rows and gabor_columns: `run` of shaders/gabor.glsl
-constexpr uint32_t pyr_down_block = 4;    // pyr_down and channels_pyr_down: `block` of shaders/pyr_down.glsl
+// pyr_down and channels_pyr_down: an invocation's block of outputs (shaders/pyr_down.glsl), and
+// workgroups of 8 × 8, so that level 1 of 640 × 480 is 10 workgroups for two threads, not 5.
+constexpr uint32_t pyr_down_block_width = 4, pyr_down_block_height = 32, pyr_down_tile = 8;
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
@@ -155,7 +157,8 @@ void VulkanEngine::record() {
     } else {
         const cv::Size size = l.sizes[1];
         r.dispatch(Kernel::channels_pyr_down, ChannelsPyrDownParams{l.frame, l.pyramid[1], extent(input), extent(size), threshold},
-                   groups(groups(size.width, pyr_down_block), tile), groups(groups(size.height, pyr_down_block), tile));
+                   groups(groups(size.width, pyr_down_block_width), pyr_down_tile),
+                   groups(groups(size.height, pyr_down_block_height), pyr_down_tile));
     }
     r.pass_barrier();
 
@@ -165,7 +168,8 @@ void VulkanEngine::record() {
     for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
         r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
-                   groups(groups(size.width, pyr_down_block), tile), groups(groups(size.height, pyr_down_block), tile));
+                   groups(groups(size.width, pyr_down_block_width), pyr_down_tile),
+                   groups(groups(size.height, pyr_down_block_height), pyr_down_tile));
         r.pass_barrier();
     }
 
