@@ -4,7 +4,7 @@
 #include "common.glsl"
 #include "normalize.glsl"
 
-layout(local_size_x = 256) in;
+layout(local_size_x = normalize_group_size) in;
 layout(push_constant) uniform Params {
     uint orientation_sums;  // one plane per θ, normalised in place
     uint orientations;

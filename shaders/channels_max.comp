@@ -6,17 +6,18 @@
 #include "common.glsl"
 #include "frame.glsl"
 
-layout(local_size_x = 256) in;
+const uint group_size = 64u;  // channels_max_group in src/vulkan/vulkan_engine.cpp
+layout(local_size_x = group_size) in;
 layout(push_constant) uniform Params {
     uint frame;   // word offset of the frame (shaders/frame.glsl)
     uint pixels;
 } pc;
 
-shared uint partial[256];
+shared uint partial[group_size];
 
 void main() {
     uint best = 0u;
-    const uint stride = gl_NumWorkGroups.x * 256u;
+    const uint stride = gl_NumWorkGroups.x * group_size;
     for (uint q = gl_GlobalInvocationID.x; 4u * q < pc.pixels; q += stride) {
         uvec3 bgr[4];
         frame_quad(pc.frame, q, bgr);
@@ -27,7 +28,7 @@ void main() {
     const uint l = gl_LocalInvocationIndex;
     partial[l] = best;
     barrier();
-    for (uint s = 128u; s > 0u; s >>= 1u) {
+    for (uint s = group_size / 2u; s > 0u; s >>= 1u) {
         if (l < s) partial[l] = max(partial[l], partial[l + s]);
         barrier();
     }

@@ -7,7 +7,7 @@
 #include "common.glsl"
 #include "normalize.glsl"
 
-layout(local_size_x = 256) in;
+layout(local_size_x = normalize_group_size) in;
 layout(push_constant) uniform Params {
     uint feature_table;
     NormalizeParams normalize;

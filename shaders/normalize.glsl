@@ -1,7 +1,9 @@
 // N(·) of src/cpu/normalize.cpp by one workgroup of normalize_group_size invocations, with the
 // reductions (min, max, the sum, count and largest of the local maxima) in shared memory.
 // Include after common.glsl; the including shader declares local_size_x = normalize_group_size.
-const uint normalize_group_size = 256u;
+// 64, not 256: lavapipe runs a barrier by switching between all of the group's SIMD batches, and
+// with 256 the reductions' barriers took half of normalize (1.7 ms → 0.8 at 640 × 480).
+const uint normalize_group_size = 64u;
 
 // NormalizeConfig (src/vulkan/push_constants.hpp mirrors it).
 struct NormalizeParams {

@@ -7,7 +7,7 @@
 #include "normalize.glsl"
 #include "special_functions.glsl"
 
-layout(local_size_x = 256) in;
+layout(local_size_x = normalize_group_size) in;
 layout(push_constant) uniform Params {
     uint saliency, out_plane;
     uint n_previous, alpha, beta;  // the beliefs

@@ -10,10 +10,10 @@ namespace saccade::vulkan {
 namespace {
 
 constexpr uint32_t tile = 16;              // 2-D passes: 16 × 16 workgroups
-constexpr uint32_t reduction_group = 256;  // 1-D passes
-// channels_max's grid: lavapipe pays about 8 µs per workgroup for the barriers of its
-// reduction, so 64 workgroups cost 0.3 ms more than 16 on 640 × 480.
-constexpr uint32_t max_reduction_groups = 16;
+constexpr uint32_t channels_group = 256;   // channels: a quad of pixels per invocation
+// channels_max: `group_size` of shaders/channels_max.comp, and at most this many workgroups, as
+// lavapipe pays for each one's reduction: its barriers switch between the group's SIMD batches.
+constexpr uint32_t channels_max_group = 64, max_channels_max_groups = 16;
 constexpr uint32_t gabor_run = 4;         // gabor_rows and gabor_columns: `run` of shaders/gabor.glsl
 // pyr_down and channels_pyr_down: an invocation's block of outputs (shaders/pyr_down.glsl), and
 // workgroups of 8 × 8, so that level 1 of 640 × 480 is 10 workgroups for two threads, not 5.
@@ -148,12 +148,12 @@ void VulkanEngine::record() {
     // centre is at level 0 (its time then includes that of pyr_down to level 1).
     const auto pixels = static_cast<uint32_t>(input.area());
     r.dispatch(Kernel::channels_max, ChannelsMaxParams{l.frame, pixels},
-               std::min(groups(pixels, reduction_group), max_reduction_groups));
+               std::min(groups(pixels, channels_max_group), max_channels_max_groups));
     r.pass_barrier();
     const float threshold = config_.channels.intensity_threshold;
     if (l.level0_on_device) {
         r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], pixels, threshold},
-                   groups(groups(pixels, 4), reduction_group));
+                   groups(groups(pixels, 4), channels_group));
     } else {
         const cv::Size size = l.sizes[1];
         r.dispatch(Kernel::channels_pyr_down, ChannelsPyrDownParams{l.frame, l.pyramid[1], extent(input), extent(size), threshold},
