@@ -1,6 +1,6 @@
 // Shared by every pass shader: the one storage buffer (the arena) that holds every plane of a
 // frame, addressed in 32-bit words; offsets come from the push constants and the feature table.
-// Every plane is float32 except the frame's BGR8 bytes and the header words.
+// Every plane is float32 except the frame's BGRX words and the header words.
 // The arena is bound four times (src/vulkan/kernels.hpp): storage buffers for writing, texel
 // buffers for reading, each of words and of vec4s (four words at a time, at word offsets that are
 // multiples of 4). Mesa 22.3's lavapipe loads and stores a storage buffer one invocation at a

@@ -9,7 +9,8 @@ vec4 source(uint pixel);
 // the block reads is filtered along x once, and the column filter slides over the last five, so
 // that a source pixel is read, or made by channels_pyr_down, 1.4 times instead of 1.9 with 4 × 4
 // blocks. On lavapipe, 4 × 32 took channels_pyr_down and pyr_down 0.4 ms less than 4 × 4 at
-// 640 × 480, and 4 × 64 no less than 4 × 32. The rows are named variables, not arrays.
+// 640 × 480, and 4 × 64 no less than 4 × 32. The rows are named variables, not arrays, and so
+// block_width is 4 by the fields of Row and Columns.
 const int block_width = 4, block_height = 32;
 
 // A source row filtered along x, at the block's four output columns.
@@ -58,9 +59,8 @@ void pyr_down_block(ivec2 p0, ivec2 ss, ivec2 ds, uint dst) {
     int y = 2 * p0.y - 2;
     Row r0 = filter_row(y, ss, c), r1 = filter_row(y + 1, ss, c), r2 = filter_row(y + 2, ss, c), r3 = filter_row(y + 3, ss, c),
         r4 = filter_row(y + 4, ss, c);
-    for (int oy = 0; oy < block_height; ++oy) {
+    for (int oy = 0; oy < block_height; ++oy) {  // the caller and the loop's end keep p inside ds
         const ivec2 p = p0 + ivec2(0, oy);
-        if (p.y >= ds.y) return;
         store_output(r0.o0, r1.o0, r2.o0, r3.o0, r4.o0, p, ds, dst);
         store_output(r0.o1, r1.o1, r2.o1, r3.o1, r4.o1, p + ivec2(1, 0), ds, dst);
         store_output(r0.o2, r1.o2, r2.o2, r3.o2, r4.o2, p + ivec2(2, 0), ds, dst);

@@ -159,7 +159,9 @@ void Arena::release() {
 }
 
 void Arena::write_bgrx8(uint32_t offset, const cv::Mat& bgr) const {
-    cv::Mat frame(bgr.size(), CV_8UC4, host_ + offset);  // the arena's words: cvtColor writes there
+    // The arena's words, which cvtColor writes as long as the type it makes is CV_8UC4.
+    if (bgr.type() != CV_8UC3) throw Error("internal: the Vulkan frame upload takes BGR8 images only");
+    cv::Mat frame(bgr.size(), CV_8UC4, host_ + offset);
     cv::cvtColor(bgr, frame, cv::COLOR_BGR2BGRA);
 }
 

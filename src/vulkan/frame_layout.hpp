@@ -1,12 +1,12 @@
 #pragma once
 // Where every plane of a frame lives in the arena, in 32-bit words: computed once per frame size.
 // The order groups what crosses to the host: first what is uploaded every frame (the header, the
-// feature table, the Gabor taps, the BGR8 frame), last what is downloaded (Ī, C̄, Ō, S, LS,
+// feature table, the Gabor taps, the BGRX frame), last what is downloaded (Ī, C̄, Ō, S, LS,
 // then the raw feature maps, downloaded only with keep_features). Pyramid levels that no centre
 // or surround is at are only there to make the next level: level 0, the largest, is not on the
 // device at all unless a centre is at level 0, and the planes written after the first centre
 // level is made lie over the level before it (PlaneReuse::dead_planes). For 1920×1080 with the
-// default configuration that is 26 MiB instead of 66.
+// default configuration that is 28.6 MiB; it was 66 with every level and no reuse.
 #include <cstdint>
 #include <vector>
 
@@ -19,9 +19,10 @@ namespace saccade::vulkan {
 
 // Mirrored by shaders/common.glsl.
 inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;  // a multiple of 4
-inline constexpr uint32_t entry_words = 8;
+inline constexpr uint32_t entry_words = 8;  // whole vec4s: across_scale_sum reads an entry as two
 // The normalize pass writes the map's N(·) = ((v − lo)·scale)·factor into the last three fields.
 enum EntryField : uint32_t { entry_raw, entry_width, entry_height, entry_level, entry_lo, entry_scale, entry_factor };
+static_assert(entry_words % 4 == 0 && entry_lo == 4, "shaders/across_scale_sum.comp reads an entry as two vec4s");
 // Per group of four θ and per tap offset j: row cos, row sin, column cos, column sin, column DC
 // (a vec4 each, one θ per lane), then the envelope g(j) (shaders/gabor.glsl).
 inline constexpr uint32_t gabor_tap_words = 24;
@@ -48,7 +49,7 @@ struct FrameLayout {
     uint32_t feature_table = 0;  // entry_words per feature map
     int orientation_groups = 0;  // θ in fours: the Gabor pass works on vec4s
     uint32_t gabor_taps = 0;     // the separable taps, as shaders/gabor.glsl reads them
-    uint32_t frame = 0;          // BGR8, a word per pixel
+    uint32_t frame = 0;          // BGRX8, a word per pixel
     uint32_t upload_end = 0;
 
     uint32_t n_previous = 0, alpha = 0, beta = 0;  // the surprise beliefs, kept from frame to frame

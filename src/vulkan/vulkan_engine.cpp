@@ -21,6 +21,12 @@ constexpr uint32_t pyr_down_block_width = 4, pyr_down_block_height = 32, pyr_dow
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
+// The workgroups of pyr_down and channels_pyr_down for a level of this size.
+glm::uvec2 pyr_down_grid(cv::Size size) {
+    return {groups(groups(static_cast<uint32_t>(size.width), pyr_down_block_width), pyr_down_tile),
+            groups(groups(static_cast<uint32_t>(size.height), pyr_down_block_height), pyr_down_tile)};
+}
+
 NormalizeParams normalize_params(const NormalizeConfig& config) {
     return {config.M, config.local_max_threshold, config.flat_range};
 }
@@ -156,9 +162,9 @@ void VulkanEngine::record() {
                    groups(groups(pixels, 4), channels_group));
     } else {
         const cv::Size size = l.sizes[1];
+        const glm::uvec2 grid = pyr_down_grid(size);
         r.dispatch(Kernel::channels_pyr_down, ChannelsPyrDownParams{l.frame, l.pyramid[1], extent(input), extent(size), threshold},
-                   groups(groups(size.width, pyr_down_block_width), pyr_down_tile),
-                   groups(groups(size.height, pyr_down_block_height), pyr_down_tile));
+                   grid.x, grid.y);
     }
     r.pass_barrier();
 
@@ -167,9 +173,9 @@ void VulkanEngine::record() {
     // 2. pyr_down, level by level from the first that channels did not make.
     for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
+        const glm::uvec2 grid = pyr_down_grid(size);
         r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
-                   groups(groups(size.width, pyr_down_block_width), pyr_down_tile),
-                   groups(groups(size.height, pyr_down_block_height), pyr_down_tile));
+                   grid.x, grid.y);
         r.pass_barrier();
     }
 
