@@ -42,8 +42,8 @@ const uint taps_per_offset = 24u;  // words
 
 // The outputs that one invocation makes along the filter's axis (gabor_run in
 // src/vulkan/vulkan_engine.cpp), so that they share the taps, which lavapipe fetches per
-// invocation. Their sums are four named variables, t0 … t3, not an array: lavapipe made the pass
-// slower, not faster, with arrays, even indexed by constants.
+// invocation. Their sums are four named variables, t0 … t3, not an array: with arrays indexed
+// in a loop inside the loop over the taps, lavapipe made the pass twice as slow, not faster.
 const int run = 4;
 const uint tap_row_cos = 0u, tap_row_sin = 4u, tap_col_cos = 8u, tap_col_sin = 12u, tap_col_dc = 16u,
            tap_envelope = 20u;  // the envelope in .x: the same for every θ
