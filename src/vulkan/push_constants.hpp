@@ -43,7 +43,7 @@ static_assert(offsetof(ChannelsPyrDownParams, dst_size) == 16 && offsetof(Channe
 
 inline constexpr uint32_t gabor_levels_per_dispatch = 7;  // shaders/gabor.glsl
 
-struct GaborParams {  // shaders/gabor.glsl: both stages of gabor, for up to 7 levels
+struct GaborParams {  // shaders/gabor.glsl: both stages of gabor, for up to gabor_levels_per_dispatch levels
     uint32_t taps;
     int32_t radius;
     uint32_t groups, levels;
