@@ -44,6 +44,9 @@ target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic -Wno-missin
 add_library(saccade_run STATIC
   cli_support.cpp
   input_file.cpp
+  map_files.cpp
+  map_writer.cpp
+  fixation_data.cpp
   frame_source.cpp
   run_outputs.cpp
   run_session.cpp
@@ -58,6 +61,7 @@ add_executable(saccade_cli
   run_command.cpp
   demo_command.cpp
   saliency_command.cpp
+  eval_command.cpp
   devices_command.cpp
   heatmap.cpp
   fovea_outputs.cpp

@@ -2,18 +2,21 @@
 
 #include <unistd.h>
 
+#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
 #include <opencv2/core/utils/logger.hpp>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "saccade/error.hpp"
 
 namespace saccade::cli {
 
-ProgressLine::ProgressLine(std::string name, long total, bool quiet)
-    : name_(std::move(name)), total_(total), enabled_(!quiet && isatty(STDERR_FILENO)) {}
+ProgressLine::ProgressLine(std::string name, long total, bool quiet, std::string unit)
+    : name_(std::move(name)), unit_(std::move(unit)), total_(total), enabled_(!quiet && isatty(STDERR_FILENO)) {}
 
 ProgressLine::~ProgressLine() {
     if (shown_) std::fputc('\n', stderr);
@@ -21,10 +24,19 @@ ProgressLine::~ProgressLine() {
 
 void ProgressLine::show(long done, const std::string& extra) {
     if (!enabled_) return;
-    if (total_ > 0)
-        std::fprintf(stderr, "\r%s: frame %ld/%ld %s\033[K", name_.c_str(), done, total_, extra.c_str());
-    else
-        std::fprintf(stderr, "\r%s: frame %ld %s\033[K", name_.c_str(), done, extra.c_str());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rate = seconds > 0 ? done / seconds : 0;
+    std::string line = name_ + ": " + unit_ + " " + std::to_string(done);
+    if (total_ > 0) line += "/" + std::to_string(total_);
+    if (rate > 0) {
+        line += fmt::format(", {:.1f}/s", rate);
+        if (total_ > done) {
+            const long eta = std::lround((total_ - done) / rate);
+            line += fmt::format(", ETA {}:{:02d}", eta / 60, eta % 60);
+        }
+    }
+    if (!extra.empty()) line += " " + extra;
+    std::fprintf(stderr, "\r%s\033[K", line.c_str());
     std::fflush(stderr);
     shown_ = true;
 }
@@ -66,6 +78,18 @@ void add_backend_options(CLI::App& command, BackendOptions& options) {
         ->check(at_least(0));
 }
 
+void add_postprocess_options(CLI::App& command, Postprocess& steps, const std::string& what) {
+    command.add_option("--blur", steps.blur, "blur " + what + ": a Gaussian of sigma S x the image width (0 <= S <= 1)")
+        ->type_name("S")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    command.add_option("--center-bias", steps.center_bias,
+                       "mix " + what + " with a centred Gaussian: (1 - W) map/max + W G (0 <= W <= 1); off unless asked")
+        ->type_name("W")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+}
+
 void NoticeLine::show(const std::string& notice) {
     if (notice == shown_) return;
     shown_ = notice;
@@ -79,6 +103,12 @@ Config load_itti_config(const std::string& file, const std::string& command) {
         throw Error(file + ": model " + to_string(config.model) + ": `saccade " + command +
                     "` works on the Itti model's maps (S, LS, conspicuity); model itti expected");
     return config;
+}
+
+std::string one_line(std::string message) {
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    std::ranges::replace(message, '\n', ' ');
+    return message;
 }
 
 std::filesystem::path output_path(const std::filesystem::path& folder, const std::string& name) {

@@ -1,6 +1,7 @@
 #pragma once
 // What the subcommands of the program share: the progress line, opening videos quietly, option
 // validators.
+#include <chrono>
 #include <filesystem>
 #include <string>
 
@@ -9,14 +10,16 @@
 
 #include "saccade/config.hpp"
 #include "saccade/pipeline.hpp"
+#include "saccade/postprocess.hpp"
 
 namespace saccade::cli {
 
-// "name: frame 120/795 …" on stderr, rewritten in place; only on a terminal, where a person
-// waits for a long run (in a log file it would be clutter), and not when silenced.
+// "name: frame 120/795, 31.2/s, ETA 0:21 …" on stderr, rewritten in place; only on a terminal,
+// where a person waits for a long run (in a log file it would be clutter), and not when silenced.
+// The rate counts from the line's construction; the ETA needs a known total.
 class ProgressLine {
 public:
-    ProgressLine(std::string name, long total, bool quiet = false);
+    ProgressLine(std::string name, long total, bool quiet = false, std::string unit = "frame");
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
     // Ends the line, so that what follows (an error message, the shell prompt) starts on a new one.
@@ -24,10 +27,11 @@ public:
     void show(long done, const std::string& extra = {});
 
 private:
-    std::string name_;
+    std::string name_, unit_;
     long total_;
     bool enabled_;
     bool shown_ = false;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 // OpenCV logs every backend that fails to open the file (GStreamer, image sequences, ...): for a
@@ -51,6 +55,9 @@ struct BackendOptions {
     PipelineOptions pipeline_options() const { return {.device = device}; }
 };
 void add_backend_options(CLI::App& command, BackendOptions& options);
+// --blur S and --center-bias W (saccade/postprocess.hpp) for `what` they apply to.
+void add_postprocess_options(CLI::App& command, Postprocess& steps, const std::string& what);
+
 // Says a pipeline's notice (why `auto` runs on the CPU) on stderr in one line, each time it
 // changes: at the start when no Vulkan device works, mid-run when the device is lost.
 class NoticeLine {
@@ -60,6 +67,9 @@ public:
 private:
     std::string shown_;
 };
+
+// Some messages (OpenCV's among them) span lines; the convention is one line per error.
+std::string one_line(std::string message);
 
 // folder / name for a file or folder the program writes, refused (saccade::Error) when the name
 // would leave the folder (empty, ".", "..", a path separator: a name made from an input's

@@ -6,7 +6,6 @@
 #include <opencv2/imgproc.hpp>
 
 namespace saccade::cli {
-namespace {
 
 cv::Mat to_bgr8(const cv::Mat& image) {
     cv::Mat image8;
@@ -19,6 +18,8 @@ cv::Mat to_bgr8(const cv::Mat& image) {
     }
     return bgr;
 }
+
+namespace {
 
 cv::Mat colour_map(const cv::Mat& saliency, cv::Size size) {
     double peak = 0;

@@ -7,6 +7,9 @@
 
 namespace saccade::cli {
 
+// An image as the pipeline accepts it (8- or 16-bit grey, BGR or BGRA) as 8-bit BGR.
+cv::Mat to_bgr8(const cv::Mat& image);
+
 // The saliency map over the image it comes from, for people to look at: upsampled to the image,
 // colour-mapped (JET, scaled to its own peak) and blended half and half with the image, with the
 // fixations drawn as circles numbered in the order they are attended. Returns 8-bit BGR.

@@ -101,6 +101,18 @@ bool has_image_extension(const fs::path& path) {
     return std::ranges::find(extensions, lower_case(path.extension().string())) != extensions.end();
 }
 
+std::vector<fs::path> files_in(const fs::path& folder, const std::function<bool(const fs::path&)>& keep) {
+    std::error_code error;
+    if (!fs::is_directory(folder, error)) throw Error(folder.string() + ": no such folder");
+    std::vector<fs::path> files;
+    for (const fs::directory_entry& entry : fs::directory_iterator(folder, error))
+        if (!entry.path().filename().string().starts_with('.') && entry.is_regular_file() && keep(entry.path()))
+            files.push_back(entry.path());
+    if (error) throw Error(folder.string() + ": cannot be listed: " + error.message());
+    std::ranges::sort(files);
+    return files;
+}
+
 void check_input_file(const fs::path& path) {
     std::error_code error;
     const fs::file_status status = fs::status(path, error);

@@ -1,6 +1,8 @@
 #pragma once
 // The checks the `saccade` program makes on an input file before the library sees its frames.
 #include <filesystem>
+#include <functional>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -8,6 +10,11 @@ namespace saccade::cli {
 
 // Whether the extension names an image format OpenCV reads; any other file is tried as a video.
 bool has_image_extension(const std::filesystem::path& path);
+
+// The regular files of a folder that `keep` accepts, sorted by name; hidden files (".name") are
+// left out. Throws saccade::Error when the folder cannot be listed.
+std::vector<std::filesystem::path> files_in(const std::filesystem::path& folder,
+                                            const std::function<bool(const std::filesystem::path&)>& keep);
 
 // Throws saccade::Error unless `path` is an existing, non-empty, readable regular file.
 void check_input_file(const std::filesystem::path& path);

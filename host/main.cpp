@@ -12,6 +12,8 @@
 #include "bench_command.hpp"
 #include "demo_command.hpp"
 #include "devices_command.hpp"
+#include "cli_support.hpp"
+#include "eval_command.hpp"
 #include "run_command.hpp"
 #include "saliency_command.hpp"
 
@@ -26,13 +28,6 @@ void log_to_stderr() {
     spdlog::set_default_logger(logger);
 }
 
-// Some messages (OpenCV's among them) span lines; the convention is one line per error.
-std::string one_line(std::string message) {
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-    std::ranges::replace(message, '\n', ' ');
-    return message;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -40,8 +35,9 @@ int main(int argc, char** argv) {
     CLI::App app{"saccade: where a camera looks next (Itti-Koch saliency and Bayesian local surprise)."};
     app.require_subcommand(1);
     // A bad option is one line too, as every other error (CLI11 would add "Run with --help ...").
-    app.failure_message([](const CLI::App*, const CLI::Error& error) { return "saccade: " + one_line(error.what()) + "\n"; });
+    app.failure_message([](const CLI::App*, const CLI::Error& error) { return "saccade: " + saccade::cli::one_line(error.what()) + "\n"; });
     saccade::cli::add_saliency_command(app);
+    saccade::cli::add_eval_command(app);
     saccade::cli::add_run_command(app);
     saccade::cli::add_demo_command(app);
     saccade::cli::add_devices_command(app);
@@ -51,7 +47,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& error) {
         return app.exit(error) == 0 ? 0 : failure_status;  // --help is a ParseError with status 0
     } catch (const std::exception& error) {
-        std::cerr << "saccade: " << one_line(error.what()) << '\n';
+        std::cerr << "saccade: " << saccade::cli::one_line(error.what()) << '\n';
         return failure_status;
     }
     return 0;

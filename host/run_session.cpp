@@ -45,7 +45,6 @@ private:
         const long total = options_.max_frames > 0 && (source_.declared_frames() <= 0 || options_.max_frames < source_.declared_frames())
                                ? options_.max_frames : source_.declared_frames();
         ProgressLine progress(std::filesystem::path(options_.input).filename().string(), total, options_.quiet);
-        const auto started = std::chrono::steady_clock::now();
         cv::Mat frame;
         for (long i = 0; options_.max_frames == 0 || i < options_.max_frames; ++i) {
             auto t = std::chrono::steady_clock::now();
@@ -59,8 +58,7 @@ private:
             record.ms["decode"] = decode_ms;
             note_progress(decision, context);
             outputs_.add(record, frame);
-            const double fps = (i + 1) / (milliseconds_since(started) / 1000.0);
-            progress.show(i + 1, fmt::format("{:.1f} fps {}", fps, to_string(decision.state)));
+            progress.show(i + 1, to_string(decision.state));
         }
         stopped_early_ = options_.max_frames > 0 && source_.frames_read() >= options_.max_frames;
     }

@@ -1,10 +1,8 @@
 #include "saliency_command.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/saliency.hpp>
 #include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
 
@@ -22,6 +21,7 @@
 #include "fovea_outputs.hpp"
 #include "heatmap.hpp"
 #include "input_file.hpp"
+#include "map_writer.hpp"
 #include "saccade/saccade.hpp"
 
 namespace saccade::cli {
@@ -39,6 +39,16 @@ struct SaliencyOptions {
     std::string config_file;
     int fixations = 5;
     int every = 1;
+    bool flat = false;
+    std::string size;  // "input" or "map"; empty: input with --flat, else map
+    std::string format = "tiff";
+    Postprocess steps;
+    std::string peer;  // "spectral_residual": OpenCV's map instead of saccade's
+    bool quiet = false;
+
+    MapOutputOptions outputs() const {
+        return {.flat = flat, .input_size = size.empty() ? flat : size == "input", .format = parse_map_format(format), .steps = steps};
+    }
 };
 
 struct SurprisePeak {
@@ -54,11 +64,15 @@ SurprisePeak find_surprise_peak(const Maps& maps) {
     return peak;
 }
 
+Json describe_fixations(const std::vector<Fixation>& fixations) {
+    Json list = Json::array();
+    for (const Fixation& fixation : fixations)
+        list.push_back({{"x", fixation.position.x}, {"y", fixation.position.y}, {"value", fixation.value}});
+    return list;
+}
+
 Json describe_frame(const std::string& input, long frame, const Maps& maps, const std::vector<Fixation>& fixations,
                     const std::optional<SurprisePeak>& peak) {
-    Json fixation_list = Json::array();
-    for (const Fixation& fixation : fixations)
-        fixation_list.push_back({{"x", fixation.position.x}, {"y", fixation.position.y}, {"value", fixation.value}});
     Json surprise_peak;  // null without a previous frame
     if (peak) surprise_peak = {{"x", peak->position.x}, {"y", peak->position.y}, {"bits", peak->bits}};
     return {{"input", input},
@@ -67,39 +81,31 @@ Json describe_frame(const std::string& input, long frame, const Maps& maps, cons
             {"height", maps.input_size.height},
             {"map_width", maps.saliency.cols},
             {"map_height", maps.saliency.rows},
-            {"fixations", fixation_list},
+            {"fixations", describe_fixations(fixations)},
             {"surprise_peak", surprise_peak}};
 }
 
 // Flushed line by line, so that a program reading the output sees each frame as it is done.
 void print(const Json& record) { std::cout << record.dump() << std::endl; }
 
-fs::path make_output_folder(const fs::path& out, const fs::path& input) {
-    const fs::path folder = output_path(out, input.stem().string());
-    std::error_code error;
-    fs::create_directories(folder, error);
-    if (error) throw Error("cannot create the output folder " + folder.string() + ": " + error.message());
-    return folder;
-}
-
 void write_image(const fs::path& file, const cv::Mat& image) {
     if (!cv::imwrite(file.string(), image)) throw Error("cannot write " + file.string());
 }
 
-fs::path frame_file(const fs::path& folder, long frame, const std::string& map_name) {
-    return output_path(folder, fmt::format("frame_{:06d}_{}.tiff", frame, map_name));
-}
-
 // --config FILE, or the defaults; --right is for the goncalves model's disparity, one a input.
-Config load_saliency_config(const SaliencyOptions& options) {
+Config load_saliency_config(const SaliencyOptions& options, std::size_t inputs, std::size_t rights) {
     const Config config = options.config_file.empty() ? Config{} : load_config(options.config_file);
-    if (options.rights.empty()) return config;
+    if (!options.peer.empty() && options.peer != "spectral_residual")
+        throw Error("--peer " + options.peer + " is unknown: spectral_residual expected");
+    if (config.model == Model::goncalves && options.size == "input" && !options.flat)
+        throw Error("--size input: model goncalves's salience is a stack of fovea levels, not a map over the image; "
+                    "--flat writes it over the image");
+    if (rights == 0) return config;
     if (config.model != Model::goncalves)
         throw Error("--right: a stereo pair's right image is for model goncalves (its disparity D); the model is " +
                     to_string(config.model));
-    if (options.rights.size() != options.inputs.size())
-        throw Error(fmt::format("--right names {} files for {} inputs: one right image or video per input expected",
-                                options.rights.size(), options.inputs.size()));
+    if (rights != inputs)
+        throw Error(fmt::format("--right names {} files for {} inputs: one right image or video per input expected", rights, inputs));
     return config;
 }
 
@@ -138,31 +144,57 @@ private:
     cv::VideoCapture left_, right_;
 };
 
+// The inputs as given, each folder replaced by the images in it, in name order.
+std::vector<std::string> expand_folders(const std::vector<std::string>& inputs) {
+    std::vector<std::string> files;
+    for (const std::string& input : inputs) {
+        std::error_code error;
+        if (!fs::is_directory(input, error)) {
+            files.push_back(input);
+            continue;
+        }
+        const std::vector<fs::path> images = files_in(input, has_image_extension);
+        if (images.empty()) throw Error(input + ": the folder holds no image (by extension)");
+        for (const fs::path& image : images) files.push_back(image.string());
+    }
+    return files;
+}
+
 class SaliencyRun {
 public:
-    explicit SaliencyRun(const SaliencyOptions& options)
-        : options_(options), config_(load_saliency_config(options)),
+    SaliencyRun(const SaliencyOptions& options, const Config& config)
+        : options_(options), config_(config), writer_(options.out, options.outputs()),
           pipeline_(config_, options.backend.parsed(), options.backend.pipeline_options()), attention_(config_.goncalves),
           weights_(config_.goncalves.profiles[config_.goncalves.profile]) {
         notice_.show(pipeline_.notice());
     }
 
-    void process(const std::string& input, const std::string& right) {
+    // quiet: no progress line of the video's frames (a batch shows its own).
+    void process(const std::string& input, const std::string& right, bool quiet) {
         try {
             check_input_file(input);
+            writer_.begin(input);
             if (has_image_extension(input)) process_image(input, right);
-            else process_video(input, right);
+            else process_video(input, right, quiet);
         } catch (const Error& error) {
-            throw Error(input + ": " + error.what());
+            throw_named(input, error);
         }
     }
 
 private:
-    std::vector<Fixation> fixate(const Maps& maps) const {
-        return attend(maps.saliency, maps.input_size, options_.fixations, config_.fixations);
+    // The error again, naming the input; a lost device stays a DeviceLost, which ends a batch.
+    [[noreturn]] static void throw_named(const std::string& input, const Error& error) {
+        const std::string message = input + ": " + error.what();
+        if (dynamic_cast<const DeviceLost*>(&error)) throw DeviceLost(message);
+        throw Error(message);
+    }
+
+    std::vector<Fixation> fixate(const cv::Mat& map, cv::Size input_size) const {
+        return attend(map, input_size, options_.fixations, config_.fixations);
     }
 
     bool goncalves() const { return config_.model == Model::goncalves; }
+    bool peer() const { return !options_.peer.empty(); }
 
     // The goncalves model's inputs: the fovea where attention left it, the right image if any.
     const Maps& process_fovea(const cv::Mat& image, const cv::Mat& right) {
@@ -171,24 +203,51 @@ private:
         return pipeline_.process(image, inputs);
     }
 
+    // OpenCV's spectral residual map (Hou & Zhang 2007) at the input's size.
+    cv::Mat peer_map(const cv::Mat& image) {
+        cv::Mat map;
+        if (!spectral_residual_->computeSaliency(to_bgr8(image), map)) throw Error("OpenCV's spectral residual failed");
+        return map;
+    }
+
     void process_image(const std::string& input, const std::string& right) {
         const cv::Mat image = read_image(input);
         pipeline_.reset();  // images are independent of each other
         attention_.reset();
+        if (peer()) return process_peer_image(input, image);
         if (goncalves()) {
             const cv::Mat right_image = right.empty() ? cv::Mat() : read_right(right, [&] { return read_image(right); });
-            process_fovea_image(input, image, right_image);
-            return;
+            return process_fovea_image(input, image, right_image);
         }
         const Maps& maps = pipeline_.process(image);
-        const std::vector<Fixation> fixations = fixate(maps);
+        const std::vector<Fixation> fixations = fixate(maps.saliency, maps.input_size);
         notice_.show(pipeline_.notice());
-        const fs::path folder = make_output_folder(options_.out, input);
-        write_image(output_path(folder, "saliency.tiff"), maps.saliency);
+        const auto to_input = [&](const cv::Mat& map) { return to_input_size(map, maps); };
+        writer_.main_map("saliency", -1, maps.saliency, to_input);
         for (int f = 0; f < feature_count; ++f)
-            write_image(output_path(folder, "conspicuity_" + to_string(Feature(f)) + ".tiff"), maps.conspicuity[f]);
-        write_image(output_path(folder, "heatmap.png"), render_heatmap(image, maps.saliency, fixations));
+            writer_.other_map("conspicuity_" + to_string(Feature(f)), -1, maps.conspicuity[f], to_input);
+        write_heatmap(image, maps.saliency, fixations);
         print(describe_frame(input, 0, maps, fixations, std::nullopt));
+    }
+
+    void write_heatmap(const cv::Mat& image, const cv::Mat& map, const std::vector<Fixation>& fixations) const {
+        if (!options_.flat) write_image(output_path(writer_.folder(), "heatmap.png"), render_heatmap(image, map, fixations));
+    }
+
+    static cv::Mat unchanged(const cv::Mat& map) { return map; }
+
+    void process_peer_image(const std::string& input, const cv::Mat& image) {
+        const cv::Mat map = peer_map(image);
+        const std::vector<Fixation> fixations = fixate(map, image.size());
+        writer_.main_map("saliency", -1, map, unchanged);
+        write_heatmap(image, map, fixations);
+        print(describe_peer_frame(input, 0, map, fixations));
+    }
+
+    Json describe_peer_frame(const std::string& input, long frame, const cv::Mat& map, const std::vector<Fixation>& fixations) const {
+        return {{"input", input},         {"frame", frame},       {"width", map.cols},
+                {"height", map.rows},     {"map_width", map.cols}, {"map_height", map.rows},
+                {"peer", options_.peer}, {"fixations", describe_fixations(fixations)}};
     }
 
     // The maps of the fovea at the image centre; then --fixations shifts of attention over the
@@ -196,8 +255,7 @@ private:
     void process_fovea_image(const std::string& input, const cv::Mat& image, const cv::Mat& right) {
         const Maps& maps = process_fovea(image, right);
         notice_.show(pipeline_.notice());
-        const fs::path folder = make_output_folder(options_.out, input);
-        write_fovea_maps(maps.fovea, [&](const std::string& name) { return output_path(folder, name + ".tiff"); });
+        write_fovea_maps(maps.fovea, -1);
         // S less its minimum: E and T add a constant to every cell not yet visited, which would
         // leave the colours of the heat map (0 … peak) with little range.
         double low = 0;
@@ -206,15 +264,16 @@ private:
         std::vector<FoveaFixation> fixations;
         for (int k = 0; k < options_.fixations; ++k)
             fixations.push_back(attention_.attend(k == 0 ? maps.fovea : process_fovea(image, right).fovea));
-        write_image(output_path(folder, "heatmap.png"), render_heatmap(image, picture, as_fixations(fixations)));
+        write_heatmap(image, picture, as_fixations(fixations));
         print(describe_fovea_frame(input, 0, maps, fixations));
     }
 
-    // S, and D where a right image came: the float stacks of the fovea.
-    template <class Path>
-    void write_fovea_maps(const FoveaMaps& f, const Path& path) const {
-        write_image(path("salience"), f.S);
-        if (!f.I2_right.empty()) write_image(path("disparity"), f.D);
+    // S, and D where a right image came: the float stacks of the fovea; with --flat, S over the
+    // image (each level's cells over its window, the finer over the coarser).
+    void write_fovea_maps(const FoveaMaps& f, long frame) const {
+        if (options_.flat) return writer_.main_map("salience", frame, fovea_picture(f, f.S), unchanged);
+        writer_.main_map("salience", frame, f.S, unchanged);
+        if (!f.I2_right.empty()) writer_.other_map("disparity", frame, f.D, unchanged);
     }
 
     Json describe_fovea_frame(const std::string& input, long frame, const Maps& maps, const std::vector<FoveaFixation>& fixations) const {
@@ -226,37 +285,41 @@ private:
                 {"levels", config_.goncalves.levels},
                 {"size", config_.goncalves.size},
                 {"stereo", !maps.fovea.I2_right.empty()},
-                {"fixations", describe_fixations(fixations)}};
+                {"fixations", cli::describe_fixations(fixations)}};
     }
 
     // All frames go through the pipeline, as one sequence, so that surprise (and the goncalves
     // model's motion) compares each frame with the one before; --every only thins out the files
     // written.
-    void process_video(const std::string& input, const std::string& right) {
+    void process_video(const std::string& input, const std::string& right, bool quiet) {
         StereoVideo video(input, right);
         const long declared_frames = video.declared_frames();
         if (declared_frames <= 0)
             spdlog::warn("{}: the container declares no frame count, so a truncated video goes unnoticed", input);
-        const fs::path folder = make_output_folder(options_.out, input);
         pipeline_.reset();
         attention_.reset();
-        ProgressLine progress(fs::path(input).filename().string(), declared_frames);
+        ProgressLine progress(fs::path(input).filename().string(), declared_frames, quiet);
         long frame = 0;
         for (cv::Mat image, right_image; video.read(image, right_image, frame); ++frame) {
             const bool write = frame % options_.every == 0;
-            if (goncalves()) {
+            if (peer()) {
+                const cv::Mat map = peer_map(image);
+                if (write) writer_.main_map("saliency", frame, map, unchanged);
+                print(describe_peer_frame(input, frame, map, fixate(map, image.size())));
+            } else if (goncalves()) {
                 // One shift of attention a frame: the next frame's fovea is centred on this one's region of interest.
                 const Maps& maps = process_fovea(image, right_image);
-                if (write) write_fovea_maps(maps.fovea, [&](const std::string& name) { return frame_file(folder, frame, name); });
+                if (write) write_fovea_maps(maps.fovea, frame);
                 print(describe_fovea_frame(input, frame, maps, {attention_.attend(maps.fovea)}));
             } else {
                 const Maps& maps = pipeline_.process(image);
                 if (write) {
-                    write_image(frame_file(folder, frame, "saliency"), maps.saliency);
-                    write_image(frame_file(folder, frame, "surprise"), maps.surprise);
+                    const auto to_input = [&](const cv::Mat& map) { return to_input_size(map, maps); };
+                    writer_.main_map("saliency", frame, maps.saliency, to_input);
+                    writer_.other_map("surprise", frame, maps.surprise, to_input);
                 }
                 const auto peak = frame == 0 ? std::nullopt : std::optional(find_surprise_peak(maps));
-                print(describe_frame(input, frame, maps, fixate(maps), peak));
+                print(describe_frame(input, frame, maps, fixate(maps.saliency, maps.input_size), peak));
             }
             notice_.show(pipeline_.notice());
             progress.show(frame + 1);
@@ -269,16 +332,39 @@ private:
 
     const SaliencyOptions& options_;
     Config config_;
+    MapWriter writer_;
     Pipeline pipeline_;
     FoveaAttention attention_;  // model goncalves
     TaskWeights weights_;       // model goncalves: the profile goncalves.profile
+    cv::Ptr<cv::saliency::StaticSaliencySpectralResidual> spectral_residual_ = cv::saliency::StaticSaliencySpectralResidual::create();
     NoticeLine notice_;
 };
 
+// One input fails alone: its error goes to stderr as it is met and the others go on; the run
+// fails at the end. A lost device ends the run (every input after it would fail the same way).
 void run_saliency(const SaliencyOptions& options) {
-    SaliencyRun run(options);
-    for (std::size_t i = 0; i < options.inputs.size(); ++i)
-        run.process(options.inputs[i], options.rights.empty() ? std::string() : options.rights[i]);
+    const std::vector<std::string> inputs = expand_folders(options.inputs), rights = expand_folders(options.rights);
+    SaliencyRun run(options, load_saliency_config(options, inputs.size(), rights.size()));
+    const auto right_of = [&](std::size_t i) { return rights.empty() ? std::string() : rights[i]; };
+    if (inputs.size() == 1) return run.process(inputs.front(), right_of(0), options.quiet);
+    ProgressLine progress("saliency", static_cast<long>(inputs.size()), options.quiet, "input");
+    std::vector<std::string> failed;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        try {
+            run.process(inputs[i], right_of(i), true);
+        } catch (const DeviceLost&) {
+            throw;
+        } catch (const Error& error) {
+            spdlog::error("{}", one_line(error.what()));
+            failed.push_back(inputs[i]);
+        }
+        progress.show(static_cast<long>(i) + 1);
+    }
+    if (failed.empty()) return;
+    std::string names = failed.front();
+    for (std::size_t i = 1; i < std::min<std::size_t>(failed.size(), 5); ++i) names += ", " + failed[i];
+    if (failed.size() > 5) names += ", …";
+    throw Error(fmt::format("{} of {} inputs failed ({}); the others' maps are written", failed.size(), inputs.size(), names));
 }
 
 }  // namespace
@@ -290,18 +376,24 @@ void add_saliency_command(CLI::App& app) {
     command->footer(
         "An image's files go to DIR/<stem>/: saliency.tiff, conspicuity_{intensity,color,orientation}.tiff "
         "(float32, at the map level) and heatmap.png (the saliency map over the image, fixations numbered). "
-        "A video is one sequence; its files go to DIR/<stem>/frame_NNNNNN_{saliency,surprise}.tiff.\n"
+        "A video is one sequence; its files go to DIR/<stem>/frame_NNNNNN_{saliency,surprise}.tiff. A folder as INPUT "
+        "is every image in it, in name order.\n"
+        "For benchmarks, --flat writes one map per input, DIR/<stem>.<ext> (a video's DIR/<stem>_NNNNNN.<ext>), and "
+        "nothing else, at the input's size unless --size map; --format chooses tiff or npy (float32) or png (8-bit, "
+        "scaled to the map's maximum); --blur and --center-bias post-process the saliency map (docs/evaluation.md).\n"
         "Each image or frame prints one JSON line on stdout: input, frame (from 0), width, height, map_width, "
         "map_height, fixations [{x, y, value}] and surprise_peak {x, y, bits} (null for an image and a video's "
-        "first frame); positions in input pixels.\n"
+        "first frame); positions in input pixels. --peer spectral_residual writes OpenCV's spectral residual map "
+        "(at the input's size) instead of saccade's, for a comparison in the same run.\n"
         "With model goncalves (--config) the fovea's maps instead: an image's salience.tiff (S, float32, the "
-        "levels' size x size cells stacked, level 0 on top), disparity.tiff (D, with --right) and heatmap.png (S "
-        "less its minimum, each level over its window); a video's frame_NNNNNN_{salience,disparity}.tiff. Its JSON line has "
-        "model, levels, size, stereo and fixations [{x, y, value, level}]: the regions of interest, --fixations "
-        "shifts of attention over an image, one a video frame (the fovea follows them).\n"
-        "An error stops at the input that has it, with one line on stderr and exit status 2; what was written "
-        "for earlier inputs stays.");
-    command->add_option("INPUT", options->inputs, "image or video files, processed in order; images independently")
+        "levels' size x size cells stacked, level 0 on top; with --flat S over the image), disparity.tiff (D, with "
+        "--right) and heatmap.png (S less its minimum, each level over its window); a video's "
+        "frame_NNNNNN_{salience,disparity}.tiff. Its JSON line has model, levels, size, stereo and fixations "
+        "[{x, y, value, level}]: the regions of interest, --fixations shifts of attention over an image, one a video "
+        "frame (the fovea follows them).\n"
+        "A single input that fails is one line on stderr and exit status 2. Of several, each that fails is reported "
+        "on stderr as it is met, the others are still written, and the exit status is 2 at the end.");
+    command->add_option("INPUT", options->inputs, "image or video files, or folders of images, processed in order; images independently")
         ->required();
     command->add_option("--out", options->out, "the folder to write the maps into (created if missing)")
         ->type_name("DIR")
@@ -323,6 +415,18 @@ void add_saliency_command(CLI::App& app) {
         ->type_name("N")
         ->check(at_least(1))
         ->capture_default_str();
+    command->add_flag("--flat", options->flat, "one map per input at DIR/<stem>.<ext> and nothing else");
+    command->add_option("--size", options->size, "the maps' size: input or map (default: input with --flat, else map)")
+        ->type_name("input|map")
+        ->check(CLI::IsMember({"input", "map"}));
+    command->add_option("--format", options->format, "the maps' file format: tiff, png or npy")
+        ->type_name("FORMAT")
+        ->check(CLI::IsMember({"tiff", "png", "npy"}))
+        ->capture_default_str();
+    add_postprocess_options(*command, options->steps, "the saliency map");
+    command->add_option("--peer", options->peer, "write a peer's map instead of saccade's: spectral_residual (OpenCV)")
+        ->type_name("NAME");
+    command->add_flag("--quiet", options->quiet, "no progress line on stderr");
     command->callback([options] { run_saliency(*options); });
 }
 

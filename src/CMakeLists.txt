@@ -26,6 +26,8 @@ add_library(saccade SHARED
   yaml_fields.cpp
   maps.cpp
   attend.cpp
+  postprocess.cpp
+  fixation_metrics.cpp
   frame_input.cpp
   pipeline.cpp
   pipeline_batch.cpp

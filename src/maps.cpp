@@ -19,4 +19,9 @@ cv::Point2f Maps::to_input(cv::Point map_pixel) const {
     return {map_pixel.x * scale, map_pixel.y * scale};
 }
 
+cv::Point2f Maps::to_map(cv::Point2f input_point) const {
+    const float scale = std::ldexp(1.0f, -map_level);
+    return {input_point.x * scale, input_point.y * scale};
+}
+
 }  // namespace saccade

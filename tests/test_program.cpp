@@ -240,13 +240,14 @@ TEST_F(ProgramTest, ReportsATruncatedVideoAfterWritingTheFramesBeforeTheBreak) {
     }
 }
 
-TEST_F(ProgramTest, StopsAtTheFirstBadInputKeepingEarlierOutputs) {
+TEST_F(ProgramTest, ReportsABadInputAmongSeveralAndWritesTheOthers) {
     const fs::path good = saccade::test::data_file("fruits.jpg");
     const ProgramResult result = saliency({good, temp("missing.png"), saccade::test::data_file("smarties.png")});
-    expect_failure(result, "missing.png");
-    EXPECT_EQ(result.records().size(), 1u);
+    expect_failure(result, "1 of 3 inputs failed");
+    EXPECT_NE(result.err.find("missing.png: no such file"), std::string::npos) << result.err;
+    EXPECT_EQ(result.records().size(), 2u);
     EXPECT_TRUE(fs::exists(out() / "fruits" / "saliency.tiff"));
-    EXPECT_FALSE(fs::exists(out() / "smarties"));
+    EXPECT_TRUE(fs::exists(out() / "smarties" / "saliency.tiff"));
 }
 
 TEST_F(ProgramTest, RefusesAnUnknownOption) {
@@ -266,7 +267,8 @@ TEST_F(ProgramTest, HelpNamesTheSubcommands) {
 TEST_F(ProgramTest, SaliencyHelpExplainsEveryOption) {
     const ProgramResult result = run("saliency --help");
     EXPECT_EQ(result.status, 0) << result.err;
-    for (const char* option : {"INPUT", "--out", "--backend", "--device", "--config", "--right", "--fixations", "--every"})
+    for (const char* option : {"INPUT", "--out", "--backend", "--device", "--config", "--right", "--fixations", "--every",
+                               "--flat", "--size", "--format", "--blur", "--center-bias", "--peer", "--quiet"})
         EXPECT_NE(result.out.find(option), std::string::npos) << option << " in:\n" << result.out;
 }
 

@@ -50,6 +50,8 @@ struct Maps {
     const cv::Mat& operator[](Feature f) const { return conspicuity[static_cast<int>(f)]; }
     // Where a map pixel lies in input pixel coordinates: pixel i of level l is the frame's i·2^l.
     cv::Point2f to_input(cv::Point map_pixel) const;
+    // The inverse: where an input point lies in map pixel coordinates (fractional).
+    cv::Point2f to_map(cv::Point2f input_point) const;
 };
 
 }  // namespace saccade

@@ -4,6 +4,8 @@
 #include "saccade/config.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/error.hpp"
+#include "saccade/fixation_metrics.hpp"
 #include "saccade/fovea.hpp"
 #include "saccade/maps.hpp"
 #include "saccade/pipeline.hpp"
+#include "saccade/postprocess.hpp"
