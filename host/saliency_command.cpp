@@ -220,7 +220,7 @@ private:
             return process_fovea_image(input, image, right_image);
         }
         const Maps& maps = pipeline_.process(image);
-        const std::vector<Fixation> fixations = fixate(maps.saliency, maps.input_size);
+        const std::vector<Fixation> fixations = attend(maps, maps.saliency, options_.fixations, config_.fixations);
         notice_.show(pipeline_.notice());
         const auto to_input = [&](const cv::Mat& map) { return to_input_size(map, maps); };
         writer_.main_map("saliency", -1, maps.saliency, to_input);
@@ -319,7 +319,7 @@ private:
                     writer_.other_map("surprise", frame, maps.surprise, to_input);
                 }
                 const auto peak = frame == 0 ? std::nullopt : std::optional(find_surprise_peak(maps));
-                print(describe_frame(input, frame, maps, fixate(maps.saliency, maps.input_size), peak));
+                print(describe_frame(input, frame, maps, attend(maps, maps.saliency, options_.fixations, config_.fixations), peak));
             }
             notice_.show(pipeline_.notice());
             progress.show(frame + 1);

@@ -11,13 +11,15 @@ layout(push_constant) uniform Params {
     uint out_plane;
     uvec2 size;
     NormalizeParams normalize;
+    uint scratch;  // iterative: two planes of the map level
 } pc;
 
 void main() {
     const uint n = pc.size.x * pc.size.y;
     for (uint theta = 0u; theta < pc.orientations; ++theta) {
         const uint plane = pc.orientation_sums + theta * n;
-        normalize_map(plane, plane, pc.size.x, pc.size.y, pc.normalize);
+        if (pc.normalize.iterative != 0u) normalize_iterative_map(plane, pc.size.x, pc.size.y, pc.normalize, pc.scratch);
+        else normalize_map(plane, plane, pc.size.x, pc.size.y, pc.normalize);
     }
     for (uint i = gl_LocalInvocationIndex; i < n; i += normalize_group_size) {
         precise float sum = 0.0;

@@ -20,7 +20,22 @@ const uint primed_word = 1u;   // 1 when a previous frame's beliefs exist
 // normalize pass writes the map's N(·) into the last three.
 const uint entry_words = 8u;
 const uint entry_raw = 0u, entry_width = 1u, entry_height = 2u, entry_level = 3u, entry_lo = 4u, entry_scale = 5u,
-           entry_factor = 6u;
+           entry_factor = 6u, entry_chain = 7u;
+
+// The maps' size at `level` of a frame of `frame` pixels: the pixels of the level inside the
+// frame, ⌈frame / 2^level⌉ (src/feature_maps.hpp).
+uvec2 map_size_at(uvec2 frame, int level) { return ((frame - 1u) >> uint(level)) + 1u; }
+
+// Plane `level` of a feature map's chain (src/vulkan/frame_layout.hpp, EntryField): the chain's
+// planes from min(c + 1, map level) on, one after the other on whole vec4s.
+uint chain_plane(uint chain, int center, int level, int map_level, uvec2 frame) {
+    uint at = chain;
+    for (int l = min(center + 1, map_level); l < level; ++l) {
+        const uvec2 size = map_size_at(frame, l);
+        at += (size.x * size.y + 3u) / 4u * 4u;
+    }
+    return at;
+}
 
 // N(·) of a map as an affine map of its values: N(v) = ((v − lo)·scale)·factor, in
 // src/cpu/normalize.cpp's order of operations; all three are 0 for a flat map.

@@ -10,6 +10,7 @@ struct NormalizeParams {
     float M;
     float local_max_threshold;
     float flat_range;
+    uint iterative;  // normalize.method iterative: its IterativeBlock's word offset; 0: maxima
 };
 
 shared float reduce_a[normalize_group_size];
@@ -138,4 +139,80 @@ void normalize_map(uint src, uint dst, uint width, uint height, NormalizeParams 
     const Normalisation N = normalisation(src, width, height, params);
     for (uint i = gl_LocalInvocationIndex; i < width * height; i += normalize_group_size) st(dst + i, apply(N, ld(src + i)));
     sync_arena();
+}
+
+// The iterative N(·)'s parameters, which the host writes once per frame size
+// (src/vulkan/frame_layout.hpp: IterativeField).
+struct IterativeBlock {
+    uint iterations;
+    float c_ex2, c_inh2, C_inh;  // c_ex², c_inh², C_inh
+    int excitation_reach, inhibition_reach;
+    uint excitation_taps, inhibition_taps;
+};
+
+IterativeBlock iterative_block(uint block) {
+    const uvec4 a = ldu4(block), b = ldu4(block + 4u);
+    return IterativeBlock(a.x, uintBitsToFloat(a.y), uintBitsToFloat(a.z), uintBitsToFloat(a.w), int(b.x), int(b.y), b.z, b.w);
+}
+
+// Σ g·v over the taps inside 0 … n − 1 of the line through `first` with `stride` between
+// pixels, over Σ g of those taps: src/cpu/normalize_iterative.cpp's clean_filter, in its order.
+float clean_filter(uint taps, int reach, uint first, uint stride, int at, int n) {
+    precise float sum = 0.0;
+    precise float weight = 0.0;
+    for (int j = -reach; j <= reach; ++j) {
+        const int i = at + j;
+        if (i < 0 || i >= n) continue;
+        const float g = ld(taps + uint(abs(j)));
+        sum += g * ld_coherent(first + uint(i) * stride);
+        weight += g;
+    }
+    precise float v = sum / weight;
+    return v;
+}
+
+// The iterative N(·) of src/cpu/normalize_iterative.cpp of the map at `map`, in place, by the
+// whole workgroup: scaled to [0, M], then `iterations` times M ← max(M + c_ex²·G_ex ∗ M −
+// c_inh²·G_inh ∗ M − C_inh·max(M), 0). `scratch`: two planes of the map's size (the map filtered
+// along its rows by each Gaussian). Reads what this dispatch wrote, so through ld_coherent.
+void normalize_iterative_map(uint map, uint width, uint height, NormalizeParams params, uint scratch) {
+    const uint n = width * height, l = gl_LocalInvocationIndex;
+    float lo = 1.0 / 0.0, hi = -1.0 / 0.0;
+    for (uint i = l; i < n; i += normalize_group_size) {
+        const float v = ld_coherent(map + i);
+        lo = min(lo, v);
+        hi = max(hi, v);
+    }
+    const vec2 range = reduce_min_max(lo, hi);
+    const bool is_flat = !(range.y > range.x) || range.y - range.x < params.flat_range;
+    const float scale = is_flat ? 0.0 : params.M / (range.y - range.x);
+    for (uint i = l; i < n; i += normalize_group_size) {
+        precise float v = (ld_coherent(map + i) - range.x) * scale;
+        st(map + i, is_flat ? 0.0 : v);
+    }
+    sync_arena();
+    if (is_flat) return;  // uniform over the group
+    const IterativeBlock b = iterative_block(params.iterative);
+    const uint rows_ex = scratch, rows_inh = scratch + (n + 3u) / 4u * 4u;
+    const int w = int(width), h = int(height);
+    for (uint iteration = 0u; iteration < b.iterations; ++iteration) {
+        float peak = -1.0 / 0.0;
+        for (uint i = l; i < n; i += normalize_group_size) peak = max(peak, ld_coherent(map + i));
+        precise float inhibition_of_all = b.C_inh * reduce_min_max(peak, peak).y;
+        for (uint i = l; i < n; i += normalize_group_size) {
+            const int x = int(i) % w, y = int(i) / w;
+            const uint row = map + uint(y * w);
+            st(rows_ex + i, clean_filter(b.excitation_taps, b.excitation_reach, row, 1u, x, w));
+            st(rows_inh + i, clean_filter(b.inhibition_taps, b.inhibition_reach, row, 1u, x, w));
+        }
+        sync_arena();
+        for (uint i = l; i < n; i += normalize_group_size) {
+            const int x = int(i) % w, y = int(i) / w;
+            const float ex = clean_filter(b.excitation_taps, b.excitation_reach, rows_ex + uint(x), width, y, h);
+            const float inh = clean_filter(b.inhibition_taps, b.inhibition_reach, rows_inh + uint(x), width, y, h);
+            precise float v = ld_coherent(map + i) + b.c_ex2 * ex - b.c_inh2 * inh - inhibition_of_all;
+            st(map + i, max(v, 0.0));
+        }
+        sync_arena();
+    }
 }

@@ -37,6 +37,7 @@ add_library(saccade SHARED
   cpu/interpolate.cpp
   cpu/center_surround.cpp
   cpu/normalize.cpp
+  cpu/normalize_iterative.cpp
   cpu/across_scale_sum.cpp
   cpu/saliency.cpp
   cpu/surprise.cpp

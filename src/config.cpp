@@ -36,6 +36,10 @@ constexpr std::array<std::pair<std::string_view, Profile>, 4> profile_names{{
     {"reach", Profile::reach},
     {"avoid", Profile::avoid},
 }};
+constexpr std::array<std::pair<std::string_view, NormalizeMethod>, 2> method_names{{
+    {"maxima", NormalizeMethod::maxima},
+    {"iterative", NormalizeMethod::iterative},
+}};
 constexpr std::array<std::pair<std::string_view, SurpriseFormula>, 2> formula_names{{
     {"exact", SurpriseFormula::exact},
     {"as_printed", SurpriseFormula::as_printed},
@@ -50,6 +54,7 @@ constexpr std::array<std::pair<std::string_view, SurpriseMemory>, 2> memory_name
 // Found by argument-dependent lookup from yaml::field, so in the namespace of the enums.
 void read(const yaml::Value& value, Model& out) { yaml::read_enum(value, model_names, out); }
 void read(const yaml::Value& value, Profile& out) { yaml::read_enum(value, profile_names, out); }
+void read(const yaml::Value& value, NormalizeMethod& out) { yaml::read_enum(value, method_names, out); }
 void read(const yaml::Value& value, SurpriseFormula& out) { yaml::read_enum(value, formula_names, out); }
 void read(const yaml::Value& value, SurpriseMemory& out) { yaml::read_enum(value, memory_names, out); }
 
@@ -98,6 +103,18 @@ void validate_gabor(const GaborConfig& g, const Checker& check) {
                "0 < sigma <= size (" + format(g.size) + ")");
     // A period under 2 pixels is above the Nyquist limit of the level.
     check("gabor.wavelength", g.wavelength, g.wavelength >= 2, "wavelength >= 2");
+}
+
+// The iterative N(·): a positive count, σ as fractions of the map (the inhibitory one the wider),
+// non-negative strengths.
+void validate_iterative(const NormalizeConfig& n, const Checker& check) {
+    check("normalize.iterations", n.iterations, 1 <= n.iterations && n.iterations <= 100, "1 <= iterations <= 100");
+    check("normalize.sigma_ex", n.sigma_ex, 0 < n.sigma_ex && n.sigma_ex <= 1, "0 < sigma_ex <= 1");
+    check("normalize.sigma_inh", n.sigma_inh, n.sigma_ex < n.sigma_inh && n.sigma_inh <= 1,
+          "sigma_ex (" + format(n.sigma_ex) + ") < sigma_inh <= 1");
+    check("normalize.c_ex", n.c_ex, 0 <= n.c_ex && n.c_ex <= 10, "0 <= c_ex <= 10");
+    check("normalize.c_inh", n.c_inh, 0 <= n.c_inh && n.c_inh <= 10, "0 <= c_inh <= 10");
+    check("normalize.C_inh", n.C_inh, 0 <= n.C_inh && n.C_inh < 1, "0 <= C_inh < 1");
 }
 
 void validate_weights(const WeightsConfig& w, const Checker& check) {
@@ -150,6 +167,8 @@ void validate_at(const Config& config, const std::string& where) {
                "0 <= local_max_threshold < 1");
     const float flat = config.normalize.flat_range;
     check("normalize.flat_range", flat, 0 <= flat && flat < 1, "0 <= flat_range < 1");
+    validate_iterative(config.normalize, check);
+    check("saliency.blur", config.saliency.blur, 0 <= config.saliency.blur && config.saliency.blur <= 1, "0 <= blur <= 1");
     validate_weights(config.weights, check);
     validate_surprise(config.surprise, check);
     const float radius = config.fixations.ior_radius;
@@ -198,7 +217,8 @@ const std::vector<yaml::Field<Config>>& sections() {
         section<Config, FeatureMapsConfig>("feature_maps",
                                            {field<FeatureMapsConfig>("centers", [](auto& c) -> auto& { return c.centers; }),
                                             field<FeatureMapsConfig>("deltas", [](auto& c) -> auto& { return c.deltas; }),
-                                            field<FeatureMapsConfig>("map_level", [](auto& c) -> auto& { return c.map_level; })},
+                                            field<FeatureMapsConfig>("map_level", [](auto& c) -> auto& { return c.map_level; }),
+                                            field<FeatureMapsConfig>("adapt", [](auto& c) -> auto& { return c.adapt; })},
                                            [](Config& c) -> auto& { return c.feature_maps; }),
         section<Config, GaborConfig>("gabor",
                                      {field<GaborConfig>("orientations", [](auto& c) -> auto& { return c.orientations; }),
@@ -207,10 +227,19 @@ const std::vector<yaml::Field<Config>>& sections() {
                                       field<GaborConfig>("wavelength", [](auto& c) -> auto& { return c.wavelength; })},
                                      [](Config& c) -> auto& { return c.gabor; }),
         section<Config, NormalizeConfig>("normalize",
-                                         {field<NormalizeConfig>("M", [](auto& c) -> auto& { return c.M; }),
+                                         {field<NormalizeConfig>("method", [](auto& c) -> auto& { return c.method; }),
+                                          field<NormalizeConfig>("M", [](auto& c) -> auto& { return c.M; }),
                                           field<NormalizeConfig>("local_max_threshold", [](auto& c) -> auto& { return c.local_max_threshold; }),
-                                          field<NormalizeConfig>("flat_range", [](auto& c) -> auto& { return c.flat_range; })},
+                                          field<NormalizeConfig>("flat_range", [](auto& c) -> auto& { return c.flat_range; }),
+                                          field<NormalizeConfig>("iterations", [](auto& c) -> auto& { return c.iterations; }),
+                                          field<NormalizeConfig>("sigma_ex", [](auto& c) -> auto& { return c.sigma_ex; }),
+                                          field<NormalizeConfig>("sigma_inh", [](auto& c) -> auto& { return c.sigma_inh; }),
+                                          field<NormalizeConfig>("c_ex", [](auto& c) -> auto& { return c.c_ex; }),
+                                          field<NormalizeConfig>("c_inh", [](auto& c) -> auto& { return c.c_inh; }),
+                                          field<NormalizeConfig>("C_inh", [](auto& c) -> auto& { return c.C_inh; })},
                                          [](Config& c) -> auto& { return c.normalize; }),
+        section<Config, SaliencyConfig>("saliency", {field<SaliencyConfig>("blur", [](auto& c) -> auto& { return c.blur; })},
+                                        [](Config& c) -> auto& { return c.saliency; }),
         section<Config, WeightsConfig>("weights",
                                        {field<WeightsConfig>("intensity", [](auto& c) -> auto& { return c.intensity; }),
                                         field<WeightsConfig>("color", [](auto& c) -> auto& { return c.color; }),
@@ -233,6 +262,10 @@ Config read_document(const YAML::Node& root, const std::string& where) {
     Config config;
     std::set<std::string> seen;
     yaml::read_mapping(root, "", sections(), where, seen, config);
+    // Scales the file names are the scales it wants, unless it asks for adapt itself.
+    const bool names_scales = seen.contains("feature_maps.centers") || seen.contains("feature_maps.deltas") ||
+                              seen.contains("feature_maps.map_level");
+    if (names_scales && !seen.contains("feature_maps.adapt")) config.feature_maps.adapt = false;
     // Keep B at the fixed point 1/(1−ξ) of β ← ξβ + 1 for the ξ the file chose.
     if (seen.contains("surprise.xi") && !seen.contains("surprise.B"))
         config.surprise.B = 1.0f / (1.0f - config.surprise.xi);
@@ -247,7 +280,50 @@ int Config::levels() const {
     return std::ranges::max(feature_maps.centers) + std::ranges::max(feature_maps.deltas) + 1;
 }
 
-int Config::min_frame_side() const { return model == Model::goncalves ? goncalves.size : 1 << (levels() - 1); }
+namespace {
+
+// How many octaves lower feature_maps.adapt may take the scales: every centre and the map level
+// stay ≥ 0.
+int most_octaves_down(const FeatureMapsConfig& f) {
+    return f.adapt ? std::min(std::ranges::min(f.centers), f.map_level) : 0;
+}
+
+std::string join(const std::vector<int>& values) { return yaml::format(values); }
+
+}  // namespace
+
+int Config::min_frame_side() const {
+    if (model == Model::goncalves) return goncalves.size;
+    return 1 << (levels() - 1 - most_octaves_down(feature_maps));
+}
+
+Config Config::for_frame(int width, int height) const {
+    const int side = std::min(width, height);
+    if (model == Model::goncalves || side >= 1 << (levels() - 1)) {
+        Config fitted = *this;
+        fitted.feature_maps.adapt = false;
+        return fitted;
+    }
+    const FeatureMapsConfig& f = feature_maps;
+    const std::string frame = std::to_string(width) + "×" + std::to_string(height);
+    if (!f.adapt)
+        throw Error("frame " + frame + " is smaller than the " + std::to_string(1 << (levels() - 1)) +
+                    " pixels a side that feature_maps.centers " + join(f.centers) + " and deltas " + join(f.deltas) +
+                    " need (pyramid levels 0…" + std::to_string(levels() - 1) +
+                    "): lower them, or set feature_maps.adapt: true to take them an octave lower for each halving of the frame");
+    if (side < min_frame_side())
+        throw Error("frame " + frame + " is smaller than the " + std::to_string(min_frame_side()) +
+                    " pixels a side that the lowest octave of feature_maps.centers " + join(f.centers) + " and deltas " +
+                    join(f.deltas) + " needs: a frame needs at least " + std::to_string(min_frame_side()) +
+                    " pixels a side, or lower feature_maps.deltas");
+    int octaves = 0;
+    while (side < 1 << (levels() - 1 - octaves)) ++octaves;
+    Config fitted = *this;
+    for (int& c : fitted.feature_maps.centers) c -= octaves;
+    fitted.feature_maps.map_level -= octaves;
+    fitted.feature_maps.adapt = false;
+    return fitted;
+}
 
 int GoncalvesConfig::radius() const { return static_cast<int>(std::ceil(4.0f * sigma)); }
 
@@ -288,6 +364,7 @@ Profile parse_profile(const std::string& name) {
     throw Error("unknown task profile '" + name + "': monitor, search, reach or avoid expected");
 }
 
+std::string to_string(NormalizeMethod method) { return yaml::name_of(method_names, method); }
 std::string to_string(SurpriseFormula formula) { return yaml::name_of(formula_names, formula); }
 std::string to_string(SurpriseMemory memory) { return yaml::name_of(memory_names, memory); }
 

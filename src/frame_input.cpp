@@ -21,14 +21,14 @@ std::string describe(const cv::Mat& frame) {
 
 void check_size(const cv::Mat& frame, const Config& config) {
     if (frame.empty()) throw Error("frame is empty");
+    if (config.model == Model::itti) {
+        config.for_frame(frame.cols, frame.rows);  // names the keys to change for a frame too small
+        return;
+    }
     const int side = config.min_frame_side();
-    if ((frame.cols < side || frame.rows < side) && config.model == Model::goncalves)
+    if (frame.cols < side || frame.rows < side)
         throw Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + " is smaller than the " +
                     std::to_string(side) + "×" + std::to_string(side) + " cells of a fovea level (goncalves.size)");
-    if (frame.cols < side || frame.rows < side)
-        throw Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) +
-                    " is smaller than the " + std::to_string(side) + "×" + std::to_string(side) +
-                    " minimum that a pyramid of levels 0…" + std::to_string(config.levels() - 1) + " needs");
 }
 
 // Refused before anything is allocated: with the kernel's overcommit a too large allocation

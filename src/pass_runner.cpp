@@ -13,7 +13,8 @@ using Compute = std::function<void(const cv::Mat& input, cv::Mat& out)>;
 }  // namespace
 
 PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
-    : config_(config), bgr_(bgr), engine_(config, PipelineOptions{.keep_features = true}, vulkan::PlaneReuse::none),
+    : config_(config.for_frame(bgr.cols, bgr.rows)), bgr_(bgr),
+      engine_(config, PipelineOptions{.keep_features = true}, vulkan::PlaneReuse::none),
       kernels_(cpu::make_gabor_kernels(config.gabor)) {
     engine_.process(bgr_);
     engine_.download_all();
@@ -24,7 +25,15 @@ PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
         if (level > 0 || l.level0_on_device) cv::cvtColor(quads(l.pyramid[level], level), bgr, cv::COLOR_BGRA2BGR);
         pyramid_.push_back(bgr);
     }
-    for (int k = 0; k < l.feature_count; ++k) normalised_.push_back(normalised(k));
+    // The maps at the map level that N(·) works on: the Vulkan planes, except where the iterative
+    // N(·) changed them in place; there the CPU's reduction of the Vulkan feature maps.
+    for (int k = 0; k < l.feature_count; ++k) {
+        cv::Mat reduced = map_plane(l.at_map(k)), scratch;
+        if (config_.normalize.method == NormalizeMethod::iterative)
+            cpu::to_map_level(feature(k), center_of(k), l.map_level, l.map_sizes, reduced, scratch);
+        reduced_.push_back(reduced);
+        normalised_.push_back(normalised(k));
+    }
 
     if (l.level0_on_device)
         add(Pass::channels, "level 0", pyramid_[0], bgr_,
@@ -33,11 +42,11 @@ PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
         add(Pass::channels, "level 1, with pyr_down", pyramid_[1], bgr_,
             [this, level0 = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
                 cpu::channels(in, config_.channels, level0);
-                cpu::pyr_down(level0, out);
+                cpu::pyr_down(level0, layout().sizes[1], out);
             });
     for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level)
         add(Pass::pyr_down, "level " + std::to_string(level), pyramid_[level], pyramid_[level - 1],
-            [](const cv::Mat& in, cv::Mat& out) { cpu::pyr_down(in, out); });
+            [size = l.sizes[level]](const cv::Mat& in, cv::Mat& out) { cpu::pyr_down(in, size, out); });
     for (int level = l.first_gabor_level; level < levels; ++level)
         for (int theta = 0; theta < l.orientations; ++theta)
             add(Pass::gabor, "θ " + std::to_string(theta) + " at level " + std::to_string(level), gabor(level, theta),
@@ -50,53 +59,63 @@ PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
         const int ch = k / pairs;
         const std::string what = "feature map " + std::to_string(k) + " (" + feature_map_name(ch, l.orientations) + " " +
                                  std::to_string(c) + "-" + std::to_string(s) + ")";
-        const cv::Mat center = ch < 3 ? channel(c, ch) : gabor(c, ch - 3);
-        const cv::Mat surround = ch < 3 ? channel(s, ch) : gabor(s, ch - 3);
-        add(Pass::center_surround, what, plane(l.features[k], c), center,
-            [surround, up = s - c, scratch = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
-                cpu::center_surround(in, surround, up, out, scratch);
+        const bool colour = ch < colour_channels;
+        const int plane = colour ? colour_features[ch].plane : 0;
+        const Contrast contrast = colour ? colour_features[ch].contrast : orientation_contrast;
+        const cv::Mat center = colour ? channel(c, plane) : gabor(c, ch - colour_channels);
+        const cv::Mat surround = colour ? channel(s, plane) : gabor(s, ch - colour_channels);
+        add(Pass::center_surround, what, feature(k), center,
+            [surround, up = s - c, size = l.map_sizes[c], contrast, difference = cv::Mat(), scratch = cv::Mat()](
+                const cv::Mat& in, cv::Mat& out) mutable {
+                cpu::center_surround(in, surround, up, size, difference, scratch);
+                cpu::contrast(difference, 0, contrast, out);
             });
-        add(Pass::normalize, what, normalised_[k], plane(l.features[k], c),
-            [this](const cv::Mat& in, cv::Mat& out) { cpu::normalize(in, config_.normalize, out); });
+        if (config_.normalize.method == NormalizeMethod::maxima)  // the iterative N(·) overwrote the device's
+            add(Pass::center_surround, what + " at the map level", reduced_[k], feature(k),
+                [this, c, scratch = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
+                    cpu::to_map_level(in, c, layout().map_level, layout().map_sizes, out, scratch);
+                });
+        add(Pass::normalize, what, normalised_[k], feature(k),
+            [this, k](const cv::Mat& in, cv::Mat& out) { cpu::normalize(in, reduced_[k], config_.normalize, out); });
     }
     add_across_scale_sums();
-    const uint32_t n = l.plane_words(l.map_level);
+    const uint32_t n = static_cast<uint32_t>(l.map_words(l.map_level));
     const std::array<cv::Mat, 3> conspicuity{map_plane(l.conspicuity), map_plane(l.conspicuity + n),
                                              map_plane(l.conspicuity + 2 * n)};
     add(Pass::saliency, "S", map_plane(l.saliency), conspicuity[0],
         [this, conspicuity, scratch = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
-            cpu::saliency(conspicuity, config_.weights, config_.normalize, out, scratch);
+            cpu::saliency(conspicuity, config_.weights, config_.normalize, config_.saliency.blur, out, scratch);
         });
     add(Pass::surprise, "LS", map_plane(l.surprise), map_plane(l.saliency),
         [this](const cv::Mat& in, cv::Mat& out) { cpu::surprise(in, config_.surprise, beliefs_, out); });
 }
 
-// Ī = ⊕ N(I), C̄ = ⊕ [N(RG) + N(BY)], Ō = Σ_θ N(⊕ N(O_θ)), each from the Vulkan N(·) maps.
+// Ī = ⊕ N(I), C̄ = ⊕ [N(RG+) + N(RG−) + N(BY+) + N(BY−)], Ō = Σ_θ N(⊕ N(O_θ)), each from the
+// Vulkan N(·) maps.
 void PassRunner::add_across_scale_sums() {
     const vulkan::FrameLayout& l = layout();
     const int pairs = static_cast<int>(l.pairs.size());
     const auto maps = [&](int first, int count) {
-        std::vector<cpu::LevelMap> range;
-        for (int k = first; k < first + count; ++k) range.push_back({&normalised_[k], center_of(k)});
+        std::vector<const cv::Mat*> range;
+        for (int k = first; k < first + count; ++k) range.push_back(&normalised_[k]);
         return range;
     };
-    const auto sum = [this](std::vector<cpu::LevelMap> inputs) -> Compute {
-        return [this, inputs, scratch = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
-            cpu::across_scale_sum(inputs, layout().map_level, layout().map_size(), out, scratch);
-        };
+    const auto sum = [](std::vector<const cv::Mat*> inputs) -> Compute {
+        return [inputs](const cv::Mat&, cv::Mat& out) { cpu::across_scale_sum(inputs, out); };
     };
-    const uint32_t n = l.plane_words(l.map_level);
+    const uint32_t n = static_cast<uint32_t>(l.map_words(l.map_level));
     add(Pass::across_scale_sum, "Ī", map_plane(l.conspicuity), normalised_[0], sum(maps(0, pairs)));
-    add(Pass::across_scale_sum, "C̄", map_plane(l.conspicuity + n), normalised_[pairs], sum(maps(pairs, 2 * pairs)));
-    std::vector<std::vector<cpu::LevelMap>> orientations;
-    for (int theta = 0; theta < l.orientations; ++theta) orientations.push_back(maps((3 + theta) * pairs, pairs));
-    add(Pass::across_scale_sum, "Ō", map_plane(l.conspicuity + 2 * n), normalised_[3 * pairs],
-        [this, orientations, one = cv::Mat(), scratch = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
+    add(Pass::across_scale_sum, "C̄", map_plane(l.conspicuity + n), normalised_[pairs],
+        sum(maps(pairs, (colour_channels - 1) * pairs)));
+    std::vector<std::vector<const cv::Mat*>> orientations;
+    for (int theta = 0; theta < l.orientations; ++theta) orientations.push_back(maps((colour_channels + theta) * pairs, pairs));
+    add(Pass::across_scale_sum, "Ō", map_plane(l.conspicuity + 2 * n), normalised_[colour_channels * pairs],
+        [this, orientations, one = cv::Mat()](const cv::Mat&, cv::Mat& out) mutable {
             out.create(layout().map_size(), CV_32F);
             out.setTo(0);
             for (const auto& inputs : orientations) {
-                cpu::across_scale_sum(inputs, layout().map_level, layout().map_size(), one, scratch);
-                cpu::normalize(one, config_.normalize, one);
+                cpu::across_scale_sum(inputs, one);
+                cpu::normalize(one, one, config_.normalize, one);
                 out += one;
             }
         });
@@ -134,11 +153,13 @@ cv::Mat PassRunner::gabor(int level, int theta) const {
     return out;
 }
 
+cv::Mat PassRunner::feature(int k) const { return engine_.plane(layout().features[k], layout().map_sizes[center_of(k)]); }
+
 cv::Mat PassRunner::normalised(int k) const {
     const cv::Mat entry = engine_.plane(layout().feature_table + k * vulkan::entry_words, {vulkan::entry_words, 1});
     const float lo = entry.at<float>(vulkan::entry_lo), scale = entry.at<float>(vulkan::entry_scale),
                 factor = entry.at<float>(vulkan::entry_factor);
-    cv::Mat out = plane(layout().features[k], center_of(k)).clone();
+    cv::Mat out = map_plane(layout().at_map(k)).clone();
     out.forEach<float>([&](float& v, const int*) { v = ((v - lo) * scale) * factor; });
     return out;
 }

@@ -54,11 +54,14 @@ public:
     const cv::Mat& pyramid(int level) const { return pyramid_[level]; }
     cv::Mat channel(int level, int c) const;
     cv::Mat gabor(int level, int theta) const;
-    // N(·) of feature map k as the device applies it: ((v − lo)·scale)·factor, with the
-    // coefficients that its normalize pass left in the map's feature-table entry.
+    // Feature map k at its centre level, as the device made it.
+    cv::Mat feature(int k) const;
+    // N(·) of feature map k at the map level as the device applies it: ((v − lo)·scale)·factor
+    // of its plane at the map level, with the coefficients that its normalize pass left in the
+    // map's feature-table entry.
     cv::Mat normalised(int k) const;
     int center_of(int k) const { return layout().pairs[k % layout().pairs.size()].center; }
-    cv::Mat map_plane(uint32_t offset) const { return plane(offset, layout().map_level); }
+    cv::Mat map_plane(uint32_t offset) const { return engine_.plane(offset, layout().map_size()); }
 
 private:
     struct Stage {
@@ -75,7 +78,8 @@ private:
     cv::Mat bgr_;
     vulkan::VulkanEngine engine_;
     std::vector<cv::Mat> pyramid_;
-    std::vector<cv::Mat> normalised_;  // never resized once filled: across_scale_sum's LevelMaps point at them
+    std::vector<cv::Mat> reduced_;     // each feature map at the map level, before N(·)
+    std::vector<cv::Mat> normalised_;  // never resized once filled: across_scale_sum's inputs point at them
     cpu::GaborKernels kernels_;
     cpu::SurpriseState beliefs_;
     std::array<Stage, itti_passes.size()> passes_;

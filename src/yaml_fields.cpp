@@ -72,6 +72,11 @@ void Value::expected(std::string_view what) const {
     throw Error(position(where, node) + ": " + key + ": expected " + std::string(what) + ", got " + describe(node));
 }
 
+void read(const Value& value, bool& out) {
+    if (!value.node.IsScalar() || (value.node.Scalar() != "true" && value.node.Scalar() != "false")) value.expected("true or false");
+    out = value.node.Scalar() == "true";
+}
+
 void read(const Value& value, int& out) {
     if (!value.node.IsScalar() || !YAML::convert<int>::decode(value.node, out)) value.expected("an integer");
 }

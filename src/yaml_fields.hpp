@@ -58,6 +58,7 @@ struct Value {
     [[noreturn]] void expected(std::string_view what) const;
 };
 
+void read(const Value& value, bool& out);  // true or false
 void read(const Value& value, int& out);
 void read(const Value& value, float& out);   // a number within float's range
 void read(const Value& value, double& out);

@@ -108,11 +108,38 @@ TEST(Config, DefaultsAreThePaperValuesAndValid) {
 TEST(Config, LevelsAndMinFrameSideFollowTheScales) {
     Config config;
     EXPECT_EQ(config.levels(), 9);  // levels 0 … 8: s = 4 + 4
+    EXPECT_EQ(config.min_frame_side(), 64);  // adapt: two octaves lower, c = 0, 1, 2
+    config.feature_maps.adapt = false;
     EXPECT_EQ(config.min_frame_side(), 256);
     config.feature_maps.centers = {1, 2};
     config.feature_maps.deltas = {2};
     EXPECT_EQ(config.levels(), 5);
     EXPECT_EQ(config.min_frame_side(), 16);
+}
+
+// A frame smaller than the pyramid's 256 pixels takes the scales an octave lower per halving.
+TEST(Config, ScalesAdaptToTheFrame) {
+    const Config config;
+    EXPECT_EQ(config.for_frame(640, 480).feature_maps.centers, (std::vector<int>{2, 3, 4}));
+    EXPECT_EQ(config.for_frame(256, 300).feature_maps.map_level, 4);
+    for (const auto& [w, h] : {std::pair{320, 240}, {259, 194}, {200, 150}, {130, 128}}) {
+        const FeatureMapsConfig f = config.for_frame(w, h).feature_maps;
+        EXPECT_EQ(f.centers, (std::vector<int>{1, 2, 3})) << w << "x" << h;
+        EXPECT_EQ(f.deltas, (std::vector<int>{3, 4}));
+        EXPECT_EQ(f.map_level, 3);
+        EXPECT_FALSE(f.adapt);
+    }
+    EXPECT_EQ(config.for_frame(64, 100).feature_maps.centers, (std::vector<int>{0, 1, 2}));
+    EXPECT_EQ(config.for_frame(64, 100).feature_maps.map_level, 2);
+    EXPECT_THROW(config.for_frame(63, 100), Error);
+}
+
+// A file that names the scales means them: adapt goes off unless the file sets it too.
+TEST(Config, AFileThatNamesTheScalesTurnsAdaptOff) {
+    EXPECT_TRUE(parse_config("normalize: {M: 2}").feature_maps.adapt);
+    EXPECT_FALSE(parse_config("feature_maps: {centers: [2, 3]}").feature_maps.adapt);
+    EXPECT_TRUE(parse_config("feature_maps: {centers: [2, 3], adapt: true}").feature_maps.adapt);
+    EXPECT_THROW(parse_config("feature_maps: {centers: [2, 3, 4]}").for_frame(200, 150), Error);
 }
 
 TEST(Config, EveryKeyParsesIntoItsField) {

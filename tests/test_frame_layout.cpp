@@ -28,7 +28,7 @@ struct Span {
 // Every plane of the layout with its extent, computed here from the sizes and not from the
 // offsets, so that a plane laid out too short is caught as an overlap.
 std::vector<Span> spans(const FrameLayout& l) {
-    const uint64_t groups = static_cast<uint64_t>(l.orientation_groups), map = l.plane_words(l.map_level);
+    const uint64_t groups = static_cast<uint64_t>(l.orientation_groups), map = l.map_words(l.map_level);
     const auto theta = static_cast<uint64_t>(l.orientations);
     const int after = static_cast<int>(l.sizes.size());
     std::vector<Span> s{
@@ -43,6 +43,13 @@ std::vector<Span> spans(const FrameLayout& l) {
         {"saliency", l.saliency, map, after},
         {"surprise", l.surprise, map, after},
     };
+    if (l.blur_reach >= 0) s.push_back({"blur taps", l.blur_taps, static_cast<uint64_t>(l.blur_reach) + 1, 0});
+    if (l.iterative_block != 0) {
+        s.push_back({"iterative block", l.iterative_block, vulkan::iterative_block_words, 0});
+        s.push_back({"excitation taps", l.excitation_taps, static_cast<uint64_t>(l.excitation_reach) + 1, 0});
+        s.push_back({"inhibition taps", l.inhibition_taps, static_cast<uint64_t>(l.inhibition_reach) + 1, 0});
+        s.push_back({"iterative scratch", l.iterative_scratch, 2 * static_cast<uint64_t>(l.feature_count) * ((map + 3) / 4 * 4), after});
+    }
     for (int level = 0; level < after; ++level) {
         if (level > 0 || l.level0_on_device)
             s.push_back({"pyramid " + std::to_string(level), l.pyramid[level], 4 * l.plane_words(level), level, level});
@@ -50,8 +57,13 @@ std::vector<Span> spans(const FrameLayout& l) {
         s.push_back({"gabor rows " + std::to_string(level), l.gabor_rows[level], (8 * groups + 1) * l.plane_words(level), after});
         s.push_back({"gabor " + std::to_string(level), l.gabor[level], 4 * groups * l.plane_words(level), after});
     }
-    for (int k = 0; k < l.feature_count; ++k)
-        s.push_back({"feature " + std::to_string(k), l.features[k], l.plane_words(l.pairs[k % l.pairs.size()].center), after});
+    for (int k = 0; k < l.feature_count; ++k) {
+        const int c = l.pairs[k % l.pairs.size()].center;
+        s.push_back({"feature " + std::to_string(k), l.features[k], l.map_words(c), after});
+        for (int level = std::min(c + 1, l.map_level); level <= l.map_level; ++level)
+            s.push_back({"feature " + std::to_string(k) + " at level " + std::to_string(level), l.chain_plane(k, level),
+                         l.map_words(level), after});
+    }
     return s;
 }
 
@@ -74,17 +86,21 @@ std::vector<std::string> overlaps(const FrameLayout& l, bool reuse) {
     return found;
 }
 
+// The end of the last plane, on a whole vec4 as every plane's.
 uint64_t end_of(const FrameLayout& l) {
     uint64_t end = 0;
     for (const Span& span : spans(l)) end = std::max(end, span.begin + span.words);
-    return end;
+    return (end + 3) / 4 * 4;
 }
 
-const std::vector<cv::Size> sizes{{1920, 1080}, {641, 479}, {64, 48}};
+const std::vector<cv::Size> sizes{{1920, 1080}, {641, 479}, {259, 194}, {64, 64}};
 
 TEST(FrameLayout, WithoutReuseNoTwoPlanesShareAWord) {
+    Config iterative;
+    iterative.normalize.method = NormalizeMethod::iterative;
+    for (const Config& config : {Config{}, iterative})
     for (const cv::Size size : sizes) {
-        const FrameLayout l(Config{}, size, PlaneReuse::none);
+        const FrameLayout l(config, size, PlaneReuse::none);
         EXPECT_EQ(overlaps(l, false), std::vector<std::string>{}) << size;
         EXPECT_EQ(l.total, end_of(l)) << size;
     }
@@ -97,8 +113,9 @@ TEST(FrameLayout, PlanesShareWordsOnlyWithALevelThatIsDead) {
     for (const cv::Size size : sizes) {
         const FrameLayout reused(config, size), kept(config, size, PlaneReuse::none);
         EXPECT_EQ(overlaps(reused, true), std::vector<std::string>{}) << size;
-        EXPECT_FALSE(overlaps(reused, false).empty()) << size;  // the reuse happened
         EXPECT_EQ(reused.total, end_of(reused)) << size;
+        if (reused.first_gabor_level < 2) continue;  // a small frame's scales start at level 0 or 1: nothing is dead
+        EXPECT_FALSE(overlaps(reused, false).empty()) << size;  // the reuse happened
         EXPECT_LT(reused.total, kept.total) << size;
     }
 }
@@ -111,8 +128,8 @@ TEST(FrameLayout, APairsFeatureMapsAreFeatureStrideApart) {
     for (const cv::Size size : sizes) {
         const FrameLayout l(config, size);
         const int pairs = static_cast<int>(l.pairs.size());
-        ASSERT_EQ(l.features.size(), static_cast<std::size_t>(pairs * (3 + config.gabor.orientations)));
-        EXPECT_GE(l.feature_stride, l.plane_words(l.pairs.front().center)) << size;
+        ASSERT_EQ(l.features.size(), static_cast<std::size_t>(pairs * (5 + config.gabor.orientations)));
+        EXPECT_GE(l.feature_stride, l.map_words(l.pairs.front().center)) << size;
         for (int k = 0; k < l.feature_count; ++k)
             EXPECT_EQ(l.features[k], l.features[k % pairs] + static_cast<uint64_t>(k / pairs) * l.feature_stride) << size << " map " << k;
     }

@@ -44,10 +44,11 @@ TEST(Pipeline, MapsAtLevelFourWithTheirRanges) {
     EXPECT_TRUE(maps.features.empty()) << "feature maps only on request";
 }
 
-TEST(Pipeline, FortyTwoFeatureMapsOnRequest) {
+// Six scale pairs of I, RG+, RG−, BY+, BY− and four orientations.
+TEST(Pipeline, FiftyFourFeatureMapsOnRequest) {
     Pipeline pipeline(Config{}, Backend::cpu, {.keep_features = true});
     const Maps& maps = pipeline.process(sample_image());
-    ASSERT_EQ(maps.features.size(), 42u);
+    ASSERT_EQ(maps.features.size(), 54u);
     std::map<std::string, int> per_channel;
     for (const FeatureMap& f : maps.features) {
         ++per_channel[f.name];
@@ -55,8 +56,8 @@ TEST(Pipeline, FortyTwoFeatureMapsOnRequest) {
         EXPECT_EQ(f.map.size(), cv::Size(640 >> f.center, 480 >> f.center)) << f.name << f.center;
         expect_finite_in(f.map, 0, 1e6);
     }
-    const std::map<std::string, int> expected{{"I", 6},  {"RG", 6},  {"BY", 6},   {"O0", 6},
-                                              {"O45", 6}, {"O90", 6}, {"O135", 6}};
+    const std::map<std::string, int> expected{{"I", 6},   {"RG+", 6}, {"RG-", 6}, {"BY+", 6}, {"BY-", 6},
+                                              {"O0", 6},  {"O45", 6}, {"O90", 6}, {"O135", 6}};
     EXPECT_EQ(per_channel, expected);
 }
 
@@ -82,13 +83,14 @@ TEST(Pipeline, ReportsTheWallTimeOfEveryPass) {
     }
 }
 
+// The maps hold the pixels of the map level inside the frame: ⌈side / 16⌉.
 TEST(Pipeline, OddFrameSizes) {
     Pipeline pipeline(Config{});
     for (const cv::Size size : {cv::Size(641, 479), cv::Size(333, 257), cv::Size(256, 256)}) {
         cv::Mat frame;
         cv::resize(sample_image(), frame, size);
         const Maps& maps = pipeline.process(frame);
-        EXPECT_EQ(maps.saliency.size(), cv::Size(size.width >> 4, size.height >> 4)) << size;
+        EXPECT_EQ(maps.saliency.size(), cv::Size((size.width + 15) / 16, (size.height + 15) / 16)) << size;
         expect_finite_in(maps.saliency, 0, 1);
         EXPECT_EQ(maps.frame_index, 0) << "a new size restarts the sequence";
     }
@@ -105,7 +107,18 @@ TEST(Pipeline, RefusesFramesItCannotUseWithAReason) {
         return std::string("no error");
     };
     EXPECT_NE(message_of(cv::Mat()).find("empty"), std::string::npos);
-    EXPECT_NE(message_of(cv::Mat(100, 300, CV_8UC3)).find("256×256"), std::string::npos);
+    EXPECT_NE(message_of(cv::Mat(50, 300, CV_8UC3)).find("64 pixels a side"), std::string::npos);
+    Config fixed;
+    fixed.feature_maps.adapt = false;
+    Pipeline strict(fixed);
+    try {
+        strict.process(cv::Mat(100, 300, CV_8UC3, cv::Scalar::all(0)));
+        ADD_FAILURE() << "a 300×100 frame without adapt";
+    } catch (const Error& e) {
+        const std::string message = e.what();
+        for (const char* key : {"256", "feature_maps.centers", "feature_maps.adapt"})
+            EXPECT_NE(message.find(key), std::string::npos) << key << " in: " << message;
+    }
     EXPECT_NE(message_of(cv::Mat(480, 640, CV_32FC3)).find("depth"), std::string::npos);
     EXPECT_NE(message_of(cv::Mat(480, 640, CV_8UC2)).find("channels"), std::string::npos);
 }

@@ -42,7 +42,8 @@ void expect_map(const fs::path& file, cv::Size input_size, float low = -largest,
     const cv::Mat map = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
     ASSERT_FALSE(map.empty());
     EXPECT_EQ(map.type(), CV_32F);
-    EXPECT_EQ(map.size(), cv::Size(input_size.width >> map_level, input_size.height >> map_level));
+    // The map level's pixels inside the frame: ⌈side / 2^map_level⌉.
+    EXPECT_EQ(map.size(), cv::Size(((input_size.width - 1) >> map_level) + 1, ((input_size.height - 1) >> map_level) + 1));
     cv::Point bad;
     // checkRange excludes its maximum.
     EXPECT_TRUE(cv::checkRange(map, true, &bad, low, std::nextafter(high, largest)))
@@ -57,8 +58,8 @@ void expect_record(const json& record, const fs::path& input, long frame, cv::Si
     EXPECT_EQ(record["frame"], frame);
     EXPECT_EQ(record["width"], input_size.width);
     EXPECT_EQ(record["height"], input_size.height);
-    EXPECT_EQ(record["map_width"], input_size.width >> map_level);
-    EXPECT_EQ(record["map_height"], input_size.height >> map_level);
+    EXPECT_EQ(record["map_width"], ((input_size.width - 1) >> map_level) + 1);
+    EXPECT_EQ(record["map_height"], ((input_size.height - 1) >> map_level) + 1);
     ASSERT_TRUE(record["fixations"].is_array());
     EXPECT_FALSE(record["fixations"].empty());
     for (const json& fixation : record["fixations"]) {
@@ -173,8 +174,8 @@ TEST_F(ProgramTest, RefusesAnEmptyFile) {
 }
 
 TEST_F(ProgramTest, RefusesAnImageSmallerThanThePyramid) {
-    ASSERT_TRUE(cv::imwrite(temp("small.png").string(), cv::Mat(100, 100, CV_8UC3, cv::Scalar(10, 200, 30))));
-    expect_failure(saliency({temp("small.png")}), "256");
+    ASSERT_TRUE(cv::imwrite(temp("small.png").string(), cv::Mat(50, 100, CV_8UC3, cv::Scalar(10, 200, 30))));
+    expect_failure(saliency({temp("small.png")}), "64 pixels a side");
 }
 
 TEST_F(ProgramTest, RefusesATruncatedJpeg) {

@@ -169,7 +169,9 @@ TEST_P(VulkanSurprise, MatchesTheCpuPassFrameByFrame) {
         double lo = 0, hi = 0;
         cv::minMaxLoc(cpu, &lo, &hi);
         if (i == 0) EXPECT_EQ(hi, 0.0);
-        EXPECT_LE(cv::norm(cpu, maps.surprise, cv::NORM_INF), surprise_tolerance * std::max(hi - lo, 1e-3)) << "frame " << i;
+        // Relative to LS's range, with a floor of 1e-5 bits: the KL is a difference of terms of
+        // order 1 (lnΓ, ψ, logarithms of α and β) whose float values carry that much rounding.
+        EXPECT_LE(cv::norm(cpu, maps.surprise, cv::NORM_INF), std::max(surprise_tolerance * (hi - lo), 1e-5)) << "frame " << i;
     }
 }
 

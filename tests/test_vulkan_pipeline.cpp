@@ -104,7 +104,7 @@ TEST_F(VulkanPipeline, KeepFeaturesDownloadsTheFeatureMaps) {
     const cv::Mat image = sample("fruits.jpg", {640, 480});
     const Maps& a = cpu.process(image);
     const Maps& b = gpu.process(image);
-    ASSERT_EQ(a.features.size(), 42u);
+    ASSERT_EQ(a.features.size(), 54u);
     ASSERT_EQ(b.features.size(), a.features.size());
     for (std::size_t k = 0; k < a.features.size(); ++k) {
         EXPECT_EQ(a.features[k].name, b.features[k].name);
@@ -244,7 +244,7 @@ TEST_F(VulkanPipeline, StatesTheDeviceMemoryOfAStream) {
 TEST_F(VulkanPipeline, BadInputThrows) {
     Pipeline gpu(Config{}, Backend::vulkan);
     EXPECT_THROW(gpu.process(cv::Mat()), Error);
-    EXPECT_THROW(gpu.process(cv::Mat(100, 100, CV_8UC3, cv::Scalar::all(0))), Error);
+    EXPECT_THROW(gpu.process(cv::Mat(50, 100, CV_8UC3, cv::Scalar::all(0))), Error);  // under 64 pixels a side
     EXPECT_THROW(gpu.process(cv::Mat(480, 640, CV_32FC3, cv::Scalar::all(0))), Error);
     EXPECT_NO_THROW(gpu.process(sample("fruits.jpg", {333, 257})));  // still works afterwards
 }

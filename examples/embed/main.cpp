@@ -16,7 +16,7 @@ int main(int argc, char** argv) try {
     cv::Mat frame;
     for (int i = 0; i < 5 && video.read(frame); ++i) {
         const saccade::Maps& maps = pipeline.process(frame);
-        const auto fixations = saccade::attend(maps.saliency, maps.input_size, 3, config.fixations);
+        const auto fixations = saccade::attend(maps, maps.saliency, 3, config.fixations);
         double peak_bits = 0;
         cv::minMaxLoc(maps.surprise, nullptr, &peak_bits);
         std::cout << "frame " << maps.frame_index << ": look at " << fixations.front().position

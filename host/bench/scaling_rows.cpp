@@ -19,23 +19,19 @@ constexpr std::array batch_streams{1, 2, 4, 8};
 
 struct FittedConfig {
     Config config;
-    std::string note;  // how it differs from the defaults; empty: it does not
+    std::string note;  // how its scales differ from the defaults; empty: they do not
 };
 
-// The default configuration where the frame is large enough for its pyramid (levels 0…8: 256
-// pixels a side); for a smaller frame such as 320×240 the same center–surround scales an octave
-// lower for each octave missing (c ∈ {1, 2, 3}, maps at level 3, 8 levels): the same 42 maps,
-// each with the same size relative to the frame. Said in the row, never silent.
+// The default configuration; a frame smaller than its pyramid (levels 0…8: 256 pixels a side),
+// such as 320×240, runs the same center–surround scales an octave lower for each octave missing
+// (feature_maps.adapt: c ∈ {1, 2, 3}, maps at level 3, 8 levels), each with the same size
+// relative to the frame. Said in the row, never silent.
 FittedConfig fitted_config(cv::Size size) {
     FittedConfig fitted;
-    FeatureMapsConfig& f = fitted.config.feature_maps;
-    while (std::min(size.width, size.height) < fitted.config.min_frame_side() && f.centers.front() > 0 && f.map_level > 0) {
-        for (int& c : f.centers) --c;
-        --f.map_level;
-    }
+    const FeatureMapsConfig f = fitted.config.for_frame(size.width, size.height).feature_maps;
     if (f.map_level != FeatureMapsConfig{}.map_level)
-        fitted.note = fmt::format("{} levels: c {}-{}, maps at level {}", fitted.config.levels(), f.centers.front(),
-                                  f.centers.back(), f.map_level);
+        fitted.note = fmt::format("{} levels: c {}-{}, maps at level {}", std::ranges::max(f.centers) + std::ranges::max(f.deltas) + 1,
+                                  f.centers.front(), f.centers.back(), f.map_level);
     return fitted;
 }
 

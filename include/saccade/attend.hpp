@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "saccade/config.hpp"
+#include "saccade/maps.hpp"
 
 namespace saccade {
 
@@ -18,5 +19,9 @@ struct Fixation {
 // map is zero or inhibited.
 std::vector<Fixation> attend(const cv::Mat& map, cv::Size input_size, int count,
                              const FixationsConfig& config = {});
+// The same on one of the pipeline's maps (maps.saliency, maps.surprise): its pixels lie where
+// Maps::to_input puts them (the last column and row of a frame whose side is not a multiple of
+// 2^map_level stand for fewer input pixels than the others).
+std::vector<Fixation> attend(const Maps& maps, const cv::Mat& map, int count, const FixationsConfig& config = {});
 
 }  // namespace saccade

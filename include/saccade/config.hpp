@@ -20,6 +20,12 @@ struct FeatureMapsConfig {
     std::vector<int> centers{2, 3, 4};  // c: center levels
     std::vector<int> deltas{3, 4};      // δ: surround s = c + δ
     int map_level = 4;                  // level of the conspicuity and saliency maps
+    // The scales above are for frames of at least 2^(levels()−1) pixels a side (256 with the
+    // defaults). With adapt, a smaller frame takes the centres and the map level an octave lower
+    // for each halving of its shorter side, as long as they stay ≥ 0 (64 pixels with the
+    // defaults); without, a smaller frame is refused. A file that sets centers, deltas or
+    // map_level and not adapt turns it off: the scales it names are then the ones used.
+    bool adapt = true;
 };
 
 struct GaborConfig {
@@ -29,10 +35,28 @@ struct GaborConfig {
     float wavelength = 6.0f;  // carrier period, pixels
 };
 
+// N(·): Itti, Koch & Niebur's (1998) weighting by the local maxima, or the iterative within-map
+// competition of Itti & Koch (2001, J. Electronic Imaging 10(1)) as the iLab Neuromorphic Vision
+// Toolkit implements it.
+enum class NormalizeMethod { maxima, iterative };
+
 struct NormalizeConfig {
+    NormalizeMethod method = NormalizeMethod::maxima;
     float M = 1.0f;                     // N(·) scales every map to [0, M]
-    float local_max_threshold = 0.1f;   // local maxima below this fraction of M are not counted in m̄
+    float local_max_threshold = 0.1f;   // maxima: local maxima below this fraction of M are not counted in m̄
     float flat_range = 1e-5f;           // a map whose max − min is below this is flat: N(·) gives 0
+    // iterative: M ← |M + M ∗ DoG − C_inh·max(M)|≥0, `iterations` times, with the difference of
+    // Gaussians c_ex²·G(σ_ex) − c_inh²·G(σ_inh), σ as fractions of the map's longer side.
+    int iterations = 5;
+    float sigma_ex = 0.02f, sigma_inh = 0.25f;
+    float c_ex = 0.5f, c_inh = 1.5f;
+    float C_inh = 0.02f;
+};
+
+struct SaliencyConfig {
+    // σ of a Gaussian blur of S, as a fraction of the map's width: the map is compared with
+    // human fixations at the resolution they have (docs/configuration.md). 0: none.
+    float blur = 0.03f;
 };
 
 struct WeightsConfig {  // w_f of S = Σ w_f N(F̄) / Σ w_f: the top-down bias input
@@ -104,15 +128,20 @@ struct Config {
     FeatureMapsConfig feature_maps;
     GaborConfig gabor;
     NormalizeConfig normalize;
+    SaliencyConfig saliency;
     WeightsConfig weights;
     SurpriseConfig surprise;
     FixationsConfig fixations;
 
     // Pyramid levels 0 … levels()-1 needed by the center–surround scales.
     int levels() const;
-    // The smallest frame the model accepts: 2^(levels()-1) on each side for the Itti pyramid,
-    // goncalves.size for the fovea.
+    // The smallest frame the model accepts on each side: 2^(levels()-1) for the Itti pyramid,
+    // less the octaves feature_maps.adapt may go down; goncalves.size for the fovea.
     int min_frame_side() const;
+    // The configuration a frame of this size runs with: feature_maps as given, or with adapt the
+    // centres and the map level the octaves lower that the frame needs (adapt then false).
+    // Throws saccade::Error, naming the keys to change, for a frame smaller than min_frame_side().
+    Config for_frame(int width, int height) const;
 };
 
 // Checks every value; throws saccade::Error naming the key and its allowed range.
@@ -131,6 +160,7 @@ WeightsConfig itti_weights(const TaskWeights& task, const WeightsConfig& base);
 std::string to_string(Model model);
 std::string to_string(Profile profile);
 Profile parse_profile(const std::string& name);  // "monitor", "search", "reach", "avoid"
+std::string to_string(NormalizeMethod method);
 std::string to_string(SurpriseFormula formula);
 std::string to_string(SurpriseMemory memory);
 

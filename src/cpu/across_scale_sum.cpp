@@ -1,18 +1,13 @@
 #include "cpu/passes.hpp"
+#include "saccade/error.hpp"
 
 namespace saccade::cpu {
 
-void across_scale_sum(const std::vector<LevelMap>& maps, int map_level, cv::Size size, cv::Mat& sum, cv::Mat& scratch) {
-    sum.create(size, CV_32F);
+void across_scale_sum(const std::vector<const cv::Mat*>& maps, cv::Mat& sum) {
+    if (maps.empty()) throw Error("across_scale_sum: no map to add");
+    sum.create(maps.front()->size(), CV_32F);
     sum.setTo(0);
-    for (const auto& [map, level] : maps) {
-        if (level == map_level) {
-            sum += *map;
-            continue;
-        }
-        interpolate_level(*map, level - map_level, size, scratch);
-        sum += scratch;
-    }
+    for (const cv::Mat* map : maps) sum += *map;
 }
 
 }  // namespace saccade::cpu

@@ -17,18 +17,16 @@ namespace {
 class CpuEngine final : public Engine {
 public:
     CpuEngine(const Config& config, const PipelineOptions& options)
-        : config_(config),
-          options_(options),
-          pairs_(center_surround_pairs(config.feature_maps)),
-          kernels_(cpu::make_gabor_kernels(config.gabor)) {}
+        : config_(config), options_(options), kernels_(cpu::make_gabor_kernels(config.gabor)) {}
 
     const Maps& process(const cv::Mat& bgr) override {
         if (bgr.size() != maps_.input_size) allocate(bgr.size());
         build_pyramids(bgr);
         feature_maps();
         clock_.time(Pass::across_scale_sum, [&] { conspicuity_maps(); });
-        clock_.time(Pass::saliency,
-                    [&] { cpu::saliency(maps_.conspicuity, config_.weights, config_.normalize, maps_.saliency, scratch_); });
+        clock_.time(Pass::saliency, [&] {
+            cpu::saliency(maps_.conspicuity, config_.weights, config_.normalize, config_.saliency.blur, maps_.saliency, scratch_);
+        });
         clock_.time(Pass::surprise, [&] { cpu::surprise(maps_.saliency, config_.surprise, beliefs_, maps_.surprise); });
         clock_.finish(maps_.pass_times);
         maps_.frame_index = frame_index_++;
@@ -43,26 +41,33 @@ public:
     }
 
 private:
+    int orientations() const { return config_.gabor.orientations; }
+    std::size_t colour_maps() const { return pairs_.size() * colour_channels; }
+    int map_level() const { return scales_.map_level; }
+    int first_center() const { return scales_.centers.front(); }
+
+    // The scales of this frame size (Config::for_frame), the level sizes, every buffer.
     void allocate(cv::Size input) {
-        const int levels = config_.levels();
+        scales_ = config_.for_frame(input.width, input.height).feature_maps;
+        pairs_ = center_surround_pairs(scales_);
+        const int levels = std::ranges::max(scales_.centers) + std::ranges::max(scales_.deltas) + 1;
+        sizes_ = level_sizes(input, levels);
         pyramid_.assign(levels, {});
         intensity_.assign(levels, {});
-        const int orientations = config_.gabor.orientations;
-        orientation_.assign(orientations, std::vector<cv::Mat>(levels));
-        gabor_scratch_.assign(orientations * levels, {});
-        const std::size_t colour_maps = pairs_.size() * colour_channel_names.size();
-        colour_differences_.assign(pairs_.size(), {});
-        features_.assign(colour_maps + pairs_.size() * orientations, {});
-        normalised_.assign(features_.size(), {});
-        feature_scratch_.assign(features_.size(), {});
-        for (std::size_t p = 0; p < pairs_.size(); ++p) {
-            for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch)
-                features_[ch * pairs_.size() + p] = {colour_channel_names[ch], pairs_[p].center, pairs_[p].surround, {}};
-            for (int theta = 0; theta < orientations; ++theta)
-                features_[colour_maps + theta * pairs_.size() + p] = {feature_map_name(3 + theta, orientations),
-                                                                       pairs_[p].center, pairs_[p].surround, {}};
+        orientation_.assign(orientations(), std::vector<cv::Mat>(levels));
+        gabor_scratch_.assign(orientations() * levels, {});
+        differences_.assign(pairs_.size(), {});
+        surround_scratch_.assign(pairs_.size(), {});
+        const std::size_t count = pairs_.size() * feature_channels(orientations());
+        features_.assign(count, {});
+        at_map_.assign(count, {});
+        normalised_.assign(count, {});
+        feature_scratch_.assign(count, {});
+        for (std::size_t k = 0; k < count; ++k) {
+            const auto [c, s] = pairs_[k % pairs_.size()];
+            features_[k] = {feature_map_name(static_cast<int>(k / pairs_.size()), orientations()), c, s, {}};
         }
-        orientation_sums_.assign(orientations, {});
+        orientation_sums_.assign(orientations(), {});
         make_sum_inputs();
         make_jobs();
         clock_.resize_jobs(std::max(pyramid_jobs_.size(), orientation_jobs_.size()));
@@ -70,10 +75,8 @@ private:
         frame_index_ = 0;
         maps_ = {};
         maps_.input_size = input;
-        maps_.map_level = config_.feature_maps.map_level;
+        maps_.map_level = map_level();
     }
-
-    int first_center() const { return config_.feature_maps.centers.front(); }
 
     // Passes 1–3: channels at level 0, the (I, RG, BY) pyramid, Gabor energy on the levels that
     // center–surround reads; with the Gabor maps, the colour half of passes 4–5, which reads only
@@ -81,13 +84,13 @@ private:
     void build_pyramids(const cv::Mat& bgr) {
         clock_.time(Pass::channels, [&] { cpu::channels(bgr, config_.channels, pyramid_[0]); });
         clock_.time(Pass::pyr_down, [&] {
-            for (std::size_t level = 1; level < pyramid_.size(); ++level) cpu::pyr_down(pyramid_[level - 1], pyramid_[level]);
+            for (std::size_t level = 1; level < pyramid_.size(); ++level)
+                cpu::pyr_down(pyramid_[level - 1], sizes_.pyramid[level], pyramid_[level]);
         });
         clock_.time(Pass::gabor, [&] {  // Gabor's input
             for (std::size_t level = first_center(); level < pyramid_.size(); ++level)
                 cv::extractChannel(pyramid_[level], intensity_[level], 0);
         });
-        const int orientations = config_.gabor.orientations;
         clock_.time_region([&] {
             cv::parallel_for_(cv::Range(0, static_cast<int>(pyramid_jobs_.size())), [&](const cv::Range& range) {
                 for (int job = range.start; job < range.end; ++job) {
@@ -98,7 +101,7 @@ private:
                         const int theta = index;
                         clock_.time_job(job, Pass::gabor, [&] {
                             cpu::gabor(intensity_[level], kernels_, theta, orientation_[theta][level],
-                                       gabor_scratch_[(level - first_center()) * orientations + theta]);
+                                       gabor_scratch_[(level - first_center()) * orientations() + theta]);
                         });
                     }
                 }
@@ -106,38 +109,44 @@ private:
         });
     }
 
-    // Passes 4–5 for pair p of the colour channels: |(I,RG,BY)(c) ⊖ (I,RG,BY)(s)|, split into the
-    // I, RG and BY feature maps, and their N(·); `job` is its slot in the pass clock.
+    // Feature map k from its centre–surround difference: its contrast, its reduction to the map
+    // level (pass 4) and its N(·) there (pass 5).
+    void finish_feature(std::size_t job, std::size_t k, const cv::Mat& difference, int plane, Contrast contrast) {
+        const int c = features_[k].center;
+        clock_.time_job(job, Pass::center_surround, [&] {
+            cpu::contrast(difference, plane, contrast, features_[k].map);
+            cpu::to_map_level(features_[k].map, c, map_level(), sizes_.maps, at_map_[k], feature_scratch_[k]);
+        });
+        clock_.time_job(job, Pass::normalize, [&] { cpu::normalize(features_[k].map, at_map_[k], config_.normalize, normalised_[k]); });
+    }
+
+    // Passes 4–5 for pair p of the colour channels: (I, RG, BY)(c) − (I, RG, BY)(s)↑, and from it
+    // the I, RG±, BY± feature maps; `job` is its slot in the pass clock.
     void colour_features(std::size_t job, int p) {
         const auto [c, s] = pairs_[p];
         clock_.time_job(job, Pass::center_surround, [&] {
-            cpu::center_surround(pyramid_[c], pyramid_[s], s - c, colour_differences_[p], feature_scratch_[p]);
-            for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch)
-                cv::extractChannel(colour_differences_[p], features_[ch * pairs_.size() + p].map, static_cast<int>(ch));
+            cpu::center_surround(pyramid_[c], pyramid_[s], s - c, sizes_.maps[c], differences_[p], surround_scratch_[p]);
         });
-        clock_.time_job(job, Pass::normalize, [&] {
-            for (std::size_t ch = 0; ch < colour_channel_names.size(); ++ch) {
-                const std::size_t k = ch * pairs_.size() + p;
-                cpu::normalize(features_[k].map, config_.normalize, normalised_[k]);
-            }
-        });
+        for (int ch = 0; ch < colour_channels; ++ch)
+            finish_feature(job, ch * pairs_.size() + p, differences_[p], saccade::colour_features[ch].plane,
+                           saccade::colour_features[ch].contrast);
     }
 
     // Passes 4–5 for the orientations: the 24 center–surround maps of the Gabor energy and their
     // N(·), the largest (lowest center level) first.
     void feature_maps() {
-        const std::size_t colour_maps = pairs_.size() * colour_channel_names.size();
         clock_.time_region([&] {
             cv::parallel_for_(cv::Range(0, static_cast<int>(orientation_jobs_.size())), [&](const cv::Range& range) {
                 for (int job = range.start; job < range.end; ++job) {
                     const std::size_t k = orientation_jobs_[job];
-                    const int theta = static_cast<int>((k - colour_maps) / pairs_.size());
-                    const auto [c, s] = pairs_[(k - colour_maps) % pairs_.size()];
+                    const int theta = static_cast<int>((k - colour_maps()) / pairs_.size());
+                    const auto [c, s] = pairs_[(k - colour_maps()) % pairs_.size()];
+                    cv::Mat& difference = orientation_differences_[job];
                     clock_.time_job(job, Pass::center_surround, [&] {
-                        cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, features_[k].map,
-                                             feature_scratch_[k]);
+                        cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, sizes_.maps[c], difference,
+                                             orientation_scratch_[job]);
                     });
-                    clock_.time_job(job, Pass::normalize, [&] { cpu::normalize(features_[k].map, config_.normalize, normalised_[k]); });
+                    finish_feature(job, k, difference, 0, orientation_contrast);
                 }
             });
         });
@@ -145,24 +154,24 @@ private:
 
     // The job lists of the two regions above, made once: by level, the largest maps first.
     void make_jobs() {
-        const int orientations = config_.gabor.orientations;
-        const std::size_t colour_maps = pairs_.size() * colour_channel_names.size();
         pyramid_jobs_.clear();
         orientation_jobs_.clear();
         for (int level = first_center(); level < static_cast<int>(pyramid_.size()); ++level) {
-            for (int theta = 0; theta < orientations; ++theta) pyramid_jobs_.push_back({false, theta, level});
+            for (int theta = 0; theta < orientations(); ++theta) pyramid_jobs_.push_back({false, theta, level});
             for (std::size_t p = 0; p < pairs_.size(); ++p) {
                 if (pairs_[p].center != level) continue;
                 pyramid_jobs_.push_back({true, static_cast<int>(p), level});
-                for (int theta = 0; theta < orientations; ++theta)
-                    orientation_jobs_.push_back(colour_maps + theta * pairs_.size() + p);
+                for (int theta = 0; theta < orientations(); ++theta)
+                    orientation_jobs_.push_back(colour_maps() + theta * pairs_.size() + p);
             }
         }
+        orientation_differences_.assign(orientation_jobs_.size(), {});
+        orientation_scratch_.assign(orientation_jobs_.size(), {});
     }
 
-    std::vector<cpu::LevelMap> normalised_range(std::size_t first, std::size_t count) const {
-        std::vector<cpu::LevelMap> maps;
-        for (std::size_t k = first; k < first + count; ++k) maps.push_back({&normalised_[k], features_[k].center});
+    std::vector<const cv::Mat*> normalised_range(std::size_t first, std::size_t count) const {
+        std::vector<const cv::Mat*> maps;
+        for (std::size_t k = first; k < first + count; ++k) maps.push_back(&normalised_[k]);
         return maps;
     }
 
@@ -170,52 +179,54 @@ private:
     // one per orientation, then Ī.
     void make_sum_inputs() {
         const std::size_t n = pairs_.size();
-        const int orientations = config_.gabor.orientations;
-        sum_inputs_.assign(2 + orientations, {});
-        sum_scratch_.assign(sum_inputs_.size(), {});
-        sum_inputs_[0] = normalised_range(n, 2 * n);
-        for (int theta = 0; theta < orientations; ++theta) sum_inputs_[1 + theta] = normalised_range(3 * n + theta * n, n);
-        sum_inputs_[1 + orientations] = normalised_range(0, n);
+        sum_inputs_.assign(2 + orientations(), {});
+        sum_inputs_[0] = normalised_range(n, (colour_channels - 1) * n);
+        for (int theta = 0; theta < orientations(); ++theta)
+            sum_inputs_[1 + theta] = normalised_range(colour_maps() + theta * n, n);
+        sum_inputs_[1 + orientations()] = normalised_range(0, n);
     }
 
-    // Pass 6: Ī = ⊕ N(I), C̄ = ⊕ [N(RG) + N(BY)], Ō = Σ_θ N(⊕ N(O_θ)). The sums are independent:
-    // one job each; Ō adds the orientations in order afterwards.
+    // Pass 6: Ī = ⊕ N(I), C̄ = ⊕ [N(RG+) + N(RG−) + N(BY+) + N(BY−)], Ō = Σ_θ N(⊕ N(O_θ)). The
+    // sums are independent: one job each; Ō adds the orientations in order afterwards.
     void conspicuity_maps() {
-        const int level = config_.feature_maps.map_level;
-        const cv::Size size = pyramid_[level].size();
-        const int orientations = config_.gabor.orientations;
         cv::parallel_for_(cv::Range(0, static_cast<int>(sum_inputs_.size())), [&](const cv::Range& range) {
             for (int job = range.start; job < range.end; ++job) {
                 if (job == 0) {
-                    cpu::across_scale_sum(sum_inputs_[job], level, size, maps_.conspicuity[1], sum_scratch_[job]);
-                } else if (job <= orientations) {
+                    cpu::across_scale_sum(sum_inputs_[job], maps_.conspicuity[1]);
+                } else if (job <= orientations()) {
                     cv::Mat& sum = orientation_sums_[job - 1];
-                    cpu::across_scale_sum(sum_inputs_[job], level, size, sum, sum_scratch_[job]);
-                    cpu::normalize(sum, config_.normalize, sum);
+                    cpu::across_scale_sum(sum_inputs_[job], sum);
+                    cpu::normalize(sum, sum, config_.normalize, sum);
                 } else {
-                    cpu::across_scale_sum(sum_inputs_[job], level, size, maps_.conspicuity[0], sum_scratch_[job]);
+                    cpu::across_scale_sum(sum_inputs_[job], maps_.conspicuity[0]);
                 }
             }
         });
         cv::Mat& O = maps_.conspicuity[2];
-        O.create(size, CV_32F);
+        O.create(sizes_.maps[map_level()], CV_32F);
         O.setTo(0);
-        for (int theta = 0; theta < orientations; ++theta) O += orientation_sums_[theta];
+        for (int theta = 0; theta < orientations(); ++theta) O += orientation_sums_[theta];
         if (options_.keep_features) maps_.features = features_;
     }
 
     Config config_;
     PipelineOptions options_;
+    FeatureMapsConfig scales_;  // of this frame size (Config::for_frame)
     std::vector<CenterSurroundPair> pairs_;
+    LevelSizes sizes_;
     cpu::GaborKernels kernels_;
 
     std::vector<cv::Mat> pyramid_;                   // CV_32FC3 (I, RG, BY), levels 0 … L−1
     std::vector<cv::Mat> intensity_;                 // I alone, on the levels Gabor reads
     std::vector<std::vector<cv::Mat>> orientation_;  // [θ][level] Gabor energy
     std::vector<cv::Mat> gabor_scratch_;
-    std::vector<cv::Mat> colour_differences_;        // [pair] |(I,RG,BY)(c) ⊖ (I,RG,BY)(s)|
-    std::vector<FeatureMap> features_;               // the 42 raw feature maps
-    std::vector<cv::Mat> normalised_;                // N(·) of each
+    std::vector<cv::Mat> differences_;               // [pair] (I, RG, BY)(c) − (I, RG, BY)(s)↑
+    std::vector<cv::Mat> surround_scratch_;          // [pair] the interpolated surround
+    std::vector<cv::Mat> orientation_differences_;   // [orientation job] O_θ(c) − O_θ(s)↑
+    std::vector<cv::Mat> orientation_scratch_;       // [orientation job]
+    std::vector<FeatureMap> features_;               // the raw feature maps, at their centre level
+    std::vector<cv::Mat> at_map_;                    // each brought to the map level
+    std::vector<cv::Mat> normalised_;                // N(·) of each, at the map level
     std::vector<cv::Mat> feature_scratch_;
     std::vector<cv::Mat> orientation_sums_;
     struct PyramidJob {
@@ -224,8 +235,7 @@ private:
     };
     std::vector<PyramidJob> pyramid_jobs_;
     std::vector<std::size_t> orientation_jobs_;  // indices into features_
-    std::vector<std::vector<cpu::LevelMap>> sum_inputs_;  // [job] the maps of one ⊕ of pass 6
-    std::vector<cv::Mat> sum_scratch_;                    // [job]
+    std::vector<std::vector<const cv::Mat*>> sum_inputs_;  // [job] the maps of one ⊕ of pass 6
     cv::Mat scratch_;
     cpu::SurpriseState beliefs_;
     cpu::PassClock clock_;

@@ -97,16 +97,12 @@ thread_local std::vector<float> padded_storage;
 
 }  // namespace
 
-void normalize(const cv::Mat& src, const NormalizeConfig& config, cv::Mat& dst) {
+Normalisation maxima_normalisation(const cv::Mat& src, const NormalizeConfig& config) {
     CV_Assert(src.type() == CV_32F);
     float lo_f = 0, hi_f = 0;
     min_max(src, lo_f, hi_f);
     const double lo = lo_f, hi = hi_f;
-    if (!(hi > lo) || hi - lo < config.flat_range) {
-        dst.create(src.size(), CV_32F);
-        dst.setTo(0);
-        return;
-    }
+    if (!(hi > lo) || hi - lo < config.flat_range) return {};
     const int rows = src.rows, cols = src.cols;
     const std::size_t needed = static_cast<std::size_t>(rows + 2) * static_cast<std::size_t>(cols + 2);
     if (padded_storage.size() < needed) padded_storage.resize(needed);
@@ -123,12 +119,22 @@ void normalize(const cv::Mat& src, const NormalizeConfig& config, cv::Mat& dst) 
     // same float operations as subtract(src, lo) followed by *= M / (hi − lo), then by the factor.
     const float scale = static_cast<float>(config.M / (hi - lo));
     const float m_bar = mean_of_other_local_maxima(padded, lo_f, scale, config.local_max_threshold * config.M);
-    const float factor = (config.M - m_bar) * (config.M - m_bar);
-    dst.create(src.size(), CV_32F);
-    for (int y = 0; y < rows; ++y) {
-        const float* in = src.ptr<float>(y);
+    return {lo_f, scale, (config.M - m_bar) * (config.M - m_bar)};
+}
+
+void normalize(const cv::Mat& measured, const cv::Mat& map, const NormalizeConfig& config, cv::Mat& dst) {
+    CV_Assert(map.type() == CV_32F);
+    if (config.method == NormalizeMethod::iterative) {
+        if (&dst != &map) map.copyTo(dst);
+        normalize_iterative(dst, config);
+        return;
+    }
+    const Normalisation N = maxima_normalisation(measured, config);
+    dst.create(map.size(), CV_32F);
+    for (int y = 0; y < map.rows; ++y) {
+        const float* in = map.ptr<float>(y);
         float* out = dst.ptr<float>(y);
-        for (int x = 0; x < cols; ++x) out[x] = ((in[x] - lo_f) * scale) * factor;
+        for (int x = 0; x < map.cols; ++x) out[x] = ((in[x] - N.lo) * N.scale) * N.factor;
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "feature_maps.hpp"
 #include "saccade/config.hpp"
 
 namespace saccade::cpu {
@@ -15,10 +16,10 @@ namespace saccade::cpu {
 // 8-bit range divided by 255, so I ∈ [0, 1].
 void channels(const cv::Mat& bgr, const ChannelsConfig& config, cv::Mat& irgby);
 
-// 2. pyr_down: [1 4 6 4 1]/16 separable blur, border reflect-101, then 2× decimation to
-// floor(width/2) × floor(height/2). Any number of float channels.
-void pyr_down(const cv::Mat& src, cv::Mat& dst);
-cv::Size pyr_down_size(cv::Size size);
+// 2. pyr_down: [1 4 6 4 1]/16 separable blur, border reflect-101, then 2× decimation to `size`
+// (the level below: feature_maps.hpp's pyramid_level_below or map_level_below). Any number of
+// float channels.
+void pyr_down(const cv::Mat& src, cv::Size size, cv::Mat& dst);
 
 // 3. gabor: orientation energy sqrt(even² + odd²) of a quadrature Gabor pair at angle θ on one
 // intensity level. The kernels are made once by make_gabor_kernels.
@@ -45,26 +46,49 @@ void gabor(const cv::Mat& intensity, const GaborKernels& kernels, int theta, cv:
 // level aligned with the frame, also where floor halving leaves a level a little short.
 void interpolate_level(const cv::Mat& src, int levels_up, cv::Size size, cv::Mat& dst);
 
-// 4. center_surround: |F(c) − F(s)↑| with F(s) bilinearly interpolated from level s to level c.
-// Works per channel on multi-channel maps; `scratch` holds the interpolated surround.
-void center_surround(const cv::Mat& center, const cv::Mat& surround, int levels_up, cv::Mat& out, cv::Mat& scratch);
+// 4. center_surround: the difference F(c) − F(s)↑ over `size` (the centre level's maps, the
+// part of `center` inside the frame), F(s) bilinearly interpolated from level s to level c,
+// channel by channel (multi-channel maps); `scratch` holds the interpolated surround.
+void center_surround(const cv::Mat& center, const cv::Mat& surround, int levels_up, cv::Size size, cv::Mat& difference,
+                     cv::Mat& scratch);
+// A feature map from one channel of that difference, by its contrast (feature_maps.hpp).
+void contrast(const cv::Mat& difference, int channel, Contrast contrast, cv::Mat& feature);
+// Also pass 4: a feature map at its level brought to the map level, where ⊕ adds it and the
+// iterative N(·) works on it: pyr_down level by level from a finer level (so that a small
+// object's conspicuity does not depend on where it falls on the coarser grid), bilinear
+// interpolation from a coarser one. `map_sizes`: the maps' size at every level.
+void to_map_level(const cv::Mat& map, int level, int map_level, const std::vector<cv::Size>& map_sizes, cv::Mat& out,
+                  cv::Mat& scratch);
 
-// 5. normalize: N(·). Scale to [0, M]; m̄ = mean of the local maxima (≥ their 8 neighbours and
-// ≥ local_max_threshold · M) other than the global one; multiply by (M − m̄)². A flat map
-// (max − min < flat_range: float rounding, not a feature) becomes 0. In place is allowed.
-void normalize(const cv::Mat& src, const NormalizeConfig& config, cv::Mat& dst);
-
-// 6. across_scale_sum: ⊕, each map interpolated from its level to the map level and added
-// point by point.
-struct LevelMap {
-    const cv::Mat* map;
-    int level;
+// 5. normalize: N(·) of a feature map into `dst`, applied to `map` (the map at the map level).
+// maxima: scale to [0, M]; m̄ = mean of the local maxima (≥ their 8 neighbours and ≥
+// local_max_threshold · M) other than the global one; multiply by (M − m̄)². Measured on
+// `measured` (the map at its own level; `map` itself where that is the map level) and applied to
+// `map` as the affine ((v − lo)·scale)·factor. A flat map (max − min < flat_range: float
+// rounding, not a feature) becomes 0.
+// iterative: `map` scaled to [0, M] and then, `iterations` times, M ← max(M + c_ex²·G_ex ∗ M −
+// c_inh²·G_inh ∗ M − C_inh·max(M), 0) (normalize_iterative.cpp); `measured` is not used.
+// In place (dst the same as map) is allowed.
+void normalize(const cv::Mat& measured, const cv::Mat& map, const NormalizeConfig& config, cv::Mat& dst);
+// N(·) of a map as the maxima method applies it: ((v − lo)·scale)·factor; all 0 for a flat map.
+struct Normalisation {
+    float lo = 0, scale = 0, factor = 0;
 };
-void across_scale_sum(const std::vector<LevelMap>& maps, int map_level, cv::Size size, cv::Mat& sum, cv::Mat& scratch);
+Normalisation maxima_normalisation(const cv::Mat& measured, const NormalizeConfig& config);
+// The iterative method's kernels: a 1-D Gaussian of σ = fraction × the longer side, normalised to
+// sum 1 over ±min(⌈3σ⌉, ⌊shorter side/2⌋ − 1) (the iLab toolkit's reach), the taps for 0 … reach.
+std::vector<float> iterative_kernel(cv::Size size, float fraction);
+void normalize_iterative(cv::Mat& map, const NormalizeConfig& config);
 
-// 7. saliency: S = Σ w_f N(F̄_f) / Σ w_f over the three conspicuity maps.
-void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& weights,
-              const NormalizeConfig& config, cv::Mat& S, cv::Mat& scratch);
+// 6. across_scale_sum: ⊕, the normalised maps (all at the map level) added point by point.
+void across_scale_sum(const std::vector<const cv::Mat*>& maps, cv::Mat& sum);
+
+// 7. saliency: S = G ∗ (Σ w_f N(F̄_f) / Σ w_f) over the three conspicuity maps, G a Gaussian of
+// σ = blur × the map's width (none for 0), reflect-101.
+void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& weights, const NormalizeConfig& config,
+              float blur, cv::Mat& S, cv::Mat& scratch);
+// The taps 0 … ⌈3σ⌉ of that blur, normalised to sum 1 over −⌈3σ⌉ … ⌈3σ⌉ (empty for σ = 0).
+std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur);
 
 // 8. surprise: local surprise LS in bits (main paper, Sec. III-A). The beliefs of the previous
 // frame live in SurpriseState; the first frame after a reset gives LS = 0.

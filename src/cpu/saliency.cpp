@@ -1,18 +1,71 @@
+#include <cmath>
+
+#include <opencv2/core/base.hpp>
+
 #include "cpu/passes.hpp"
 
 namespace saccade::cpu {
 
-void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& weights,
-              const NormalizeConfig& config, cv::Mat& S, cv::Mat& scratch) {
+std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur) {
+    const double sigma = static_cast<double>(blur) * map_size.width;
+    if (!(sigma > 0)) return {};
+    const int reach = static_cast<int>(std::ceil(3 * sigma));
+    std::vector<double> taps(reach + 1);
+    double total = 0;
+    for (int j = 0; j <= reach; ++j) {
+        taps[j] = std::exp(-j * j / (2 * sigma * sigma));
+        total += j == 0 ? taps[j] : 2 * taps[j];
+    }
+    std::vector<float> kernel;
+    for (const double t : taps) kernel.push_back(static_cast<float>(t / total));
+    return kernel;
+}
+
+namespace {
+
+// Separable, rows first, reflect-101 (repeated where the kernel is wider than the map), the taps
+// summed from −reach to reach: the order of shaders/saliency.comp.
+void blur(cv::Mat& S, const std::vector<float>& kernel, cv::Mat& scratch) {
+    const int reach = static_cast<int>(kernel.size()) - 1;
+    const int w = S.cols, h = S.rows;
+    scratch.create(S.size(), CV_32F);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float sum = 0;
+            for (int j = -reach; j <= reach; ++j)
+                sum += kernel[std::abs(j)] * S.at<float>(y, cv::borderInterpolate(x + j, w, cv::BORDER_REFLECT_101));
+            scratch.at<float>(y, x) = sum;
+        }
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float sum = 0;
+            for (int j = -reach; j <= reach; ++j)
+                sum += kernel[std::abs(j)] * scratch.at<float>(cv::borderInterpolate(y + j, h, cv::BORDER_REFLECT_101), x);
+            S.at<float>(y, x) = sum;
+        }
+}
+
+}  // namespace
+
+void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& weights, const NormalizeConfig& config,
+              float blur_fraction, cv::Mat& S, cv::Mat& scratch) {
     const std::array<float, 3> w{weights.intensity, weights.color, weights.orientation};
     const float total = w[0] + w[1] + w[2];
     S.create(conspicuity[0].size(), CV_32F);
     S.setTo(0);
     for (int f = 0; f < 3; ++f) {
         if (w[f] == 0) continue;
-        normalize(conspicuity[f], config, scratch);
+        normalize(conspicuity[f], conspicuity[f], config, scratch);
         cv::scaleAdd(scratch, w[f] / total, S, S);
     }
+    // Made again only when the map's size or the blur change: no allocation per frame.
+    thread_local struct {
+        cv::Size size;
+        float blur = -1;
+        std::vector<float> taps;
+    } kernel;
+    if (kernel.size != S.size() || kernel.blur != blur_fraction) kernel = {S.size(), blur_fraction, saliency_blur_kernel(S.size(), blur_fraction)};
+    if (!kernel.taps.empty()) blur(S, kernel.taps, scratch);
 }
 
 }  // namespace saccade::cpu

@@ -20,12 +20,22 @@ namespace saccade::vulkan {
 // Mirrored by shaders/common.glsl.
 inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;  // a multiple of 4
 inline constexpr uint32_t entry_words = 8;  // whole vec4s: across_scale_sum reads an entry as two
-// The normalize pass writes the map's N(·) = ((v − lo)·scale)·factor into the last three fields.
-enum EntryField : uint32_t { entry_raw, entry_width, entry_height, entry_level, entry_lo, entry_scale, entry_factor };
+// raw: the feature map at its centre level, of width × height; chain: its planes at the levels
+// from c + 1 to the map level (c below it), or at the map level (c at or above it), each on a
+// whole vec4 after the one before: the last is the map at the map level. The normalize pass
+// writes the map's N(·) = ((v − lo)·scale)·factor into lo, scale, factor (1, 1, 0 → the
+// identity (0, 1, 1) where the iterative N(·) changed the map itself).
+enum EntryField : uint32_t { entry_raw, entry_width, entry_height, entry_level, entry_lo, entry_scale, entry_factor, entry_chain };
 static_assert(entry_words % 4 == 0 && entry_lo == 4, "shaders/across_scale_sum.comp reads an entry as two vec4s");
 // Per group of four θ and per tap offset j: row cos, row sin, column cos, column sin, column DC
 // (a vec4 each, one θ per lane), then the envelope g(j) (shaders/gabor.glsl).
 inline constexpr uint32_t gabor_tap_words = 24;
+// The iterative N(·)'s parameters (shaders/normalize.glsl's IterativeBlock).
+inline constexpr uint32_t iterative_block_words = 8;
+enum IterativeField : uint32_t {
+    iterative_iterations, iterative_c_ex2, iterative_c_inh2, iterative_C_inh,
+    iterative_excitation_reach, iterative_inhibition_reach, iterative_excitation_taps, iterative_inhibition_taps
+};
 enum GaborTap : uint32_t { tap_row_cos, tap_row_sin, tap_col_cos, tap_col_sin, tap_col_dc, tap_envelope };
 
 // PlaneReuse::none keeps every plane of the last frame readable, for the conformance tests
@@ -37,18 +47,29 @@ struct FrameLayout {
     FrameLayout(const Config& config, cv::Size input, PlaneReuse reuse = PlaneReuse::dead_planes);
 
     // 64 bits, as the layout is summed: every offset is below 2^32 once the constructor returns.
-    uint64_t plane_words(int level) const {
-        return static_cast<uint64_t>(sizes[level].width) * static_cast<uint64_t>(sizes[level].height);
-    }
-    cv::Size map_size() const { return sizes[map_level]; }
+    uint64_t plane_words(int level) const { return words(sizes[level]); }      // a pyramid level's
+    uint64_t map_words(int level) const { return words(map_sizes[level]); }    // a map's at the level
+    cv::Size map_size() const { return map_sizes[map_level]; }
+    static uint64_t words(cv::Size size) { return static_cast<uint64_t>(size.width) * static_cast<uint64_t>(size.height); }
+    // Feature map k's plane at `level` of its chain (EntryField): the chain's planes one after
+    // the other on whole vec4s, as shaders/common.glsl's chain_plane finds them.
+    uint32_t chain_plane(int k, int level) const;
+    uint32_t at_map(int k) const { return chain_plane(k, map_level); }
 
+    Config config;  // this frame size's (Config::for_frame)
     std::vector<CenterSurroundPair> pairs;
     int orientations = 0, map_level = 0, first_gabor_level = 0, feature_count = 0;
-    std::vector<cv::Size> sizes;  // per pyramid level
+    std::vector<cv::Size> sizes;      // per pyramid level, covering the frame (feature_maps.hpp)
+    std::vector<cv::Size> map_sizes;  // per level, the pixels of it inside the frame
 
     uint32_t feature_table = 0;  // entry_words per feature map
     int orientation_groups = 0;  // θ in fours: the Gabor pass works on vec4s
     uint32_t gabor_taps = 0;     // the separable taps, as shaders/gabor.glsl reads them
+    // normalize.method iterative: the block its shaders read (shaders/normalize.glsl:
+    // IterativeBlock), then the taps 0 … reach of its excitatory and inhibitory Gaussians at the
+    // map level. The taps 0 … reach of S's blur (saliency.blur).
+    uint32_t iterative_block = 0, excitation_taps = 0, inhibition_taps = 0, blur_taps = 0;
+    int excitation_reach = 0, inhibition_reach = 0, blur_reach = -1;  // −1: no blur
     uint32_t frame = 0;          // BGRX8, a word per pixel
     uint32_t upload_end = 0;
 
@@ -57,8 +78,10 @@ struct FrameLayout {
     std::vector<uint32_t> pyramid;  // per level: a plane of vec4s (I, RG, BY, 0)
     std::vector<uint32_t> gabor_rows;  // per level from first_gabor_level: shaders/gabor.glsl's planes
     std::vector<uint32_t> gabor;       // per level from first_gabor_level: a vec4 plane per group of four θ
+    std::vector<uint32_t> chains;   // per feature map: its chain's first plane (EntryField)
     uint32_t orientation_sums = 0;  // one plane per θ at the map level
     uint32_t saliency_scratch = 0;  // three planes
+    uint32_t iterative_scratch = 0;  // two planes per feature map at the map level (normalize.method iterative)
 
     uint32_t download_begin = 0;
     uint32_t conspicuity = 0;  // Ī, C̄, Ō

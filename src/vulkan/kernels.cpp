@@ -18,6 +18,7 @@
 #include "shaders/gabor_rows.h"
 #include "shaders/normalize.h"
 #include "shaders/pyr_down.h"
+#include "shaders/reduce_maps.h"
 #include "shaders/saliency.h"
 #include "shaders/salience.h"
 #include "shaders/special_functions_probe.h"
@@ -38,6 +39,7 @@ std::span<const uint32_t> spirv(Kernel kernel) {
         case Kernel::gabor_rows: return spirv_gabor_rows;
         case Kernel::gabor_columns: return spirv_gabor_columns;
         case Kernel::center_surround: return spirv_center_surround;
+        case Kernel::reduce_maps: return spirv_reduce_maps;
         case Kernel::normalize: return spirv_normalize;
         case Kernel::across_scale_sum: return spirv_across_scale_sum;
         case Kernel::across_scale_sum_orientation: return spirv_across_scale_sum_orientation;

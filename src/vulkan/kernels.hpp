@@ -19,6 +19,7 @@ enum class Kernel {
     gabor_rows,
     gabor_columns,
     center_surround,
+    reduce_maps,
     normalize,
     across_scale_sum,
     across_scale_sum_orientation,
@@ -30,11 +31,11 @@ enum class Kernel {
     disparity,
     salience,
 };
-inline constexpr std::size_t kernel_count = 17;
+inline constexpr std::size_t kernel_count = 18;
 // The shaders/ file of each kernel, without .comp.
 inline constexpr std::array<std::string_view, kernel_count> kernel_names{
     "channels_max", "channels", "channels_pyr_down", "pyr_down", "gabor_rows", "gabor_columns", "center_surround",
-    "normalize", "across_scale_sum", "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe",
+    "reduce_maps", "normalize", "across_scale_sum", "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe",
     "fovea", "gaussian_derivatives", "disparity", "salience"};
 
 std::span<const uint32_t> spirv(Kernel kernel);

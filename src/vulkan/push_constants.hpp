@@ -12,8 +12,9 @@ namespace saccade::vulkan {
 
 struct NormalizeParams {  // shaders/normalize.glsl
     float M, local_max_threshold, flat_range;
+    uint32_t iterative;  // FrameLayout::iterative_block, 0 for the maxima method
 };
-static_assert(sizeof(NormalizeParams) == 12);
+static_assert(sizeof(NormalizeParams) == 16);
 
 struct ChannelsMaxParams {  // shaders/channels_max.comp
     uint32_t frame, pixels;
@@ -56,42 +57,62 @@ struct CenterSurroundParams {  // shaders/center_surround.comp
     uint32_t center_colour, surround_colour, center_orientation, surround_orientation;
     alignas(8) glm::uvec2 center_size;
     alignas(8) glm::uvec2 surround_size;
+    alignas(8) glm::uvec2 map_size;
     float scale;
     uint32_t first_map, feature_stride, orientations;
 };
 static_assert(offsetof(CenterSurroundParams, center_size) == 16 && offsetof(CenterSurroundParams, surround_size) == 24 &&
-              offsetof(CenterSurroundParams, scale) == 32 && offsetof(CenterSurroundParams, orientations) == 44);
+              offsetof(CenterSurroundParams, map_size) == 32 && offsetof(CenterSurroundParams, scale) == 40 &&
+              offsetof(CenterSurroundParams, orientations) == 52);
+
+struct ReduceMapsParams {  // shaders/reduce_maps.comp
+    uint32_t feature_table;
+    int32_t step, map_level;
+    alignas(8) glm::uvec2 frame;
+};
+static_assert(offsetof(ReduceMapsParams, frame) == 16 && sizeof(ReduceMapsParams) == 24);
 
 struct NormalizeMapsParams {  // shaders/normalize.comp
     uint32_t feature_table;
     NormalizeParams normalize;
+    int32_t map_level;
+    alignas(8) glm::uvec2 frame;
+    uint32_t scratch;
 };
-static_assert(offsetof(NormalizeMapsParams, normalize) == 4 && sizeof(NormalizeMapsParams) == 16);
+static_assert(offsetof(NormalizeMapsParams, normalize) == 4 && offsetof(NormalizeMapsParams, map_level) == 20 &&
+              offsetof(NormalizeMapsParams, frame) == 24 && offsetof(NormalizeMapsParams, scratch) == 32);
 
 struct AcrossScaleSumParams {  // shaders/across_scale_sum.comp
     uint32_t feature_table, pairs;
     int32_t map_level;
     alignas(8) glm::uvec2 size;
     uint32_t conspicuity, orientation_sums;
+    alignas(8) glm::uvec2 frame;
 };
-static_assert(offsetof(AcrossScaleSumParams, size) == 16 && offsetof(AcrossScaleSumParams, orientation_sums) == 28);
+static_assert(offsetof(AcrossScaleSumParams, size) == 16 && offsetof(AcrossScaleSumParams, orientation_sums) == 28 &&
+              offsetof(AcrossScaleSumParams, frame) == 32);
 
 struct AcrossScaleSumOrientationParams {  // shaders/across_scale_sum_orientation.comp
     uint32_t orientation_sums, orientations, out_plane;
     alignas(8) glm::uvec2 size;
     NormalizeParams normalize;
+    uint32_t scratch;
 };
 static_assert(offsetof(AcrossScaleSumOrientationParams, size) == 16 &&
-              offsetof(AcrossScaleSumOrientationParams, normalize) == 24);
+              offsetof(AcrossScaleSumOrientationParams, normalize) == 24 && offsetof(AcrossScaleSumOrientationParams, scratch) == 40);
 
 struct SaliencyParams {  // shaders/saliency.comp
     uint32_t conspicuity, scratch, out_plane;
     alignas(8) glm::uvec2 size;
     NormalizeParams normalize;
     alignas(16) glm::vec3 weights;  // w_f / Σ w_f
+    uint32_t blur_taps;
+    int32_t blur_reach;
+    uint32_t iterative_scratch;
 };
 static_assert(offsetof(SaliencyParams, size) == 16 && offsetof(SaliencyParams, normalize) == 24 &&
-              offsetof(SaliencyParams, weights) == 48);
+              offsetof(SaliencyParams, weights) == 48 && offsetof(SaliencyParams, blur_taps) == 60 &&
+              offsetof(SaliencyParams, iterative_scratch) == 68);
 
 struct SurpriseParams {  // shaders/surprise.comp
     uint32_t saliency, out_plane, n_previous, alpha, beta, pixels;

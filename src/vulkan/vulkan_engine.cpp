@@ -1,6 +1,7 @@
 #include "vulkan/vulkan_engine.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include "cpu/passes.hpp"
 #include "vulkan/push_constants.hpp"
@@ -27,8 +28,10 @@ glm::uvec2 pyr_down_grid(cv::Size size) {
             groups(groups(static_cast<uint32_t>(size.height), pyr_down_block_height), pyr_down_tile)};
 }
 
-NormalizeParams normalize_params(const NormalizeConfig& config) {
-    return {config.M, config.local_max_threshold, config.flat_range};
+constexpr uint32_t reduce_tile = 8;  // shaders/reduce_maps.comp: 8 × 8 workgroups
+
+NormalizeParams normalize_params(const NormalizeConfig& config, const FrameLayout& l) {
+    return {config.M, config.local_max_threshold, config.flat_range, l.iterative_block};
 }
 
 }  // namespace
@@ -94,14 +97,14 @@ void VulkanEngine::allocate(cv::Size input) {
     maps_ = {};
     maps_.input_size = input;
     maps_.map_level = l.map_level;
-    for (int f = 0; f < feature_count; ++f) maps_.conspicuity[f] = plane(l.conspicuity + f * l.plane_words(l.map_level), l.map_size());
+    for (int f = 0; f < feature_count; ++f) maps_.conspicuity[f] = plane(l.conspicuity + f * l.map_words(l.map_level), l.map_size());
     maps_.saliency = plane(l.saliency, l.map_size());
     maps_.surprise = plane(l.surprise, l.map_size());
     if (!options_.keep_features) return;
     const int pairs = static_cast<int>(l.pairs.size());
     for (int k = 0; k < l.feature_count; ++k) {
         const auto [c, s] = l.pairs[k % pairs];
-        maps_.features.push_back({feature_map_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.sizes[c])});
+        maps_.features.push_back({feature_map_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.map_sizes[c])});
     }
 }
 
@@ -119,10 +122,28 @@ void VulkanEngine::write_constants() {
         const int level = l.pairs[k % pairs].center;
         std::fill_n(entry, entry_words, 0u);
         entry[entry_raw] = l.features[k];
-        entry[entry_width] = static_cast<uint32_t>(l.sizes[level].width);
-        entry[entry_height] = static_cast<uint32_t>(l.sizes[level].height);
+        entry[entry_width] = static_cast<uint32_t>(l.map_sizes[level].width);
+        entry[entry_height] = static_cast<uint32_t>(l.map_sizes[level].height);
         entry[entry_level] = static_cast<uint32_t>(level);
+        entry[entry_chain] = l.chains[k];
     }
+    const auto write_taps = [this](uint32_t offset, const std::vector<float>& taps) { std::ranges::copy(taps, arena_->host_float(offset)); };
+    const NormalizeConfig& n = l.config.normalize;
+    if (n.method == NormalizeMethod::iterative) {
+        uint32_t* block = host + l.iterative_block;
+        block[iterative_iterations] = static_cast<uint32_t>(n.iterations);
+        const auto as_word = [](float v) { return std::bit_cast<uint32_t>(v); };
+        block[iterative_c_ex2] = as_word(n.c_ex * n.c_ex);
+        block[iterative_c_inh2] = as_word(n.c_inh * n.c_inh);
+        block[iterative_C_inh] = as_word(n.C_inh);
+        block[iterative_excitation_reach] = static_cast<uint32_t>(l.excitation_reach);
+        block[iterative_inhibition_reach] = static_cast<uint32_t>(l.inhibition_reach);
+        block[iterative_excitation_taps] = l.excitation_taps;
+        block[iterative_inhibition_taps] = l.inhibition_taps;
+        write_taps(l.excitation_taps, cpu::iterative_kernel(l.map_size(), n.sigma_ex));
+        write_taps(l.inhibition_taps, cpu::iterative_kernel(l.map_size(), n.sigma_inh));
+    }
+    if (l.blur_reach >= 0) write_taps(l.blur_taps, cpu::saliency_blur_kernel(l.map_size(), l.config.saliency.blur));
     // The separable taps, θ in the vec4 lanes; orientations past the last get zero taps.
     const cpu::GaborKernels kernels = cpu::make_gabor_kernels(config_.gabor);
     const int radius = config_.gabor.size / 2;
@@ -212,18 +233,33 @@ void VulkanEngine::record() {
     for (uint32_t p = 0; p < pairs; ++p) {
         const auto [c, s] = l.pairs[p];
         const CenterSurroundParams params{l.pyramid[c], l.pyramid[s], l.gabor[c], l.gabor[s], extent(l.sizes[c]),
-                                          extent(l.sizes[s]), std::ldexp(1.0f, c - s), l.features[p],
+                                          extent(l.sizes[s]), extent(l.map_sizes[c]), std::ldexp(1.0f, c - s), l.features[p],
                                           l.feature_stride, orientations};
-        r.dispatch(Kernel::center_surround, params, groups(l.sizes[c].width, tile), groups(l.sizes[c].height, tile),
+        r.dispatch(Kernel::center_surround, params, groups(l.map_sizes[c].width, tile), groups(l.map_sizes[c].height, tile),
                    1 + theta_groups);
     }
     r.pass_barrier();
+    // Every feature map to the map level: level by level down from the finest centre, then those
+    // at or above it copied or interpolated.
+    const glm::uvec2 frame = extent(input);
+    const auto features = static_cast<uint32_t>(l.feature_count);
+    for (int step = l.first_gabor_level; step < l.map_level; ++step) {
+        const cv::Size out = l.map_sizes[step + 1];
+        r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, step, l.map_level, frame},
+                   groups(out.width, reduce_tile), groups(out.height, reduce_tile), features);
+        r.pass_barrier();
+    }
+    if (l.pairs.back().center >= l.map_level) {
+        r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, -1, l.map_level, frame},
+                   groups(l.map_size().width, reduce_tile), groups(l.map_size().height, reduce_tile), features);
+        r.pass_barrier();
+    }
 
     timer_.record_end_of(r.commands(), Pass::center_surround);
 
     // 5. normalize: all feature maps, one workgroup each.
-    const NormalizeParams normalize = normalize_params(config_.normalize);
-    r.dispatch(Kernel::normalize, NormalizeMapsParams{l.feature_table, normalize}, static_cast<uint32_t>(l.feature_count));
+    const NormalizeParams normalize = normalize_params(l.config.normalize, l);
+    r.dispatch(Kernel::normalize, NormalizeMapsParams{l.feature_table, normalize, l.map_level, frame, l.iterative_scratch}, features);
     r.pass_barrier();
 
     timer_.record_end_of(r.commands(), Pass::normalize);
@@ -231,13 +267,13 @@ void VulkanEngine::record() {
     // 6. across_scale_sum: Ī, C̄ and ⊕ N(O_θ), then Ō.
     const cv::Size map = l.map_size();
     r.dispatch(Kernel::across_scale_sum,
-               AcrossScaleSumParams{l.feature_table, pairs, l.map_level, extent(map), l.conspicuity, l.orientation_sums},
+               AcrossScaleSumParams{l.feature_table, pairs, l.map_level, extent(map), l.conspicuity, l.orientation_sums, frame},
                groups(map.width, tile), groups(map.height, tile), 2 + orientations);
     r.pass_barrier();
-    const uint32_t map_words = l.plane_words(l.map_level);
+    const auto map_words = static_cast<uint32_t>(l.map_words(l.map_level));
     r.dispatch(Kernel::across_scale_sum_orientation,
                AcrossScaleSumOrientationParams{l.orientation_sums, orientations, l.conspicuity + 2 * map_words, extent(map),
-                                               normalize},
+                                               normalize, l.iterative_scratch},
                1);
     r.pass_barrier();
 
@@ -248,7 +284,8 @@ void VulkanEngine::record() {
     const float total = w.intensity + w.color + w.orientation;
     r.dispatch(Kernel::saliency,
                SaliencyParams{l.conspicuity, l.saliency_scratch, l.saliency, extent(map), normalize,
-                              glm::vec3(w.intensity / total, w.color / total, w.orientation / total)},
+                              glm::vec3(w.intensity / total, w.color / total, w.orientation / total), l.blur_taps, l.blur_reach,
+                              l.iterative_scratch},
                1);
     r.pass_barrier();
 
