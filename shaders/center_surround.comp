@@ -29,7 +29,7 @@ void main() {
     const uint group = z - 1u;
     const uint center = colour ? pc.center_colour : pc.center_orientation + 4u * group * uint(cs.x * cs.y);
     const uint surround = colour ? pc.surround_colour : pc.surround_orientation + 4u * group * uint(ss.x * ss.y);
-    precise vec4 difference = ld4(center + 4u * at) - interpolate4(surround, ss, pc.scale, p);
+    const vec4 difference = ld4(center + 4u * at) - interpolate4(surround, ss, pc.scale, p);
     if (colour) {
         store(0u, i, abs(difference.x));
         store(1u, i, max(difference.y, 0.0));

@@ -22,9 +22,11 @@ float threshold;
 
 vec4 source(uint pixel) { return opponency(frame_pixel(pc.frame, pixel), threshold); }
 
+void store(ivec2 p, vec4 v) { st4(pc.dst + 4u * uint(p.y * int(pc.dst_size.x) + p.x), v); }
+
 void main() {
     const ivec2 p0 = ivec2(block_width, block_height) * ivec2(gl_GlobalInvocationID.xy);
     if (p0.x >= int(pc.dst_size.x) || p0.y >= int(pc.dst_size.y)) return;
     threshold = intensity_cut(pc.intensity_threshold);
-    pyr_down_block(p0, ivec2(pc.src_size), ivec2(pc.dst_size), pc.dst);
+    pyr_down_block(p0, ivec2(pc.src_size), ivec2(pc.dst_size));
 }

@@ -15,8 +15,10 @@ layout(push_constant) uniform Params {
 
 vec4 source(uint pixel) { return ld4(pc.src + 4u * pixel); }
 
+void store(ivec2 p, vec4 v) { st4(pc.dst + 4u * uint(p.y * int(pc.dst_size.x) + p.x), v); }
+
 void main() {
     const ivec2 p0 = ivec2(block_width, block_height) * ivec2(gl_GlobalInvocationID.xy);
     if (p0.x >= int(pc.dst_size.x) || p0.y >= int(pc.dst_size.y)) return;
-    pyr_down_block(p0, ivec2(pc.src_size), ivec2(pc.dst_size), pc.dst);
+    pyr_down_block(p0, ivec2(pc.src_size), ivec2(pc.dst_size));
 }

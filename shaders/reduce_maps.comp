@@ -1,66 +1,85 @@
 #version 450
 // center_surround, stage 2: every feature map brought to the map level, into the last plane of
 // its chain (src/vulkan/frame_layout.hpp), where ⊕ adds it and the iterative N(·) works on it.
-// step ≥ 0: the maps at level `step` (a feature map whose centre is there, or one made by the step
-// before) one level down, [1 4 6 4 1]/16 separable with reflect-101 and 2× decimation, in
-// cv::pyrDown's order (the row sums first, then the column): src/cpu/center_surround.cpp's
-// to_map_level. step < 0: the maps whose centre is at or above the map level, copied or
-// interpolated bilinearly to it. One invocation per output pixel, z the feature map.
+// step ≥ 0: the maps at level `step` (those whose centre is there, and those the step before
+// made) one level down: shaders/pyr_down.glsl's block, four maps at a time in the vec4 lanes, z
+// the group of four (src/cpu/center_surround.cpp's to_map_level). step < 0: the maps whose centre
+// is at or above the map level (the last pairs) copied or interpolated bilinearly to it, a
+// workgroup a map (lavapipe pays for every workgroup, and these maps are small).
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "pyr_down.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(push_constant) uniform Params {
     uint feature_table;
     int step;
     int map_level;
+    uint pairs;
     uvec2 frame;  // the input's size, which gives every level's map size
+    uint pairs_at_step;  // step ≥ 0: the pairs whose centre is at or below it, the first ones;
+                         // step < 0: those whose centre is at or above the map level, the last ones
+    uint channels;       // feature channels
 } pc;
 
-// v2·6 + (v1 + v3)·4 + v0 + v4, the order of cv::pyrDown's sums (and of shaders/pyr_down.glsl).
-float taps_1_4_6_4_1(float v0, float v1, float v2, float v3, float v4) {
-    precise float r = v2 * 6.0 + (v1 + v3) * 4.0 + v0 + v4;
-    return r;
+uint src[4], dst[4];
+uint lanes = 0u;
+ivec2 ds;
+
+vec4 source(uint pixel) { return vec4(ld(src[0] + pixel), ld(src[1] + pixel), ld(src[2] + pixel), ld(src[3] + pixel)); }
+
+void store(ivec2 p, vec4 v) {
+    const uint i = uint(p.y * ds.x + p.x);
+    for (uint lane = 0u; lane < 4u; ++lane)
+        if (lane < lanes) st(dst[lane] + i, v[lane]);
 }
 
-float row_taps(uint src, ivec2 size, int y, int x) {
-    const uint row = src + uint(reflect101(y, size.y) * size.x);
-    return taps_1_4_6_4_1(ld(row + uint(reflect101(x - 2, size.x))), ld(row + uint(reflect101(x - 1, size.x))),
-                          ld(row + uint(reflect101(x, size.x))), ld(row + uint(reflect101(x + 1, size.x))),
-                          ld(row + uint(reflect101(x + 2, size.x))));
+// Feature map k's entry: its centre level and its chain's planes.
+int center_of(uint entry) { return int(ldu(entry + entry_level)); }
+
+void interpolate_to_map_level() {
+    const uint m = gl_WorkGroupID.z, first_pair = pc.pairs - pc.pairs_at_step;
+    const uint entry = pc.feature_table + (m / pc.pairs_at_step * pc.pairs + first_pair + m % pc.pairs_at_step) * entry_words;
+    const int center = center_of(entry);
+    const ivec2 size = ivec2(map_size_at(pc.frame, pc.map_level));
+    const uint from = ldu(entry + entry_raw);
+    const uint to = chain_plane(ldu(entry + entry_chain), center, pc.map_level, pc.map_level, pc.frame);
+    const ivec2 ss = ivec2(ldu(entry + entry_width), ldu(entry + entry_height));
+    for (uint i = gl_LocalInvocationIndex; i < uint(size.x * size.y); i += 64u) {
+        const ivec2 p = ivec2(int(i) % size.x, int(i) / size.x);
+        if (center == pc.map_level) {
+            st(to + i, ld(from + i));
+            continue;
+        }
+        const Bilinear b = bilinear(ss, ldexp(1.0, pc.map_level - center), p);
+        const float v00 = ld(from + b.i00), v01 = ld(from + b.i01), v10 = ld(from + b.i10), v11 = ld(from + b.i11);
+        precise float top = v00 + b.wx * (v01 - v00);
+        precise float bottom = v10 + b.wx * (v11 - v10);
+        precise float v = top + b.wy * (bottom - top);
+        st(to + i, v);
+    }
 }
 
 void main() {
-    const uint entry = pc.feature_table + gl_GlobalInvocationID.z * entry_words;
-    const int center = int(ldu(entry + entry_level));
-    const uint chain = ldu(entry + entry_chain);
-    const ivec2 p = ivec2(gl_GlobalInvocationID.xy);
-    if (pc.step >= 0) {
-        if (center > pc.step || pc.step >= pc.map_level) return;
-        const ivec2 ds = ivec2(map_size_at(pc.frame, pc.step + 1)), ss = ivec2(map_size_at(pc.frame, pc.step));
-        if (p.x >= ds.x || p.y >= ds.y) return;
-        const uint src = center == pc.step ? ldu(entry + entry_raw) : chain_plane(chain, center, pc.step, pc.map_level, pc.frame);
-        const uint dst = chain_plane(chain, center, pc.step + 1, pc.map_level, pc.frame);
-        const int x = 2 * p.x, y = 2 * p.y;
-        precise float v = taps_1_4_6_4_1(row_taps(src, ss, y - 2, x), row_taps(src, ss, y - 1, x), row_taps(src, ss, y, x),
-                                         row_taps(src, ss, y + 1, x), row_taps(src, ss, y + 2, x)) * (1.0 / 256.0);
-        st(dst + uint(p.y * ds.x + p.x), v);
+    if (pc.step < 0) {
+        interpolate_to_map_level();
         return;
     }
-    if (center < pc.map_level) return;
-    const ivec2 ds = ivec2(map_size_at(pc.frame, pc.map_level));
-    if (p.x >= ds.x || p.y >= ds.y) return;
-    const uint src = ldu(entry + entry_raw);
-    const uint dst = chain_plane(chain, center, pc.map_level, pc.map_level, pc.frame);
-    const ivec2 ss = ivec2(ldu(entry + entry_width), ldu(entry + entry_height));
-    if (center == pc.map_level) {
-        st(dst + uint(p.y * ds.x + p.x), ld(src + uint(p.y * ss.x + p.x)));
-        return;
+    // The maps at the step: channel by channel, the pairs whose centre is at or below it.
+    const uint maps = pc.channels * pc.pairs_at_step, first = 4u * gl_GlobalInvocationID.z;
+    if (first >= maps) return;
+    lanes = min(4u, maps - first);
+    for (uint lane = 0u; lane < 4u; ++lane) {
+        const uint m = first + min(lane, lanes - 1u);  // a lane past the last repeats it, unstored
+        const uint k = m / pc.pairs_at_step * pc.pairs + m % pc.pairs_at_step;
+        const uint entry = pc.feature_table + k * entry_words;
+        const int center = center_of(entry);
+        const uint chain = ldu(entry + entry_chain);
+        src[lane] = center == pc.step ? ldu(entry + entry_raw) : chain_plane(chain, center, pc.step, pc.map_level, pc.frame);
+        dst[lane] = chain_plane(chain, center, pc.step + 1, pc.map_level, pc.frame);
     }
-    const Bilinear b = bilinear(ss, ldexp(1.0, pc.map_level - center), p);
-    const float v00 = ld(src + b.i00), v01 = ld(src + b.i01), v10 = ld(src + b.i10), v11 = ld(src + b.i11);
-    precise float top = v00 + b.wx * (v01 - v00);
-    precise float bottom = v10 + b.wx * (v11 - v10);
-    precise float v = top + b.wy * (bottom - top);
-    st(dst + uint(p.y * ds.x + p.x), v);
+    ds = ivec2(map_size_at(pc.frame, pc.step + 1));
+    const ivec2 p0 = ivec2(block_width, block_height) * ivec2(gl_GlobalInvocationID.xy);
+    if (p0.x >= ds.x || p0.y >= ds.y) return;
+    pyr_down_block(p0, ivec2(map_size_at(pc.frame, pc.step)), ds);
 }

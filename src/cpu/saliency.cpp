@@ -29,20 +29,34 @@ void blur(cv::Mat& S, const std::vector<float>& kernel, cv::Mat& scratch) {
     const int reach = static_cast<int>(kernel.size()) - 1;
     const int w = S.cols, h = S.rows;
     scratch.create(S.size(), CV_32F);
-    for (int y = 0; y < h; ++y)
+    // Where each tap of each position lands: made per call (the map is small), not per tap.
+    thread_local std::vector<int> at;
+    const auto fill = [&](int n) {
+        at.resize(static_cast<std::size_t>(n) * (2 * reach + 1));
+        for (int i = 0; i < n; ++i)
+            for (int j = -reach; j <= reach; ++j) at[i * (2 * reach + 1) + j + reach] = cv::borderInterpolate(i + j, n, cv::BORDER_REFLECT_101);
+    };
+    fill(w);
+    for (int y = 0; y < h; ++y) {
+        const float* row = S.ptr<float>(y);
+        float* out = scratch.ptr<float>(y);
+        for (int x = 0; x < w; ++x) {
+            const int* taps = &at[x * (2 * reach + 1)];
+            float sum = 0;
+            for (int j = -reach; j <= reach; ++j) sum += kernel[std::abs(j)] * row[taps[j + reach]];
+            out[x] = sum;
+        }
+    }
+    fill(h);
+    for (int y = 0; y < h; ++y) {
+        const int* taps = &at[y * (2 * reach + 1)];
+        float* out = S.ptr<float>(y);
         for (int x = 0; x < w; ++x) {
             float sum = 0;
-            for (int j = -reach; j <= reach; ++j)
-                sum += kernel[std::abs(j)] * S.at<float>(y, cv::borderInterpolate(x + j, w, cv::BORDER_REFLECT_101));
-            scratch.at<float>(y, x) = sum;
+            for (int j = -reach; j <= reach; ++j) sum += kernel[std::abs(j)] * scratch.ptr<float>(taps[j + reach])[x];
+            out[x] = sum;
         }
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            float sum = 0;
-            for (int j = -reach; j <= reach; ++j)
-                sum += kernel[std::abs(j)] * scratch.at<float>(cv::borderInterpolate(y + j, h, cv::BORDER_REFLECT_101), x);
-            S.at<float>(y, x) = sum;
-        }
+    }
 }
 
 }  // namespace

@@ -68,9 +68,11 @@ static_assert(offsetof(CenterSurroundParams, center_size) == 16 && offsetof(Cent
 struct ReduceMapsParams {  // shaders/reduce_maps.comp
     uint32_t feature_table;
     int32_t step, map_level;
+    uint32_t pairs;
     alignas(8) glm::uvec2 frame;
+    uint32_t pairs_at_step, channels;
 };
-static_assert(offsetof(ReduceMapsParams, frame) == 16 && sizeof(ReduceMapsParams) == 24);
+static_assert(offsetof(ReduceMapsParams, frame) == 16 && sizeof(ReduceMapsParams) == 32);
 
 struct NormalizeMapsParams {  // shaders/normalize.comp
     uint32_t feature_table;

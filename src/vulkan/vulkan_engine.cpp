@@ -28,8 +28,6 @@ glm::uvec2 pyr_down_grid(cv::Size size) {
             groups(groups(static_cast<uint32_t>(size.height), pyr_down_block_height), pyr_down_tile)};
 }
 
-constexpr uint32_t reduce_tile = 8;  // shaders/reduce_maps.comp: 8 × 8 workgroups
-
 NormalizeParams normalize_params(const NormalizeConfig& config, const FrameLayout& l) {
     return {config.M, config.local_max_threshold, config.flat_range, l.iterative_block};
 }
@@ -239,19 +237,22 @@ void VulkanEngine::record() {
                    1 + theta_groups);
     }
     r.pass_barrier();
-    // Every feature map to the map level: level by level down from the finest centre, then those
-    // at or above it copied or interpolated.
+    // Every feature map to the map level: level by level down from the finest centre, four maps a
+    // workgroup's lanes, then those at or above it copied or interpolated.
     const glm::uvec2 frame = extent(input);
     const auto features = static_cast<uint32_t>(l.feature_count);
+    const auto channels = static_cast<uint32_t>(feature_channels(l.orientations));
     for (int step = l.first_gabor_level; step < l.map_level; ++step) {
-        const cv::Size out = l.map_sizes[step + 1];
-        r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, step, l.map_level, frame},
-                   groups(out.width, reduce_tile), groups(out.height, reduce_tile), features);
+        const auto at_step = static_cast<uint32_t>(std::ranges::count_if(l.pairs, [&](const auto& p) { return p.center <= step; }));
+        const glm::uvec2 grid = pyr_down_grid(l.map_sizes[step + 1]);
+        r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, step, l.map_level, pairs, frame, at_step, channels},
+                   grid.x, grid.y, groups(channels * at_step, 4));
         r.pass_barrier();
     }
-    if (l.pairs.back().center >= l.map_level) {
-        r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, -1, l.map_level, frame},
-                   groups(l.map_size().width, reduce_tile), groups(l.map_size().height, reduce_tile), features);
+    const auto at_or_above = static_cast<uint32_t>(std::ranges::count_if(l.pairs, [&](const auto& p) { return p.center >= l.map_level; }));
+    if (at_or_above > 0) {
+        r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, -1, l.map_level, pairs, frame, at_or_above, channels}, 1,
+                   1, channels * at_or_above);
         r.pass_barrier();
     }
 
