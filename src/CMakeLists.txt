@@ -29,6 +29,7 @@ add_library(saccade SHARED
   postprocess.cpp
   fixation_metrics.cpp
   frame_input.cpp
+  frame_surround.cpp
   pipeline.cpp
   pipeline_batch.cpp
   cpu/channels.cpp

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "feature_maps.hpp"
+#include "frame_surround.hpp"
 
 namespace saccade {
 
@@ -28,18 +29,22 @@ PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
     // The maps at the map level that N(·) works on: the Vulkan planes, except where the iterative
     // N(·) changed them in place; there the CPU's reduction of the Vulkan feature maps.
     for (int k = 0; k < l.feature_count; ++k) {
-        cv::Mat reduced = map_plane(l.at_map(k)), scratch;
+        cv::Mat reduced, scratch;  // a fresh buffer: the arena's plane holds the device's N(·) there
         if (config_.normalize.method == NormalizeMethod::iterative)
             cpu::to_map_level(feature(k), center_of(k), l.map_level, l.map_sizes, reduced, scratch);
+        else
+            reduced = map_plane(l.at_map(k));
         reduced_.push_back(reduced);
         normalised_.push_back(normalised(k));
     }
 
+    // The frame with its surround, as both backends take it.
+    const cv::Mat frame = FrameSurround().make(bgr_, l.surround_level).clone();
     if (l.level0_on_device)
-        add(Pass::channels, "level 0", pyramid_[0], bgr_,
+        add(Pass::channels, "level 0", pyramid_[0], frame,
             [this](const cv::Mat& in, cv::Mat& out) { cpu::channels(in, config_.channels, out); });
     else
-        add(Pass::channels, "level 1, with pyr_down", pyramid_[1], bgr_,
+        add(Pass::channels, "level 1, with pyr_down", pyramid_[1], frame,
             [this, level0 = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
                 cpu::channels(in, config_.channels, level0);
                 cpu::pyr_down(level0, layout().sizes[1], out);

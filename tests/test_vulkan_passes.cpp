@@ -3,7 +3,8 @@
 // the arena, so that a pass is judged alone and differences do not accumulate (src/pass_runner.hpp,
 // which the per-pass benchmarks time too).
 //
-// Tolerances, as max |CPU − Vulkan| over the range of the CPU map:
+// Tolerances, as max |CPU − Vulkan| over the range of the CPU map (the iterative N(·) the same as
+// the maxima's: the same sums in the same order, its reductions of minimum and maximum exact):
 //   channels, pyr_down, gabor, center_surround, across_scale_sum: 1e-6 — the same float
 //     operations in the same order (`precise` forbids fused multiply-adds), only division and
 //     square roots may round apart. Gabor: of the larger of the map's and its input's range — on
@@ -65,6 +66,7 @@ struct ConformanceCase {
     cv::Size size;
     GaborConfig gabor{};  // other kernels: more than one group of four θ, a partial group, wide kernels
     std::vector<int> centers = FeatureMapsConfig{}.centers;  // a centre at level 0: channels writes level 0
+    NormalizeMethod method = NormalizeMethod::maxima;
 };
 
 std::string case_name(const testing::TestParamInfo<ConformanceCase>& info) {
@@ -77,6 +79,7 @@ std::string case_name(const testing::TestParamInfo<ConformanceCase>& info) {
         name += "_c";
         for (const int c : info.param.centers) name += std::to_string(c);
     }
+    if (info.param.method != NormalizeMethod::maxima) name += "_" + to_string(info.param.method);
     return name;
 }
 
@@ -86,6 +89,7 @@ protected:
         VulkanTest::SetUp();
         config_.gabor = GetParam().gabor;
         config_.feature_maps.centers = GetParam().centers;
+        config_.normalize.method = GetParam().method;
         const cv::Mat frame =
             GetParam().image == "synthetic" ? synthetic_image(GetParam().size) : sample_image(GetParam().image, GetParam().size);
         runner_ = std::make_unique<PassRunner>(config_, frame);
@@ -143,7 +147,13 @@ INSTANTIATE_TEST_SUITE_P(Images, VulkanPasses,
                                          ConformanceCase{"vtest.avi", {641, 479}}, ConformanceCase{"vtest.avi", {333, 257}},
                                          ConformanceCase{"fruits.jpg", {333, 257}, {6, 19, 4.0f, 9.0f}},
                                          ConformanceCase{"smarties.png", {333, 257}, {3, 5, 1.0f, 3.0f}},
-                                         ConformanceCase{"vtest.avi", {641, 479}, {}, {0, 1, 2}}),
+                                         ConformanceCase{"vtest.avi", {641, 479}, {}, {0, 1, 2}},
+                                         // Small frames, their scales an octave lower (feature_maps.adapt).
+                                         ConformanceCase{"fruits.jpg", {320, 240}}, ConformanceCase{"smarties.png", {259, 194}},
+                                         ConformanceCase{"vtest.avi", {200, 150}},
+                                         // The iterative N(·).
+                                         ConformanceCase{"fruits.jpg", {640, 480}, {}, {2, 3, 4}, NormalizeMethod::iterative},
+                                         ConformanceCase{"synthetic", {333, 257}, {}, {2, 3, 4}, NormalizeMethod::iterative}),
                          case_name);
 
 // surprise over a short sequence, each mode and formula: the CPU pass fed the Vulkan S of every

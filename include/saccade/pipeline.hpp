@@ -66,9 +66,9 @@ private:
 
 // The buffers of a frame (the float pyramid of I, RG and BY, the Gabor energy, the feature maps
 // and their N(·)) take at most this many bytes per input pixel with the default configuration:
-// for 1920×1080, 13.5 on the Vulkan device and 36.6 from malloc on the CPU
+// for 1920×1080, 19.5 on the Vulkan device and 46.4 from malloc on the CPU
 // (Faults.TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel).
-inline constexpr double working_bytes_per_pixel = 40;
+inline constexpr double working_bytes_per_pixel = 48;
 // The most pixels a frame may have here: its maps must fit in the machine's physical memory.
 // Pipeline::process refuses larger frames with saccade::Error; a reader can refuse them before
 // it decodes them.

@@ -9,6 +9,7 @@
 #include "cpu/passes.hpp"
 #include "engine.hpp"
 #include "feature_maps.hpp"
+#include "frame_surround.hpp"
 
 namespace saccade {
 
@@ -25,10 +26,11 @@ public:
         feature_maps();
         clock_.time(Pass::across_scale_sum, [&] { conspicuity_maps(); });
         clock_.time(Pass::saliency, [&] {
-            cpu::saliency(maps_.conspicuity, config_.weights, config_.normalize, config_.saliency.blur, maps_.saliency, scratch_);
+            cpu::saliency(conspicuity_, config_.weights, config_.normalize, config_.saliency.blur, saliency_, scratch_);
         });
-        clock_.time(Pass::surprise, [&] { cpu::surprise(maps_.saliency, config_.surprise, beliefs_, maps_.surprise); });
+        clock_.time(Pass::surprise, [&] { cpu::surprise(saliency_, config_.surprise, beliefs_, surprise_); });
         clock_.finish(maps_.pass_times);
+        expose_inside();
         maps_.frame_index = frame_index_++;
         return maps_;
     }
@@ -51,7 +53,10 @@ private:
         scales_ = config_.for_frame(input.width, input.height).feature_maps;
         pairs_ = center_surround_pairs(scales_);
         const int levels = std::ranges::max(scales_.centers) + std::ranges::max(scales_.deltas) + 1;
-        sizes_ = level_sizes(input, levels);
+        // The pyramid of the frame with its surround; the maps of the frame alone.
+        surround_level_ = surround_level(scales_);
+        surround_width_ = surround_width(surround_level_);
+        sizes_ = level_sizes(input + cv::Size(2 * surround_width_, 2 * surround_width_), levels);
         pyramid_.assign(levels, {});
         intensity_.assign(levels, {});
         orientation_.assign(orientations(), std::vector<cv::Mat>(levels));
@@ -82,7 +87,7 @@ private:
     // center–surround reads; with the Gabor maps, the colour half of passes 4–5, which reads only
     // the pyramid too: one pool region for both, the largest jobs first.
     void build_pyramids(const cv::Mat& bgr) {
-        clock_.time(Pass::channels, [&] { cpu::channels(bgr, config_.channels, pyramid_[0]); });
+        clock_.time(Pass::channels, [&] { cpu::channels(surround_.make(bgr, surround_level_), config_.channels, pyramid_[0]); });
         clock_.time(Pass::pyr_down, [&] {
             for (std::size_t level = 1; level < pyramid_.size(); ++level)
                 cpu::pyr_down(pyramid_[level - 1], sizes_.pyramid[level], pyramid_[level]);
@@ -192,28 +197,44 @@ private:
         cv::parallel_for_(cv::Range(0, static_cast<int>(sum_inputs_.size())), [&](const cv::Range& range) {
             for (int job = range.start; job < range.end; ++job) {
                 if (job == 0) {
-                    cpu::across_scale_sum(sum_inputs_[job], maps_.conspicuity[1]);
+                    cpu::across_scale_sum(sum_inputs_[job], conspicuity_[1]);
                 } else if (job <= orientations()) {
                     cv::Mat& sum = orientation_sums_[job - 1];
                     cpu::across_scale_sum(sum_inputs_[job], sum);
                     cpu::normalize(sum, sum, config_.normalize, sum);
                 } else {
-                    cpu::across_scale_sum(sum_inputs_[job], maps_.conspicuity[0]);
+                    cpu::across_scale_sum(sum_inputs_[job], conspicuity_[0]);
                 }
             }
         });
-        cv::Mat& O = maps_.conspicuity[2];
+        cv::Mat& O = conspicuity_[2];
         O.create(sizes_.maps[map_level()], CV_32F);
         O.setTo(0);
         for (int theta = 0; theta < orientations(); ++theta) O += orientation_sums_[theta];
-        if (options_.keep_features) maps_.features = features_;
+    }
+
+    // Maps: the frame's part of each map (the maps are of the frame with its surround), as
+    // headers into them.
+    void expose_inside() {
+        const cv::Rect inside = inside_frame(maps_.input_size, surround_width_, map_level());
+        for (int f = 0; f < feature_count; ++f) maps_.conspicuity[f] = conspicuity_[f](inside);
+        maps_.saliency = saliency_(inside);
+        maps_.surprise = surprise_(inside);
+        if (!options_.keep_features) return;
+        maps_.features.resize(features_.size());
+        for (std::size_t k = 0; k < features_.size(); ++k) {
+            maps_.features[k] = features_[k];
+            maps_.features[k].map = features_[k].map(inside_frame(maps_.input_size, surround_width_, features_[k].center));
+        }
     }
 
     Config config_;
     PipelineOptions options_;
     FeatureMapsConfig scales_;  // of this frame size (Config::for_frame)
     std::vector<CenterSurroundPair> pairs_;
-    LevelSizes sizes_;
+    int surround_level_ = 0, surround_width_ = 0;  // of the frame's surround (frame_surround.hpp), frame pixels
+    LevelSizes sizes_;        // the pyramid's of the frame with its surround; the maps' of the frame
+    FrameSurround surround_;
     cpu::GaborKernels kernels_;
 
     std::vector<cv::Mat> pyramid_;                   // CV_32FC3 (I, RG, BY), levels 0 … L−1
@@ -236,6 +257,8 @@ private:
     std::vector<PyramidJob> pyramid_jobs_;
     std::vector<std::size_t> orientation_jobs_;  // indices into features_
     std::vector<std::vector<const cv::Mat*>> sum_inputs_;  // [job] the maps of one ⊕ of pass 6
+    std::array<cv::Mat, feature_count> conspicuity_;  // of the frame with its surround
+    cv::Mat saliency_, surprise_;
     cv::Mat scratch_;
     cpu::SurpriseState beliefs_;
     cpu::PassClock clock_;

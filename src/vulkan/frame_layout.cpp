@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cpu/passes.hpp"
+#include "frame_surround.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade::vulkan {
@@ -22,9 +23,12 @@ FrameLayout::FrameLayout(const Config& config_of_any_size, cv::Size input, Plane
       map_level(config.feature_maps.map_level),
       first_gabor_level(config.feature_maps.centers.front()),
       feature_count(static_cast<int>(pairs.size()) * feature_channels(config.gabor.orientations)) {
-    const LevelSizes levels = level_sizes(input, config.levels());
-    sizes = levels.pyramid;
-    map_sizes = levels.maps;
+    frame_size = input;
+    surround_level = saccade::surround_level(config.feature_maps);
+    surround_width = saccade::surround_width(surround_level);
+    const cv::Size with_surround = input + cv::Size(2 * surround_width, 2 * surround_width);
+    sizes = level_sizes(with_surround, config.levels()).pyramid;
+    map_sizes = level_sizes(with_surround, config.levels()).maps;
     // Counted in 64 bits: a frame whose planes need more words than 32-bit offsets reach is refused
     // here, before a wrapped total could allocate a buffer smaller than the passes write. Every
     // plane starts on a whole vec4 (shaders/common.glsl reads and writes vec4s there).
@@ -51,7 +55,7 @@ FrameLayout::FrameLayout(const Config& config_of_any_size, cv::Size input, Plane
     blur_reach = static_cast<int>(cpu::saliency_blur_kernel(map, config.saliency.blur).size()) - 1;
     if (blur_reach >= 0) blur_taps = take(blur_reach + 1);
     // A word per pixel (shaders/frame.glsl).
-    frame = take(static_cast<uint64_t>(input.width) * static_cast<uint64_t>(input.height));
+    frame = take(words(with_surround));
     upload_end = next;
 
     const uint32_t map_plane = map_words(map_level);
@@ -104,6 +108,8 @@ FrameLayout::FrameLayout(const Config& config_of_any_size, cv::Size input, Plane
     features_end = static_cast<uint32_t>(next);
     total = static_cast<uint32_t>(std::max(next, reused_end));
 }
+
+cv::Rect FrameLayout::inside(int level) const { return inside_frame(frame_size, surround_width, level); }
 
 uint32_t FrameLayout::chain_plane(int k, int level) const {
     const int c = pairs[k % pairs.size()].center;

@@ -50,6 +50,8 @@ struct FrameLayout {
     uint64_t plane_words(int level) const { return words(sizes[level]); }      // a pyramid level's
     uint64_t map_words(int level) const { return words(map_sizes[level]); }    // a map's at the level
     cv::Size map_size() const { return map_sizes[map_level]; }
+    // The frame's part of a map at `level`: its pixels past the surround.
+    cv::Rect inside(int level) const;
     static uint64_t words(cv::Size size) { return static_cast<uint64_t>(size.width) * static_cast<uint64_t>(size.height); }
     // Feature map k's plane at `level` of its chain (EntryField): the chain's planes one after
     // the other on whole vec4s, as shaders/common.glsl's chain_plane finds them.
@@ -57,10 +59,12 @@ struct FrameLayout {
     uint32_t at_map(int k) const { return chain_plane(k, map_level); }
 
     Config config;  // this frame size's (Config::for_frame)
+    cv::Size frame_size;  // the input's; every plane is of it with its surround (src/frame_surround.hpp)
+    int surround_level = 0, surround_width = 0;
     std::vector<CenterSurroundPair> pairs;
     int orientations = 0, map_level = 0, first_gabor_level = 0, feature_count = 0;
-    std::vector<cv::Size> sizes;      // per pyramid level, covering the frame (feature_maps.hpp)
-    std::vector<cv::Size> map_sizes;  // per level, the pixels of it inside the frame
+    std::vector<cv::Size> sizes;      // per pyramid level, covering the frame with its surround (feature_maps.hpp)
+    std::vector<cv::Size> map_sizes;  // per level, its pixels inside the frame with its surround
 
     uint32_t feature_table = 0;  // entry_words per feature map
     int orientation_groups = 0;  // θ in fours: the Gabor pass works on vec4s
@@ -70,7 +74,7 @@ struct FrameLayout {
     // map level. The taps 0 … reach of S's blur (saliency.blur).
     uint32_t iterative_block = 0, excitation_taps = 0, inhibition_taps = 0, blur_taps = 0;
     int excitation_reach = 0, inhibition_reach = 0, blur_reach = -1;  // −1: no blur
-    uint32_t frame = 0;          // BGRX8, a word per pixel
+    uint32_t frame = 0;          // BGRX8, a word per pixel: the frame with its surround
     uint32_t upload_end = 0;
 
     uint32_t n_previous = 0, alpha = 0, beta = 0;  // the surprise beliefs, kept from frame to frame

@@ -71,7 +71,7 @@ void VulkanEngine::upload(const cv::Mat& bgr) {
     uint32_t* host = arena_->host();
     host[max_sum_word] = 0;
     host[primed_word] = primed_ ? 1 : 0;
-    arena_->write_bgrx8(layout_->frame, bgr);
+    arena_->write_bgrx8(layout_->frame, surround_.make(bgr, layout_->surround_level));
 }
 
 void VulkanEngine::allocate(cv::Size input) {
@@ -95,14 +95,16 @@ void VulkanEngine::allocate(cv::Size input) {
     maps_ = {};
     maps_.input_size = input;
     maps_.map_level = l.map_level;
-    for (int f = 0; f < feature_count; ++f) maps_.conspicuity[f] = plane(l.conspicuity + f * l.map_words(l.map_level), l.map_size());
-    maps_.saliency = plane(l.saliency, l.map_size());
-    maps_.surprise = plane(l.surprise, l.map_size());
+    // The frame's part of each map: the maps are of the frame with its surround.
+    const cv::Rect inside = l.inside(l.map_level);
+    for (int f = 0; f < feature_count; ++f) maps_.conspicuity[f] = plane(l.conspicuity + f * l.map_words(l.map_level), l.map_size())(inside);
+    maps_.saliency = plane(l.saliency, l.map_size())(inside);
+    maps_.surprise = plane(l.surprise, l.map_size())(inside);
     if (!options_.keep_features) return;
     const int pairs = static_cast<int>(l.pairs.size());
     for (int k = 0; k < l.feature_count; ++k) {
         const auto [c, s] = l.pairs[k % pairs];
-        maps_.features.push_back({feature_map_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.map_sizes[c])});
+        maps_.features.push_back({feature_map_name(k / pairs, l.orientations), c, s, plane(l.features[k], l.map_sizes[c])(l.inside(c))});
     }
 }
 
@@ -239,7 +241,7 @@ void VulkanEngine::record() {
     r.pass_barrier();
     // Every feature map to the map level: level by level down from the finest centre, four maps a
     // workgroup's lanes, then those at or above it copied or interpolated.
-    const glm::uvec2 frame = extent(input);
+    const glm::uvec2 frame = extent(input);  // with its surround: every map is of it
     const auto features = static_cast<uint32_t>(l.feature_count);
     const auto channels = static_cast<uint32_t>(feature_channels(l.orientations));
     for (int step = l.first_gabor_level; step < l.map_level; ++step) {

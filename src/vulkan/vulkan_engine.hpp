@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "engine.hpp"
+#include "frame_surround.hpp"
 #include "vulkan/arena.hpp"
 #include "vulkan/frame_layout.hpp"
 #include "vulkan/gpu.hpp"
@@ -53,6 +54,7 @@ private:
     std::unique_ptr<Arena> arena_;
     std::unique_ptr<Recorder> recorder_;  // after arena_: destroyed before it
     PassTimer timer_;
+    FrameSurround surround_;  // the frame the device takes
     bool primed_ = false;
     long frame_index_ = 0;
     Maps maps_;
