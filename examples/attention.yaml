@@ -23,6 +23,7 @@ feature_maps:
   centers: [2, 3, 4]         # center levels c
   deltas: [3, 4]             # surround levels s = c + δ
   map_level: 4               # level of the conspicuity, saliency and surprise maps
+  adapt: true                # frames under 256 pixels a side: centers and map_level an octave lower per halving
 
 gabor:
   orientations: 4            # θ = 0°, 45°, 90°, 135°
@@ -31,9 +32,19 @@ gabor:
   wavelength: 6.0            # carrier period, pixels
 
 normalize:
+  method: maxima             # maxima (Itti, Koch & Niebur 1998) | iterative (Itti & Koch 2001)
   M: 1.0                     # N(·) scales every map to [0, M]
   local_max_threshold: 0.1   # local maxima below 0.1 · M do not count in m̄
   flat_range: 0.00001        # a map with max − min below this is flat: N(·) gives 0
+  iterations: 5              # iterative: the iterations of the competition
+  sigma_ex: 0.02             # iterative: excitatory σ, a fraction of the map's longer side
+  sigma_inh: 0.25            # iterative: inhibitory σ, likewise
+  c_ex: 0.5                  # iterative: excitation's strength (the DoG's c_ex² · G_ex)
+  c_inh: 1.5                 # iterative: inhibition's strength (c_inh² · G_inh)
+  C_inh: 0.02                # iterative: global inhibition, a fraction of the map's maximum
+
+saliency:
+  blur: 0.03                 # σ of S's Gaussian blur, a fraction of the map's width
 
 weights:                     # S = Σ w_f N(F̄_f) / Σ w_f: the top-down bias
   intensity: 1.0

@@ -48,6 +48,7 @@ void expect_same(const Config& a, const Config& b) {
     EXPECT_EQ(a.feature_maps.centers, b.feature_maps.centers);
     EXPECT_EQ(a.feature_maps.deltas, b.feature_maps.deltas);
     EXPECT_EQ(a.feature_maps.map_level, b.feature_maps.map_level);
+    EXPECT_EQ(a.feature_maps.adapt, b.feature_maps.adapt);
     EXPECT_EQ(a.gabor.orientations, b.gabor.orientations);
     EXPECT_EQ(a.gabor.size, b.gabor.size);
     EXPECT_EQ(a.gabor.sigma, b.gabor.sigma);
@@ -55,6 +56,14 @@ void expect_same(const Config& a, const Config& b) {
     EXPECT_EQ(a.normalize.M, b.normalize.M);
     EXPECT_EQ(a.normalize.local_max_threshold, b.normalize.local_max_threshold);
     EXPECT_EQ(a.normalize.flat_range, b.normalize.flat_range);
+    EXPECT_EQ(a.normalize.method, b.normalize.method);
+    EXPECT_EQ(a.normalize.iterations, b.normalize.iterations);
+    EXPECT_EQ(a.normalize.sigma_ex, b.normalize.sigma_ex);
+    EXPECT_EQ(a.normalize.sigma_inh, b.normalize.sigma_inh);
+    EXPECT_EQ(a.normalize.c_ex, b.normalize.c_ex);
+    EXPECT_EQ(a.normalize.c_inh, b.normalize.c_inh);
+    EXPECT_EQ(a.normalize.C_inh, b.normalize.C_inh);
+    EXPECT_EQ(a.saliency.blur, b.saliency.blur);
     EXPECT_EQ(a.weights.intensity, b.weights.intensity);
     EXPECT_EQ(a.weights.color, b.weights.color);
     EXPECT_EQ(a.weights.orientation, b.weights.orientation);
@@ -427,6 +436,38 @@ TEST(Config, GoncalvesRangeErrorsNameTheKey) {
 TEST(Config, ExampleFileHoldsEveryKeyAtItsDefault) {
     const auto example = std::filesystem::path(SACCADE_SOURCE_DIR) / "examples" / "attention.yaml";
     expect_same(load_config(example), Config{});
+}
+
+}  // namespace
+}  // namespace saccade
+
+namespace saccade {
+namespace {
+
+TEST(Config, TheIterativeNormalisationAndTheBlurParseAndAreChecked) {
+    const Config config = parse_config(R"(
+normalize: {method: iterative, iterations: 3, sigma_ex: 0.05, sigma_inh: 0.3, c_ex: 0.6, c_inh: 1.4, C_inh: 0.01}
+saliency: {blur: 0.05}
+feature_maps: {adapt: false}
+)");
+    EXPECT_EQ(config.normalize.method, NormalizeMethod::iterative);
+    EXPECT_EQ(config.normalize.iterations, 3);
+    EXPECT_FLOAT_EQ(config.normalize.sigma_inh, 0.3f);
+    EXPECT_FLOAT_EQ(config.normalize.C_inh, 0.01f);
+    EXPECT_FLOAT_EQ(config.saliency.blur, 0.05f);
+    EXPECT_FALSE(config.feature_maps.adapt);
+    for (const auto& [text, key] : {std::pair{"normalize: {iterations: 0}", "normalize.iterations"},
+                                    {"normalize: {sigma_ex: 0.3, sigma_inh: 0.2}", "normalize.sigma_inh"},
+                                    {"normalize: {method: fancy}", "normalize.method"},
+                                    {"saliency: {blur: 2}", "saliency.blur"},
+                                    {"feature_maps: {adapt: maybe}", "feature_maps.adapt"}}) {
+        try {
+            parse_config(text);
+            ADD_FAILURE() << text;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace

@@ -14,12 +14,14 @@ enum class Feature { intensity = 0, color = 1, orientation = 2 };
 inline constexpr int feature_count = 3;
 std::string to_string(Feature feature);
 
-// One center–surround feature map |F(c) ⊖ F(s)| before N(·), at level c.
+// One center–surround feature map before N(·), at level c: |I(c) − I(s)|, the colour opponents'
+// difference by sign (RG+ = max(RG(c) − RG(s), 0), RG− = max(RG(s) − RG(c), 0), BY± likewise),
+// orientation energy max(O(c) − O(s), 0).
 struct FeatureMap {
-    std::string name;  // "I", "RG", "BY" or "O0", "O45", "O90", "O135"
+    std::string name;  // "I", "RG+", "RG-", "BY+", "BY-" or "O0", "O45", "O90", "O135"
     int center = 0;    // c
     int surround = 0;  // s = c + δ
-    cv::Mat map;       // CV_32F
+    cv::Mat map;       // CV_32F, ⌈input side / 2^c⌉: the pixels of level c inside the frame
 };
 
 // The time of one pass of the pass table for the last frame: device time from timestamp queries
@@ -30,15 +32,16 @@ struct PassTime {
     double ms = 0;
 };
 
-// What one frame produces. Model itti: all maps are CV_32F at the map level (default 4: 1/16 of
-// the input side), `fovea` is empty. Model goncalves: only `fovea`, `input_size`, `frame_index`
+// What one frame produces. Model itti: all maps are CV_32F at the map level (default 4: ⌈1/16⌉ of
+// the input side; headers into the maps of the frame with its surround, so not continuous),
+// `fovea` is empty. Model goncalves: only `fovea`, `input_size`, `frame_index`
 // and `pass_times` are filled. The buffers are owned by the pipeline and overwritten by the next
 // frame: clone what you keep.
 struct Maps {
     std::array<cv::Mat, feature_count> conspicuity;  // Ī, C̄, Ō (⊕ of the normalised feature maps)
     cv::Mat saliency;                                // S, in [0, M]
     cv::Mat surprise;                                // LS in bits; zero on the first frame
-    std::vector<FeatureMap> features;                // the 42 feature maps, when asked for
+    std::vector<FeatureMap> features;                // the 54 feature maps, when asked for (their part inside the frame)
     cv::Size input_size;                             // the frame these maps come from
     int map_level = 0;
     long frame_index = 0;                            // counts from 0 since construction or reset()

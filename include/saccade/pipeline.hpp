@@ -17,7 +17,7 @@ std::string to_string(Backend backend);
 Backend parse_backend(const std::string& name);  // "cpu", "vulkan", "auto"
 
 struct PipelineOptions {
-    bool keep_features = false;  // also return the 42 feature maps
+    bool keep_features = false;  // also return the 54 feature maps
     // The Vulkan device (an index of list_vulkan_devices()); −1: the environment variable
     // SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device.
     int device = -1;
