@@ -15,16 +15,7 @@ namespace saccade::cpu {
 
 std::vector<float> iterative_kernel(cv::Size size, float fraction) {
     const double sigma = static_cast<double>(fraction) * std::max(size.width, size.height);
-    const int reach = std::min(static_cast<int>(std::ceil(3 * sigma)), std::max(0, std::min(size.width, size.height) / 2 - 1));
-    std::vector<double> taps(reach + 1);
-    double total = 0;
-    for (int j = 0; j <= reach; ++j) {
-        taps[j] = std::exp(-j * j / (2 * sigma * sigma));
-        total += j == 0 ? taps[j] : 2 * taps[j];
-    }
-    std::vector<float> kernel;
-    for (const double t : taps) kernel.push_back(static_cast<float>(t / total));
-    return kernel;
+    return gaussian_taps(sigma, std::min(static_cast<int>(std::ceil(3 * sigma)), std::max(0, std::min(size.width, size.height) / 2 - 1)));
 }
 
 namespace {

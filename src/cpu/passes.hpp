@@ -89,6 +89,8 @@ void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& we
               float blur, cv::Mat& S, cv::Mat& scratch);
 // The taps 0 … ⌈3σ⌉ of that blur, normalised to sum 1 over −⌈3σ⌉ … ⌈3σ⌉ (empty for σ = 0).
 std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur);
+// A Gaussian's taps 0 … reach, normalised to sum 1 over −reach … reach.
+std::vector<float> gaussian_taps(double sigma, int reach);
 
 // 8. surprise: local surprise LS in bits (main paper, Sec. III-A). The beliefs of the previous
 // frame live in SurpriseState; the first frame after a reset gives LS = 0.

@@ -6,10 +6,7 @@
 
 namespace saccade::cpu {
 
-std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur) {
-    const double sigma = static_cast<double>(blur) * map_size.width;
-    if (!(sigma > 0)) return {};
-    const int reach = static_cast<int>(std::ceil(3 * sigma));
+std::vector<float> gaussian_taps(double sigma, int reach) {
     std::vector<double> taps(reach + 1);
     double total = 0;
     for (int j = 0; j <= reach; ++j) {
@@ -19,6 +16,12 @@ std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur) {
     std::vector<float> kernel;
     for (const double t : taps) kernel.push_back(static_cast<float>(t / total));
     return kernel;
+}
+
+std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur) {
+    const double sigma = static_cast<double>(blur) * map_size.width;
+    if (!(sigma > 0)) return {};
+    return gaussian_taps(sigma, static_cast<int>(std::ceil(3 * sigma)));
 }
 
 namespace {
