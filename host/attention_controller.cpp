@@ -74,8 +74,6 @@ AttentionController::AttentionController(const HostConfig& config, std::vector<T
 Decision AttentionController::step(const cv::Mat& frame, const FrameContext& context) {
     if (!pipeline_) throw Error("attention controller: step(frame) needs a controller made with its pipeline");
     const auto start = std::chrono::steady_clock::now();
-    const bool top_down = machine_.state() == State::TD_s || machine_.state() == State::TD_o;
-    pipeline_->set_weights(top_down && bias_ ? *bias_ : pipeline_->config().weights);
     const Maps& maps = pipeline_->process(frame);
     const double maps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     Decision decision = step(frame, maps, context);

@@ -69,14 +69,6 @@ public:
     // One frame: `frame` (BGR8) is what the detectors search, `maps` its maps (from a pipeline of
     // the caller's, perhaps edited: the simulated world darkens directions it has inspected).
     Decision step(const cv::Mat& frame, const Maps& maps, const FrameContext& context = {});
-    // The top-down bias of the owned pipeline's Itti weights w_f in the states TD_s and TD_o (for
-    // instance itti_weights() of a task profile); the configuration's weights in the others and
-    // without a bias.
-    void set_top_down_bias(std::optional<WeightsConfig> bias) { bias_ = bias; }
-    // The weights the owned pipeline made the last frame's maps with; none without a pipeline.
-    std::optional<WeightsConfig> pipeline_weights() const {
-        return pipeline_ ? std::optional(pipeline_->weights()) : std::nullopt;
-    }
     // The owned pipeline's notice (why `auto` fell back to the CPU), empty without one.
     std::string pipeline_notice() const { return pipeline_ ? pipeline_->notice() : std::string(); }
 
@@ -95,7 +87,6 @@ private:
     Tracker tracker_;
     std::optional<cv::Rect> last_box_;  // the current target's last detection
     std::optional<Pipeline> pipeline_;
-    std::optional<WeightsConfig> bias_;
 };
 
 }  // namespace saccade

@@ -118,8 +118,15 @@ std::vector<TransitionEvent> StateMachine::step(const FrameInput& input) {
             break;
         case State::TD_o:
             // Done takes precedence: a target passed by at the end of its operation is not lost.
-            if (input.operation_done) end_operation(events, input);
-            else if (!input.target_detected) fire(events, Transition::t2, State::BU_s);
+            if (input.operation_done) {
+                end_operation(events, input);
+            } else if (input.target_detected) {
+                l_ = 0;
+            } else if (++l_ > config_.L) {
+                // Lost for more than L frames, as tb in TD_s: a frame or two without the target
+                // (a passer-by, a missed detection) does not end the operation.
+                fire(events, Transition::t2, State::BU_s);
+            }
             break;
     }
     ++frame_;

@@ -20,7 +20,8 @@ enum class State { BU_e, BU_s, TD_s, TD_o };
 //   tt  TD_s → TD_s  the target is lost for l ≤ L frames: keep looking at its last region
 //   tb  TD_s → BU_s  lost for l > L frames: search bottom-up again
 //   t1  TD_s → TD_o  the observation uncertainty is below the threshold: operate
-//   t2  TD_o → BU_s  the target's operation is done, or the target is lost
+//   t2  TD_o → BU_s  the target's operation is done, or it is lost for l > L frames (while l ≤ L
+//                    the machine stays in TD_o: Fig. 2 names no transition for it)
 //   b1  BU_s → BU_e  the whole task is accomplished
 //   b2  BU_e → BU_s  a new task arrives
 enum class Transition { bt, tt, tb, t1, t2, b1, b2 };
@@ -75,7 +76,7 @@ public:
     const Task& task() const { return task_; }
     // The target searched for or operated on; none in BU_e.
     std::optional<std::size_t> target() const;
-    int frames_lost() const { return l_; }  // l: consecutive frames without the target in TD_s
+    int frames_lost() const { return l_; }  // l: consecutive frames without the target in TD_s or TD_o
     long frame() const { return frame_; }   // the steps taken
 
 private:

@@ -114,6 +114,16 @@ TEST(Config, DefaultsAreThePaperValuesAndValid) {
     EXPECT_FLOAT_EQ(config.fixations.ior_radius, 1.0f / 6.0f);
 }
 
+// A task profile as the Itti model's w_f: intensity from order 0, orientation from the two
+// derivative orders, colour kept from the base weights.
+TEST(Config, IttiWeightsOfATaskProfile) {
+    const WeightsConfig base{.intensity = 1, .color = 0.25f, .orientation = 1};
+    const WeightsConfig w = itti_weights(TaskWeights{.I0 = 3, .I1 = 1, .I2 = 2}, base);
+    EXPECT_EQ(w.intensity, 3.0f);
+    EXPECT_EQ(w.orientation, 1.5f);
+    EXPECT_EQ(w.color, 0.25f);
+}
+
 TEST(Config, LevelsAndMinFrameSideFollowTheScales) {
     Config config;
     EXPECT_EQ(config.levels(), 9);  // levels 0 … 8: s = 4 + 4

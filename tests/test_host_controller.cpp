@@ -122,6 +122,35 @@ TEST(HostController, KeepsLookingAtTheLastRegionForLFramesThenSearches) {
     EXPECT_EQ(d.uncertainty_bits, std::numeric_limits<double>::infinity());
 }
 
+// In TD_o a loss of at most L frames keeps the window and the track; a longer one ends both (t2).
+TEST(HostController, OperatesThroughAShortLossAndGivesUpALongOne) {
+    HostConfig config;
+    config.switching.L = 2;
+    AttentionController controller(config, {marker(7)});
+    const cv::Mat frame = scene({{7, at_7}}), hidden = scene({});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    Decision d = controller.step(frame, maps);
+    for (int i = 0; i < 60 && d.state == State::TD_s; ++i) d = controller.step(frame, maps);
+    ASSERT_EQ(d.state, State::TD_o);
+    const cv::Rect window = *d.foa;
+    for (int lost = 1; lost <= 2; ++lost) {
+        d = controller.step(hidden, maps);
+        EXPECT_EQ(d.state, State::TD_o) << "lost for " << lost << " frames";
+        EXPECT_TRUE(d.transitions.empty());
+        EXPECT_EQ(*d.foa, window);
+        EXPECT_TRUE(d.estimate) << "the track coasts";
+    }
+    d = controller.step(frame, maps);  // back: the same track goes on
+    EXPECT_EQ(d.state, State::TD_o);
+    ASSERT_TRUE(d.detection);
+    EXPECT_TRUE(std::isfinite(d.uncertainty_bits));
+    for (int lost = 1; lost <= 2; ++lost) EXPECT_TRUE(controller.step(hidden, maps).transitions.empty());
+    d = controller.step(hidden, maps);
+    EXPECT_EQ(names(d.transitions), "t2");
+    EXPECT_EQ(d.state, State::BU_s);
+    EXPECT_FALSE(d.estimate) << "the track ended with the operation";
+}
+
 TEST(HostController, HandsOverToTheNextTargetSeenInTheWindow) {
     HostConfig config;
     config.foa.margin = 1.5f;  // a window of four marker sides: room for the neighbour
@@ -198,24 +227,6 @@ TEST(HostController, FindsTheMarkerOnThePipelinesSurpriseMap) {
     ASSERT_TRUE(d.foa);
     EXPECT_TRUE(d.foa->contains(centre_7));
     EXPECT_EQ(names(d.transitions), "bt");
-}
-
-// A task profile biases the Itti weights in the top-down states only.
-TEST(HostController, BiasesItsPipelineWithATaskProfileInTheTopDownStates) {
-    const Config config;
-    AttentionController controller(HostConfig{}, {marker(7)}, Pipeline(config));
-    const WeightsConfig bias = itti_weights(config.goncalves.profiles.reach, config.weights);
-    controller.set_top_down_bias(bias);
-    const cv::Mat frame = scene({{7, at_7}});
-    EXPECT_EQ(controller.step(frame).state, State::BU_s);
-    EXPECT_EQ(controller.pipeline_weights()->orientation, config.weights.orientation);
-    Decision d = controller.step(frame);  // bt: the maps of this frame were made in BU_s
-    EXPECT_EQ(d.state, State::TD_s);
-    EXPECT_EQ(controller.pipeline_weights()->intensity, config.weights.intensity);
-    d = controller.step(frame);
-    EXPECT_EQ(controller.pipeline_weights()->intensity, bias.intensity);
-    EXPECT_EQ(controller.pipeline_weights()->orientation, bias.orientation);
-    EXPECT_EQ(controller.pipeline_weights()->color, bias.color);
 }
 
 }  // namespace

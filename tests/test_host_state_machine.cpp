@@ -132,15 +132,38 @@ TEST(StateMachine, T2WhenTheOperationIsDoneMovesToTheNextTarget) {
     EXPECT_EQ(machine.target(), 1u);
 }
 
-TEST(StateMachine, T2WhenTheTargetIsLostInTdoKeepsTheTarget) {
-    StateMachine machine({}, {"blue sign", "red sign"});
+// A short loss in TD_o (a passer-by, a missed detection) keeps the operation.
+TEST(StateMachine, ALossOfAtMostLFramesInTdoKeepsOperating) {
+    StateMachine machine(with_L(3), {"blue sign", "red sign"});
     run(machine, {seen(), seen(certain)});
+    ASSERT_EQ(machine.state(), State::TD_o);
+    EXPECT_TRUE(run(machine, {lost(), lost(), lost()}).empty());
+    EXPECT_EQ(machine.state(), State::TD_o);
+    EXPECT_EQ(machine.frames_lost(), 3);
+    EXPECT_TRUE(machine.step(seen()).empty());  // found again: the count restarts
+    EXPECT_EQ(machine.frames_lost(), 0);
+    EXPECT_TRUE(run(machine, {lost(), lost(), lost()}).empty());
+    EXPECT_EQ(machine.state(), State::TD_o);
+    EXPECT_EQ(names(run(machine, {done()})), "t2") << "done while lost is still done";
+    EXPECT_EQ(machine.target(), 1u);
+}
+
+// Lost for more than L frames in TD_o: t2 at the (L+1)-th, and the target is searched again.
+TEST(StateMachine, T2WhenTheTargetIsLostInTdoForMoreThanLFramesKeepsTheTarget) {
+    StateMachine machine(with_L(3), {"blue sign", "red sign"});
+    run(machine, {seen(), seen(certain)});
+    EXPECT_TRUE(run(machine, {lost(), lost(), lost()}).empty());
     const auto log = machine.step(lost());
     ASSERT_EQ(log.size(), 1u);
-    expect_event(log[0], Transition::t2, 2, State::TD_o, State::BU_s, 0);
+    expect_event(log[0], Transition::t2, 5, State::TD_o, State::BU_s, 0);
     EXPECT_EQ(machine.target(), 0u);
     // Found again: observed anew before operating again.
     EXPECT_EQ(names(run(machine, {seen(), seen(certain)})), "bt t1");
+}
+
+TEST(StateMachine, LZeroEndsAnOperationAtTheFirstLostFrame) {
+    StateMachine machine(with_L(0), {"blue sign"});
+    EXPECT_EQ(names(run(machine, {seen(), seen(certain), lost()})), "bt t1 t2");
 }
 
 TEST(StateMachine, OperationDoneOutsideTdoIsNotAnEnd) {
@@ -194,17 +217,19 @@ TEST(StateMachine, HandOverFromTdoStraightToTdsWhenTheNextTargetIsVisible) {
 }
 
 // The paper's experiment 2 (Fig. 8) in outline: three signs; the second comes into the first's
-// top-down window during the operation, is lost for longer than L and found again.
+// top-down window during the operation (the hand-over), is lost while operated on for longer
+// than L, searched for bottom-up and found again.
 TEST(StateMachine, ThreeSignsAsInExperimentTwo) {
     StateMachine machine(with_L(2), {"first", "second", "third"});
     std::vector<FrameInput> script = {lost(), seen(), seen(0.9), seen(0.3), seen(certain),  // bt … t1
                                       seen(), done(true),                                  // t2 bt
-                                      seen(0.4), lost(), lost(), lost(),                   // tt tt tb
+                                      seen(0.4), seen(certain), lost(), lost(), lost(),    // t1 … t2
                                       lost(), seen(), seen(certain), done(),               // bt t1 t2
                                       seen(), seen(certain), seen(), done()};              // bt t1 t2 b1
     const auto log = run(machine, script);
-    EXPECT_EQ(names(log), "bt t1 t2 bt tt tt tb bt t1 t2 bt t1 t2 b1");
-    EXPECT_EQ(log.back().frame, 18);
+    EXPECT_EQ(names(log), "bt t1 t2 bt t1 t2 bt t1 t2 bt t1 t2 b1");
+    expect_event(log[5], Transition::t2, 11, State::TD_o, State::BU_s, 1);
+    EXPECT_EQ(log.back().frame, 19);
     EXPECT_EQ(machine.state(), State::BU_e);
 }
 
