@@ -36,8 +36,11 @@ Eigen::VectorXd measurement(const Detection& detection) {
     return Eigen::Vector3d(b.x + b.width / 2.0, b.y + b.height / 2.0, std::sqrt(double(b.area())));
 }
 
-const cv::Mat& attention_map(const Maps& maps, AttentionMap which) {
-    return which == AttentionMap::saliency ? maps.saliency : maps.surprise;
+// LS compares two frames of one view (the paper: "two consecutive input images without
+// interframe motion"); across a motion of the camera it would measure the change of viewpoint,
+// so where the view moved the FOA comes from S.
+const cv::Mat& attention_map(const Maps& maps, AttentionMap which, bool view_moved) {
+    return which == AttentionMap::saliency || view_moved ? maps.saliency : maps.surprise;
 }
 
 }  // namespace
@@ -74,6 +77,7 @@ AttentionController::AttentionController(const HostConfig& config, std::vector<T
 Decision AttentionController::step(const cv::Mat& frame, const FrameContext& context) {
     if (!pipeline_) throw Error("attention controller: step(frame) needs a controller made with its pipeline");
     const auto start = std::chrono::steady_clock::now();
+    if (context.view_moved) pipeline_->reset();  // the beliefs were of the old view
     const Maps& maps = pipeline_->process(frame);
     const double maps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     Decision decision = step(frame, maps, context);
@@ -97,7 +101,7 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     std::optional<Detection> next_target;  // the task's next target, in the current one's window
     const State state = machine_.state();
     if (state == State::BU_e || state == State::BU_s) {
-        if (const auto region = selector_.next(attention_map(maps, config_.foa.map), frame.size()))
+        if (const auto region = selector_.next(attention_map(maps, config_.foa.map, context.view_moved), frame.size()))
             decision.foa = region->box;
         // In BU_e the robot only looks: no task, nothing to detect.
         if (state == State::BU_s && decision.foa) decision.detection = detect(*machine_.target(), frame, *decision.foa);

@@ -30,7 +30,11 @@ struct TaskTarget {
 
 // What the robot tells the controller about a frame.
 struct FrameContext {
-    bool view_moved = false;      // the camera moved since the last frame: IOR no longer applies
+    // The camera moved since the last frame: IOR no longer applies, and LS, which compares two
+    // frames of one view, does not either. The bottom-up FOA then comes from S, and an owned
+    // pipeline forgets its surprise beliefs (Pipeline::reset()) before it makes this frame's maps;
+    // a caller that brings its own maps resets its pipeline likewise.
+    bool view_moved = false;
     bool operation_done = false;  // TD_o: the operation on the current target is finished
     std::optional<std::vector<TaskTarget>> new_task;  // a task arrives (accepted in BU_e)
 };

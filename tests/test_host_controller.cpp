@@ -122,6 +122,21 @@ TEST(HostController, KeepsLookingAtTheLastRegionForLFramesThenSearches) {
     EXPECT_EQ(d.uncertainty_bits, std::numeric_limits<double>::infinity());
 }
 
+// LS compares frames of one view: where the view moved, the bottom-up FOA comes from S.
+TEST(HostController, TakesTheFoaFromSaliencyWhereTheViewMoved) {
+    AttentionController controller(HostConfig{}, {marker(7)});
+    const cv::Mat frame = scene({{7, at_7}});
+    Maps maps = maps_with_peaks({{distractor, 1.0f}});
+    maps.saliency = maps_with_peaks({{centre_7, 1.0f}}).saliency;
+    Decision d = controller.step(frame, maps);
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(distractor)) << "a still view: LS";
+    d = controller.step(frame, maps, {.view_moved = true});
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(centre_7)) << "the view moved: S";
+    EXPECT_EQ(names(d.transitions), "bt");
+}
+
 // In TD_o a loss of at most L frames keeps the window and the track; a longer one ends both (t2).
 TEST(HostController, OperatesThroughAShortLossAndGivesUpALongOne) {
     HostConfig config;

@@ -93,6 +93,7 @@ bool Experiment::step() {
     const auto started = std::chrono::steady_clock::now();
     render(world_.scene_at(time), robot_.camera(), camera_, frame_);
     const auto rendered = std::chrono::steady_clock::now();
+    if (moved_) pipeline_.reset();  // LS compares frames of one view: the beliefs of the last are void
     Maps maps = pipeline_.process(frame_);  // headers only: the pipeline keeps the buffers
     maps.surprise = inhibit_inspected(maps.surprise);
     maps.saliency = inhibit_inspected(maps.saliency);

@@ -47,7 +47,10 @@ public:
     // weights.* of the configuration) or for model goncalves, whose weights come with each frame.
     void set_weights(const WeightsConfig& weights);
     const WeightsConfig& weights() const;
-    void reset();  // forget the surprise beliefs (and the goncalves model's previous frame): the next frame is a first frame
+    // Forget the surprise beliefs (and the goncalves model's previous frame): the next frame is a
+    // first frame, with LS = 0. Call it when the camera moved: LS is defined on frames without
+    // motion between them, and across a motion it measures the change of viewpoint.
+    void reset();
     // The device memory this stream holds for its frame size: the Vulkan backend's arena (every
     // plane of a frame), allocated at the first frame of each size; 0 before it and on the CPU.
     std::size_t device_memory_bytes() const;
