@@ -25,15 +25,35 @@ Task names_of(const std::vector<TaskTarget>& targets, const std::string& where) 
     return names;
 }
 
-// What the Kalman filter measures: the 3-D position where the detector knows it; else the box's
-// centre and its scale √(width·height), which grows as the target comes nearer.
-Eigen::VectorXd measurement(const Detection& detection) {
-    if (detection.position) {
-        const cv::Vec3d& p = *detection.position;
-        return Eigen::Vector3d(p[0], p[1], p[2]);
+struct Measurement {
+    Eigen::VectorXd z;
+    Eigen::MatrixXd R;
+};
+
+// What the Kalman filter measures: the 3-D position where the detector knows it, in the task
+// frame where the camera pose is known; else the box's centre and its scale √(width·height),
+// which grows as the target comes nearer. R is the detector's covariance where it gives one, else
+// σ_m² I; mapped by a pose, it gains the pose's orientation noise across the line of sight, turns
+// with the position and gains the pose's position noise.
+Measurement measurement(const Detection& detection, const std::optional<Eigen::Isometry3d>& camera_pose,
+                        const TrackingConfig& tracking) {
+    if (!detection.position) {
+        const cv::Rect& b = detection.box;
+        const double r = double(tracking.image.measurement_sigma) * tracking.image.measurement_sigma;
+        return {Eigen::Vector3d(b.x + b.width / 2.0, b.y + b.height / 2.0, std::sqrt(double(b.area()))),
+                r * Eigen::Matrix3d::Identity()};
     }
-    const cv::Rect& b = detection.box;
-    return Eigen::Vector3d(b.x + b.width / 2.0, b.y + b.height / 2.0, std::sqrt(double(b.area())));
+    const cv::Vec3d& p = *detection.position;
+    Eigen::Vector3d z(p[0], p[1], p[2]);
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * (double(tracking.space.measurement_sigma) * tracking.space.measurement_sigma);
+    if (detection.position_covariance) R = Eigen::Matrix3d(Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(detection.position_covariance->val));
+    if (!camera_pose) return {z, R};
+    const double across = z.norm() * tracking.orientation_sigma;
+    const Eigen::Vector3d u = z.normalized();  // the line of sight
+    R += across * across * (Eigen::Matrix3d::Identity() - u * u.transpose());
+    const Eigen::Matrix3d rotation = camera_pose->linear();
+    const double position = tracking.position_sigma;
+    return {*camera_pose * z, rotation * R * rotation.transpose() + position * position * Eigen::Matrix3d::Identity()};
 }
 
 // LS compares two frames of one view (the paper: "two consecutive input images without
@@ -62,11 +82,12 @@ std::optional<Detection> AttentionController::detect(std::size_t target, const c
     return best;
 }
 
-double AttentionController::track(const Detection& detection) {
+double AttentionController::track(const Detection& detection, const std::optional<Eigen::Isometry3d>& camera_pose) {
     // A detector gives depth always or never, so the kind of the first detection decides.
     if (!tracker_.tracking()) tracker_ = Tracker(detection.position ? config_.tracking.space : config_.tracking.image);
     last_box_ = detection.box;
-    return tracker_.observe(measurement(detection));
+    const Measurement m = measurement(detection, camera_pose, config_.tracking);
+    return tracker_.observe(m.z, m.R);
 }
 
 AttentionController::AttentionController(const HostConfig& config, std::vector<TaskTarget> task, Pipeline pipeline)
@@ -114,7 +135,7 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     }
 
     if (decision.detection) {
-        decision.uncertainty_bits = track(*decision.detection);
+        decision.uncertainty_bits = track(*decision.detection, context.camera_pose);
         input.target_detected = true;
         input.uncertainty_bits = decision.uncertainty_bits;
     } else {
@@ -131,7 +152,7 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
             last_box_.reset();
         }
         // The hand-over (t2 then bt in one frame): the next target's track starts from this view.
-        if (event.name == Transition::bt && next_target) track(*next_target);
+        if (event.name == Transition::bt && next_target) track(*next_target, context.camera_pose);
     }
     selector_.decay();
     decision.state = machine_.state();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
 #include "detection/detector.hpp"
@@ -37,6 +38,10 @@ struct FrameContext {
     bool view_moved = false;
     bool operation_done = false;  // TD_o: the operation on the current target is finished
     std::optional<std::vector<TaskTarget>> new_task;  // a task arrives (accepted in BU_e)
+    // The camera's pose in the robot's task frame (camera to task coordinates) when this frame
+    // was taken. With it a 3-D detection is tracked in the task frame, so that the robot's own
+    // motion is no motion of the target; give it for every frame of a track or for none.
+    std::optional<Eigen::Isometry3d> camera_pose;
 };
 
 // What the controller decided for a frame.
@@ -46,11 +51,12 @@ struct Decision {
     Mode mode() const { return mode_of(state); }
     std::optional<cv::Rect> foa;             // the region attended, input pixels
     std::optional<Detection> detection;      // the current target found in the FOA
-    // The observation uncertainty of that detection, bits: +∞ for the first of a track, NaN
-    // without a detection.
+    // The observation uncertainty of that detection, bits (the first of a track: the KL from the
+    // tracker's stated prior); NaN without a detection.
     double uncertainty_bits = std::numeric_limits<double>::quiet_NaN();
     // The current target's estimated position from its track: x, y, scale in pixels in the
-    // image plane, or x, y, z in metres in the camera frame; none without a track.
+    // image plane, or x, y, z in metres in the task frame (with a camera pose) or the camera
+    // frame; none without a track.
     std::optional<Eigen::VectorXd> estimate;
     std::vector<TransitionEvent> transitions;
     std::map<std::string, double> ms;        // milliseconds of the stages: "maps" (when the controller ran them), "host"
@@ -82,7 +88,7 @@ public:
 private:
     std::optional<Detection> detect(std::size_t target, const cv::Mat& frame, const cv::Rect& foa) const;
     // Starts or continues the current target's track; returns the uncertainty in bits.
-    double track(const Detection& detection);
+    double track(const Detection& detection, const std::optional<Eigen::Isometry3d>& camera_pose);
 
     HostConfig config_;
     std::vector<TaskTarget> task_;

@@ -15,8 +15,11 @@ void validate(const HostConfig& config, const std::string& where) {
         const std::string key(prefix);
         check(key + "acceleration_sigma", k.acceleration_sigma, k.acceleration_sigma >= 0, ">= 0");
         check(key + "measurement_sigma", k.measurement_sigma, k.measurement_sigma > 0, "> 0");
+        check(key + "initial_position_sigma", k.initial_position_sigma, k.initial_position_sigma > 0, "> 0");
         check(key + "initial_velocity_sigma", k.initial_velocity_sigma, k.initial_velocity_sigma > 0, "> 0");
     }
+    check("tracking.orientation_sigma", config.tracking.orientation_sigma, config.tracking.orientation_sigma >= 0, ">= 0");
+    check("tracking.position_sigma", config.tracking.position_sigma, config.tracking.position_sigma >= 0, ">= 0");
 
     const SwitchingConfig& s = config.switching;
     check("switching.L", s.L, s.L >= 0, ">= 0");

@@ -19,19 +19,38 @@ struct KalmanConfig {
     // exceeds the paper's 0.12 bit. In the searching mode the robot stands and the target is
     // still in the image.
     float acceleration_sigma = 0.001f;
-    // σ_m of one detection on each axis: a few pixels for a box found by a detector.
+    // σ_m of one detection on each axis, where the detector gives no covariance of its own: a
+    // few pixels for a box found by a detector.
     float measurement_sigma = 2.0f;
-    // σ of the velocity before the first detection: nothing is known but that the target
-    // moves less than this many units a frame.
+    // The prior of a track, before its first detection: the position within σ_p0 of where the
+    // detector found it, the velocity within σ_v0 of 0 (the target moves less than this many
+    // units a frame). With σ_v0 > σ_p0 the first detection informs less than the second, which
+    // also tells the velocity: the uncertainty rises and then falls, as in the paper's Fig. 8.
+    float initial_position_sigma = 4.0f;
     float initial_velocity_sigma = 10.0f;
 };
 
 struct TrackingConfig {
     // x, y and scale (√(width·height)) of a detection's box, in pixels.
     KalmanConfig image;
-    // The 3-D position in the camera frame, in metres, where the detector gives depth (ArUco:
-    // about a centimetre at a metre); σ_a/σ_m as in the image plane, and so the same floor.
-    KalmanConfig space{.acceleration_sigma = 5e-6f, .measurement_sigma = 0.01f, .initial_velocity_sigma = 0.05f};
+    // The 3-D position in metres, where the detector gives depth: in the task frame where the
+    // camera's pose is known (the robot's motion is then no motion of the target), else in the
+    // camera frame. The detector's own covariance (ArUco's from its corner noise, growing with
+    // the distance) is used where it gives one, σ_m otherwise. σ_p0: a sign is known within
+    // 10 cm once found; σ_v0: it moves less than 5 cm a frame (half a metre a second at 10
+    // frames/s). σ_a: see the comment above and docs/host.md for what it does to t1.
+    KalmanConfig space{.acceleration_sigma = 5e-6f,
+                       .measurement_sigma = 0.01f,
+                       .initial_position_sigma = 0.1f,
+                       .initial_velocity_sigma = 0.3f};
+    // σ of the camera's orientation in the task frame, radians (the head's encoders and its
+    // vibration): it moves a 3-D measurement mapped by the pose by σ·distance across the line of
+    // sight. The simulated head jitters by 1 mrad (ExperimentConfig::head_jitter).
+    float orientation_sigma = 1e-3f;
+    // σ of the camera's position in the task frame, metres, on each axis (the robot's
+    // localisation): it bounds how well a target's task position can be known however near the
+    // camera comes. The simulated robot is localised to 1 cm (ExperimentConfig::localisation_noise).
+    float position_sigma = 0.01f;
 };
 
 // The transitions of the paper's Fig. 2 (see state_machine.hpp).

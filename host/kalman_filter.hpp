@@ -11,23 +11,24 @@ namespace saccade {
 // dimension 2N, one step is one frame:
 //   p ← p + v,  v ← v + a,  with a white acceleration of σ_a per axis (piecewise constant over
 //   the frame: Q = σ_a² [¼I ½I; ½I I]);
-//   z = p + e,  with e of σ_m per axis (R = σ_m² I).
+//   z = p + e,  with e ~ N(0, R), R given with each measurement.
 class KalmanFilter {
 public:
-    // Starts from a first measurement z: p = z with σ_m, v = 0 with config.initial_velocity_sigma.
-    KalmanFilter(const Eigen::VectorXd& z, const KalmanConfig& config);
+    // Starts from the belief before any measurement (dimension 2N); σ_a from the config.
+    KalmanFilter(const Gaussian& prior, const KalmanConfig& config);
 
     // One frame of the model: the predicted belief, prior to this frame's measurement.
     void predict();
-    // Corrects the belief with measurement z (dimension N); throws saccade::Error otherwise.
-    void update(const Eigen::VectorXd& z);
+    // Corrects the belief with measurement z (dimension N) of covariance R (N × N); throws
+    // saccade::Error for other dimensions.
+    void update(const Eigen::VectorXd& z, const Eigen::MatrixXd& R);
 
     const Gaussian& belief() const { return belief_; }
     Eigen::Index dimension() const { return n_; }  // N, the measured axes
 
 private:
     Eigen::Index n_;
-    Eigen::MatrixXd F_, Q_, R_;  // transition, process and measurement noise
+    Eigen::MatrixXd F_, Q_;  // transition and process noise
     Gaussian belief_;
 };
 

@@ -26,6 +26,7 @@ using yaml::section;
 std::vector<Field<KalmanConfig>> kalman_fields() {
     return {field<KalmanConfig>("acceleration_sigma", [](auto& k) -> auto& { return k.acceleration_sigma; }),
             field<KalmanConfig>("measurement_sigma", [](auto& k) -> auto& { return k.measurement_sigma; }),
+            field<KalmanConfig>("initial_position_sigma", [](auto& k) -> auto& { return k.initial_position_sigma; }),
             field<KalmanConfig>("initial_velocity_sigma", [](auto& k) -> auto& { return k.initial_velocity_sigma; })};
 }
 
@@ -39,7 +40,8 @@ std::vector<Field<TargetSpec>> target_fields() {
             field<TargetSpec>("min_size", [](auto& t) -> auto& { return t.min_size; }),
             field<TargetSpec>("upscale_below", [](auto& t) -> auto& { return t.upscale_below; }),
             field<TargetSpec>("dictionary", [](auto& t) -> auto& { return t.dictionary; }),
-            field<TargetSpec>("marker_length", [](auto& t) -> auto& { return t.marker_length; })};
+            field<TargetSpec>("marker_length", [](auto& t) -> auto& { return t.marker_length; }),
+            field<TargetSpec>("corner_sigma", [](auto& t) -> auto& { return t.corner_sigma; })};
 }
 
 // targets: a list of mappings, keys `targets[i].name` …
@@ -83,7 +85,9 @@ const std::vector<Field<TaskFile>>& task_fields() {
         section<TaskFile, TrackingConfig>(
             "tracking",
             {section<TrackingConfig, KalmanConfig>("image", kalman_fields(), [](TrackingConfig& t) -> auto& { return t.image; }),
-             section<TrackingConfig, KalmanConfig>("space", kalman_fields(), [](TrackingConfig& t) -> auto& { return t.space; })},
+             section<TrackingConfig, KalmanConfig>("space", kalman_fields(), [](TrackingConfig& t) -> auto& { return t.space; }),
+             field<TrackingConfig>("orientation_sigma", [](auto& t) -> auto& { return t.orientation_sigma; }),
+             field<TrackingConfig>("position_sigma", [](auto& t) -> auto& { return t.position_sigma; })},
             [](TaskFile& t) -> auto& { return t.host.tracking; }),
     };
     return table;
@@ -91,7 +95,7 @@ const std::vector<Field<TaskFile>>& task_fields() {
 
 // Keys that belong to one kind of detector only.
 const std::set<std::string> cascade_keys{"cascade", "scale_factor", "min_neighbors", "min_size", "upscale_below"};
-const std::set<std::string> aruco_keys{"dictionary", "marker_length"};
+const std::set<std::string> aruco_keys{"dictionary", "marker_length", "corner_sigma"};
 
 void validate_target(const TargetSpec& t, const std::string& prefix, const std::set<std::string>& seen,
                      const std::string& where) {
@@ -111,6 +115,7 @@ void validate_target(const TargetSpec& t, const std::string& prefix, const std::
         check(prefix + "upscale_below", t.upscale_below, t.upscale_below >= 0, ">= 0");
     } else {
         check(prefix + "marker_length", t.marker_length, t.marker_length > 0, "> 0 metres");
+        check(prefix + "corner_sigma", t.corner_sigma, t.corner_sigma > 0, "> 0 pixels");
     }
 }
 
@@ -151,7 +156,7 @@ std::vector<TaskTarget> make_task(const TaskFile& task, const std::string& where
                 detector = std::make_shared<CascadeDetector>(CascadeDetectorConfig{
                     file, t.identity, t.scale_factor, t.min_neighbors, t.min_size, t.upscale_below});
             } else {
-                detector = std::make_shared<ArucoDetector>(ArucoDetectorConfig{t.dictionary, t.marker_length, task.camera});
+                detector = std::make_shared<ArucoDetector>(ArucoDetectorConfig{t.dictionary, t.marker_length, task.camera, t.corner_sigma});
             }
             targets.push_back({t.name, std::move(detector), t.identity});
         } catch (const Error& e) {

@@ -25,6 +25,7 @@ struct TargetSpec {
     // aruco
     std::string dictionary = "DICT_4X4_50";
     double marker_length = 0.2;  // metres
+    double corner_sigma = 0.5;   // pixels
 };
 
 struct TaskFile {

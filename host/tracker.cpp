@@ -1,19 +1,32 @@
 #include "tracker.hpp"
 
-#include <limits>
-
 #include "saccade/error.hpp"
 
 namespace saccade {
 
+namespace {
+
+Gaussian prior_at(const Eigen::VectorXd& z, const KalmanConfig& config) {
+    const Eigen::Index n = z.size();
+    Gaussian prior{Eigen::VectorXd::Zero(2 * n), Eigen::MatrixXd::Zero(2 * n, 2 * n)};
+    prior.mean.head(n) = z;
+    prior.covariance.diagonal().head(n).setConstant(double(config.initial_position_sigma) * config.initial_position_sigma);
+    prior.covariance.diagonal().tail(n).setConstant(double(config.initial_velocity_sigma) * config.initial_velocity_sigma);
+    return prior;
+}
+
+}  // namespace
+
 double Tracker::observe(const Eigen::VectorXd& z) {
-    if (!filter_) {
-        filter_.emplace(z, config_);
-        return std::numeric_limits<double>::infinity();
-    }
-    filter_->predict();
+    const double r = double(config_.measurement_sigma) * config_.measurement_sigma;
+    return observe(z, r * Eigen::MatrixXd::Identity(z.size(), z.size()));
+}
+
+double Tracker::observe(const Eigen::VectorXd& z, const Eigen::MatrixXd& R) {
+    if (filter_) filter_->predict();
+    else filter_.emplace(prior_at(z, config_), config_);
     const Gaussian predicted = filter_->belief();
-    filter_->update(z);
+    filter_->update(z, R);
     return kl_divergence_bits(filter_->belief(), predicted);
 }
 

@@ -17,10 +17,14 @@ class Tracker {
 public:
     explicit Tracker(const KalmanConfig& config) : config_(config) {}
 
-    // A detection z this frame. The first one starts the track and returns +∞: against no
-    // prior knowledge (a flat prior) any observation is infinitely informative. Later ones
-    // return KL(updated ‖ predicted) in bits.
+    // A detection z this frame with its covariance R (σ_m² I of the config without one); returns
+    // KL(updated ‖ predicted) in bits. The first starts the track from the stated prior
+    // N([z; 0], diag(σ_p0² I, σ_v0² I)) of the config's initial sigmas: before it the target was
+    // known only to be near where the detector found it, moving less than σ_v0 a frame. Its
+    // uncertainty is the KL of that first update; the next ones, which first tell the velocity,
+    // inform more, and then less and less (the rise and fall of the paper's Fig. 8).
     double observe(const Eigen::VectorXd& z);
+    double observe(const Eigen::VectorXd& z, const Eigen::MatrixXd& R);
     // A frame without a detection: the belief follows the model and grows less certain.
     // No uncertainty is defined for it. Does nothing before the first detection.
     void coast();

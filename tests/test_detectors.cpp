@@ -111,6 +111,34 @@ TEST(ArucoDetector, GivesTheIdentityAndThePoseOfARenderedMarker) {
     }
 }
 
+// The position's covariance: σ·z/f across the line of sight, σ·z²/(f·side) along it, so a marker
+// twice as far is known twice as badly across and four times as badly in depth.
+TEST(ArucoDetector, ThePositionsCovarianceGrowsWithTheDistance) {
+    const PinholeCamera camera{.fx = 500, .fy = 500, .cx = 320, .cy = 240};
+    const cv::Matx33d near = marker_position_covariance({0, 0, 1}, 0.5, camera, 0.2);
+    EXPECT_NEAR(std::sqrt(near(0, 0)), 0.5 / 500, 1e-12);
+    EXPECT_NEAR(std::sqrt(near(2, 2)), 0.5 / (500 * 0.2), 1e-12);
+    EXPECT_NEAR(near(0, 2), 0, 1e-15);
+    const cv::Matx33d far = marker_position_covariance({0, 0, 2}, 0.5, camera, 0.2);
+    EXPECT_NEAR(far(0, 0), 4 * near(0, 0), 1e-12);
+    EXPECT_NEAR(far(2, 2), 16 * near(2, 2), 1e-12);
+    // Off the axis the depth error lies along the line of sight.
+    const cv::Vec3d p(1, 0, 1);
+    const cv::Matx33d oblique = marker_position_covariance(p, 0.5, camera, 0.2);
+    const cv::Vec3d u = cv::normalize(p);
+    const cv::Vec3d across(u[2], 0, -u[0]);
+    EXPECT_NEAR((u.t() * oblique * u)(0), std::pow(0.5 / (500 * 0.2), 2), 1e-12);
+    EXPECT_NEAR((across.t() * oblique * across)(0), std::pow(0.5 / 500, 2), 1e-12);
+
+    const ArucoDetectorConfig config{.camera = camera};
+    ArucoDetector detector(config);
+    const auto found = detector.detect(render_marker(7, config.marker_length, {0, 0, 1.5}, 0, camera).image);
+    ASSERT_EQ(found.size(), 1u);
+    ASSERT_TRUE(found[0].position_covariance.has_value());
+    EXPECT_GT((*found[0].position_covariance)(2, 2), (*found[0].position_covariance)(0, 0));
+    EXPECT_THROW(ArucoDetector({.corner_sigma = 0}), Error);
+}
+
 TEST(ArucoDetector, SearchesOnlyTheRegionAndReportsImageCoordinates) {
     const ArucoDetectorConfig config;
     ArucoDetector detector(config);

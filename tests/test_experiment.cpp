@@ -1,6 +1,9 @@
 // The main paper's experiments in the simulated world: the states in the paper's order, every
 // target reached in order, t1 only under the threshold, the occlusion, mostly top-down frames,
 // and the same timeline for the same seed.
+#include <cmath>
+#include <set>
+
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
@@ -45,6 +48,37 @@ void expect_t1_only_under_the_threshold(const ExperimentRun& run) {
             }
 }
 
+// The observation uncertainty as in Fig. 8: after each bt it rises at the next view and then
+// falls; t1 comes after a number of frames that differs between the signs (it depends on the
+// distance and the noise, it is no timer); in TD_o it stays under the threshold.
+void expect_the_uncertainty_curve_of_fig_8(const ExperimentRun& run) {
+    const double threshold = HostConfig{}.switching.uncertainty_threshold;
+    std::set<long> frames_to_t1;
+    long bt = -1;
+    int operating = 0, under = 0;
+    for (std::size_t i = 0; i < run.records.size(); ++i) {
+        const FrameRecord& r = run.records[i];
+        for (const auto& t : r.transitions) {
+            if (t.name == "bt") {
+                bt = r.frame;
+                ASSERT_LT(i + 1, run.records.size());
+                const FrameRecord& next = run.records[i + 1];
+                ASSERT_TRUE(r.uncertainty_bits && next.uncertainty_bits) << "frame " << r.frame;
+                EXPECT_TRUE(std::isfinite(*r.uncertainty_bits)) << "frame " << r.frame;
+                EXPECT_GT(*next.uncertainty_bits, *r.uncertainty_bits) << "the rise after frame " << r.frame;
+            }
+            if (t.name == "t1") frames_to_t1.insert(r.frame - bt);
+        }
+        if (r.state == State::TD_o && r.uncertainty_bits) {
+            ++operating;
+            under += *r.uncertainty_bits < threshold;
+        }
+    }
+    EXPECT_GE(frames_to_t1.size(), 2u) << "t1 after the same number of frames for every sign: a timer";
+    ASSERT_GT(operating, 0);
+    EXPECT_GE(under, operating * 9 / 10) << under << " of " << operating << " TD_o frames under the threshold";
+}
+
 TEST(Experiment, TwoVisitsTheThreeSignsInOrderThroughAnOcclusionMostlyTopDown) {
     const ExperimentRun run = run_experiment(2);
     EXPECT_EQ(run.reached, (std::vector<std::string>{"sign 1", "sign 2", "sign 3"}));
@@ -62,6 +96,7 @@ TEST(Experiment, TwoVisitsTheThreeSignsInOrderThroughAnOcclusionMostlyTopDown) {
     EXPECT_GT(2 * top_down, static_cast<int>(run.records.size())) << "most frames are top-down";
     EXPECT_EQ(run.records.back().state, State::BU_e);
     expect_t1_only_under_the_threshold(run);
+    expect_the_uncertainty_curve_of_fig_8(run);
 }
 
 TEST(Experiment, OneApproachesTheSignThenExploresTheSameWayForTheSameSeed) {

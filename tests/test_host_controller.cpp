@@ -77,7 +77,9 @@ TEST(HostController, SearchesBottomUpThenFollowsAndOperatesOnTheTarget) {
     ASSERT_TRUE(d.foa && d.detection);
     EXPECT_TRUE(d.foa->contains(centre_7));
     EXPECT_EQ(names(d.transitions), "bt");
-    EXPECT_EQ(d.uncertainty_bits, std::numeric_limits<double>::infinity());  // a new track
+    // A new track: the KL of the first update from the tracker's prior, far above the threshold.
+    EXPECT_TRUE(std::isfinite(d.uncertainty_bits));
+    EXPECT_GT(d.uncertainty_bits, 1.0);
 
     // Top-down: the window around the marker, whatever the map says; t1 once certain.
     int frames = 0;
@@ -119,7 +121,7 @@ TEST(HostController, KeepsLookingAtTheLastRegionForLFramesThenSearches) {
     // Bottom-up again, with a new track when the marker is back.
     d = controller.step(scene({{7, at_7}}), maps, {.view_moved = true});
     EXPECT_EQ(names(d.transitions), "bt");
-    EXPECT_EQ(d.uncertainty_bits, std::numeric_limits<double>::infinity());
+    EXPECT_GT(d.uncertainty_bits, 1.0) << "a new track starts from the prior again";
 }
 
 // LS compares frames of one view: where the view moved, the bottom-up FOA comes from S.
@@ -197,6 +199,23 @@ TEST(HostController, TracksIn3dWhereTheDetectorGivesDepth) {
     EXPECT_NEAR((*d.detection->position)[2], 500 * 0.1 / 80, 0.02);  // f · side / pixels
     for (int i = 0; i < 60 && d.state == State::TD_s; ++i) d = controller.step(frame, maps);
     EXPECT_EQ(d.state, State::TD_o);
+}
+
+// With the camera's pose a 3-D detection is tracked in the task frame: here a camera 2 m along
+// the task's x, turned so that its optical axis (z) points along the task's y.
+TEST(HostController, TracksInTheTaskFrameWithTheCamerasPose) {
+    AttentionController controller(HostConfig{}, {marker(7, PinholeCamera{500, 500, 320, 240})});
+    const cv::Mat frame = scene({{7, at_7}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() << 1, 0, 0, 0, 0, 1, 0, -1, 0;  // camera x → task x, camera z → task y, camera y → −z
+    pose.translation() = Eigen::Vector3d(2, 0, 1);
+    const Decision d = controller.step(frame, maps, {.camera_pose = pose});
+    ASSERT_TRUE(d.detection && d.detection->position && d.estimate);
+    const cv::Vec3d& p = *d.detection->position;
+    const Eigen::Vector3d expected = pose * Eigen::Vector3d(p[0], p[1], p[2]);
+    EXPECT_LT((*d.estimate - expected).norm(), 1e-9);
+    EXPECT_NEAR((*d.estimate)[1], p[2], 1e-9) << "the depth lies along the task's y";
 }
 
 TEST(HostController, RefusesBadInputBeforeActingOnIt) {

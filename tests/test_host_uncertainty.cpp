@@ -105,14 +105,39 @@ int frames_to_certainty(Tracker& tracker, NoisyDetector& detect, Truth truth, in
     return limit;
 }
 
-TEST(KalmanTracker, FirstObservationIsInfinitelyInformative) {
-    Tracker tracker(KalmanConfig{});
+// The first detection updates the stated prior N([z; 0], diag(σ_p0², σ_v0²)): its mean stays,
+// each position axis's variance falls from σ_p0² to σ_p0²σ_m²/(σ_p0² + σ_m²), and the KL is that
+// of three such 1-D Gaussians. The second view also tells the velocity and informs more.
+TEST(KalmanTracker, FirstObservationIsTheKlFromTheStatedPriorAndTheSecondInformsMore) {
+    const KalmanConfig config;
+    Tracker tracker(config);
     EXPECT_FALSE(tracker.tracking());
     EXPECT_THROW(tracker.belief(), Error);
-    EXPECT_EQ(tracker.observe(Eigen::Vector3d(320, 240, 48)), std::numeric_limits<double>::infinity());
+    const Eigen::Vector3d z(320, 240, 48);
+    const double first = tracker.observe(z);
+    const double p0 = double(config.initial_position_sigma) * config.initial_position_sigma;
+    const double r = double(config.measurement_sigma) * config.measurement_sigma;
+    const double p1 = p0 * r / (p0 + r);
+    const double expected = 3 * 0.5 * (p1 / p0 - 1 + std::log(p0 / p1)) / std::numbers::ln2;
+    EXPECT_NEAR(first, expected, 1e-9 * expected);
     EXPECT_TRUE(tracker.tracking());
     EXPECT_EQ(tracker.belief().mean.size(), 6);  // position and velocity
+    EXPECT_NEAR(tracker.belief().covariance(0, 0), p1, 1e-9 * p1);
+    const double second = tracker.observe(z);
+    EXPECT_GT(second, first) << "the rise of Fig. 8";
+    EXPECT_LT(tracker.observe(z), second) << "and the fall";
     EXPECT_THROW(tracker.observe(Eigen::Vector2d(320, 240)), Error);
+}
+
+// The detector's own covariance is used where it gives one: a less precise view informs less.
+TEST(KalmanTracker, AMeasurementsCovarianceWeighsIt) {
+    Tracker precise(KalmanConfig{}), coarse(KalmanConfig{});
+    const Eigen::Vector3d z(320, 240, 48);
+    const double a = precise.observe(z, Eigen::Matrix3d::Identity());
+    const double b = coarse.observe(z, 9 * Eigen::Matrix3d::Identity());
+    EXPECT_GT(a, b);
+    EXPECT_LT(precise.belief().covariance(0, 0), coarse.belief().covariance(0, 0));
+    EXPECT_THROW(precise.observe(z, Eigen::Matrix2d::Identity()), Error);
 }
 
 TEST(KalmanTracker, StillTargetFallsBelowThresholdWithinBoundedFrames) {

@@ -1,4 +1,5 @@
 // The reports: the JSONL record, the annotated frame, the timeline plot, the contact sheet.
+#include <cmath>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -25,7 +26,7 @@ TEST(FrameRecord, JsonHasEveryKeyInOrderWithNullsForWhatIsMissing) {
     EXPECT_EQ(json["state"], "TD_s");
     EXPECT_EQ(json["foa"]["w"], 30);
     EXPECT_EQ(json["detections"][0]["identity"], 3);
-    EXPECT_TRUE(json["uncertainty_bits"].is_null()) << "a first view has no finite uncertainty";
+    EXPECT_TRUE(json["uncertainty_bits"].is_null()) << "JSON has no infinity";
     EXPECT_EQ(json["ms"]["maps"], 4.5);
     const auto bare = to_json(FrameRecord{});
     EXPECT_TRUE(bare["foa"].is_null());
@@ -69,6 +70,21 @@ TEST(PlotTimeline, ShadesOperatingFramesAndBandsTheStates) {
     EXPECT_EQ(plot.at<cv::Vec3b>(40, x_searching), cv::Vec3b(255, 255, 255));
     const int band_y = 400 - 60 - 26 + 13 + 1;
     EXPECT_NE(plot.at<cv::Vec3b>(band_y, x_operating), plot.at<cv::Vec3b>(band_y, x_searching));
+    // The bits on a logarithmic axis: 1 → 0.1 bit (frames 30, 39) spans about as many rows as
+    // 0.1 → 0.014 (frames 39, 99), where a linear one would give a tenth.
+    const auto curve_row = [&](long frame) {
+        const int x = 60 + cvRound((1000 - 80) * (frame + 0.5) / 100);
+        int best = -1;
+        double nearest = 1e9;
+        for (int y = 20; y < 400 - 60 - 26; ++y) {
+            const double d = cv::norm(cv::Vec3d(plot.at<cv::Vec3b>(y, x)) - cv::Vec3d(120, 40, 0));
+            if (d < nearest) nearest = d, best = y;
+        }
+        return best;
+    };
+    const double decade = curve_row(39) - curve_row(30), next = curve_row(99) - curve_row(39);
+    EXPECT_GT(decade, 50);
+    EXPECT_NEAR(next / decade, std::log10(0.1 * 70), 0.15);
 }
 
 TEST(ContactSheet, LaysOutTheFramesInRows) {

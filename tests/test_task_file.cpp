@@ -22,18 +22,20 @@ TEST(TaskFile, EveryExampleLoadsAndMakesItsDetectors) {
 
 TEST(TaskFile, ReadsEveryKeyIntoItsField) {
     const TaskFile task = parse_task(R"(targets:
-  - {name: a, detector: aruco, identity: 4, dictionary: DICT_5X5_50, marker_length: 0.3}
+  - {name: a, detector: aruco, identity: 4, dictionary: DICT_5X5_50, marker_length: 0.3, corner_sigma: 0.7}
   - {name: b, detector: cascade, cascade: c.xml, scale_factor: 1.2, min_neighbors: 5, min_size: 30, upscale_below: 64}
 operation_frames: 12
 camera: {fx: 500, fy: 510, cx: 320, cy: 240}
 switching: {L: 7, uncertainty_threshold: 0.2}
 foa: {map: saliency, fraction: 0.4, margin: 0.5, min_side: 40, max_side: 300, ior_decay: 0.8}
-tracking: {image: {measurement_sigma: 3}, space: {acceleration_sigma: 0.0001}}
+tracking: {image: {measurement_sigma: 3, initial_position_sigma: 6}, space: {acceleration_sigma: 0.0001},
+           orientation_sigma: 0.002, position_sigma: 0.02}
 )", "t.yaml", "/tasks");
     ASSERT_EQ(task.targets.size(), 2u);
     EXPECT_EQ(task.targets[0].identity, 4);
     EXPECT_EQ(task.targets[0].dictionary, "DICT_5X5_50");
     EXPECT_DOUBLE_EQ(task.targets[0].marker_length, 0.3);
+    EXPECT_DOUBLE_EQ(task.targets[0].corner_sigma, 0.7);
     EXPECT_EQ(task.targets[1].cascade, "c.xml");
     EXPECT_DOUBLE_EQ(task.targets[1].scale_factor, 1.2);
     EXPECT_EQ(task.targets[1].upscale_below, 64);
@@ -45,6 +47,9 @@ tracking: {image: {measurement_sigma: 3}, space: {acceleration_sigma: 0.0001}}
     EXPECT_FLOAT_EQ(task.host.foa.ior_decay, 0.8f);
     EXPECT_FLOAT_EQ(task.host.tracking.image.measurement_sigma, 3);
     EXPECT_FLOAT_EQ(task.host.tracking.space.acceleration_sigma, 0.0001f);
+    EXPECT_FLOAT_EQ(task.host.tracking.image.initial_position_sigma, 6);
+    EXPECT_FLOAT_EQ(task.host.tracking.orientation_sigma, 0.002f);
+    EXPECT_FLOAT_EQ(task.host.tracking.position_sigma, 0.02f);
     EXPECT_EQ(task.folder, "/tasks");
     try {
         make_task(task, "t.yaml");

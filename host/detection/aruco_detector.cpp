@@ -28,9 +28,18 @@ cv::Ptr<cv::aruco::Dictionary> aruco_dictionary(const std::string& name) {
     throw Error("unknown ArUco dictionary '" + name + "': one of " + allowed + " expected");
 }
 
+cv::Matx33d marker_position_covariance(const cv::Vec3d& p, double corner_sigma, const PinholeCamera& camera,
+                                       double marker_length) {
+    const double z = p[2], f = 0.5 * (camera.fx + camera.fy);
+    const double across = corner_sigma * z / f, along = corner_sigma * z * z / (f * marker_length);
+    const cv::Vec3d u = cv::normalize(p);  // the line of sight
+    return across * across * cv::Matx33d::eye() + (along * along - across * across) * (u * u.t());
+}
+
 ArucoDetector::ArucoDetector(const ArucoDetectorConfig& config)
     : config_(config), dictionary_(aruco_dictionary(config.dictionary)), parameters_(cv::aruco::DetectorParameters::create()) {
     if (!(config.marker_length > 0)) throw Error("ArUco marker_length must be > 0 metres");
+    if (!(config.corner_sigma > 0)) throw Error("ArUco corner_sigma must be > 0 pixels");
     // Sub-pixel corners: the pose of a distant marker rests on a few pixels. A small window, so
     // that the corner of a marker 20 pixels wide is not pulled towards its inner cells.
     parameters_->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
@@ -54,7 +63,10 @@ std::vector<Detection> ArucoDetector::detect(const cv::Mat& image, cv::Rect regi
     std::vector<Detection> detections;
     for (std::size_t i = 0; i < ids.size(); ++i) {
         detections.push_back({ids[i], cv::boundingRect(corners[i]), 1.0, std::nullopt});
-        if (config_.camera) detections.back().position = translations[i];
+        if (!config_.camera) continue;
+        detections.back().position = translations[i];
+        detections.back().position_covariance =
+            marker_position_covariance(translations[i], config_.corner_sigma, *config_.camera, config_.marker_length);
     }
     return detections;
 }

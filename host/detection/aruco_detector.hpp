@@ -13,10 +13,20 @@ struct ArucoDetectorConfig {
     std::string dictionary = "DICT_4X4_50";  // an OpenCV predefined ArUco dictionary
     double marker_length = 0.2;              // side of the black square, metres
     std::optional<PinholeCamera> camera;     // for the 3-D pose (no lens distortion); without it, no position
+    // σ of a corner, pixels, which gives the position's covariance. In the simulated world the
+    // positions' error against its geometry is 0.2–0.6 px across the line of sight and 0.3–1.0 px
+    // along it (a marker 1 to 8 m away), mostly a bias that changes with the viewpoint.
+    double corner_sigma = 0.5;
 };
 
+// The covariance of a marker centre at camera coordinates p from corners of σ pixels: across the
+// line of sight σ·z/f, along it σ·z²/(f·side) (the depth comes from the marker's apparent size,
+// f·side/z pixels).
+cv::Matx33d marker_position_covariance(const cv::Vec3d& p, double corner_sigma, const PinholeCamera& camera,
+                                       double marker_length);
+
 // ArUco markers: the identity is the marker id, the position (given a camera) the marker centre
-// in camera coordinates from its pose.
+// in camera coordinates from its pose, with its covariance.
 class ArucoDetector final : public Detector {
 public:
     explicit ArucoDetector(const ArucoDetectorConfig& config);  // throws Error for an unknown dictionary

@@ -13,6 +13,8 @@ struct Detection {
     cv::Rect box;                       // in image pixels
     double score = 0;                   // the detector's confidence; larger is surer
     std::optional<cv::Vec3d> position;  // camera coordinates in metres, where the detector knows depth
+    // The covariance of `position` (m²) where the detector models its own error.
+    std::optional<cv::Matx33d> position_covariance;
 };
 
 class Detector {

@@ -95,11 +95,14 @@ cv::Mat plot_timeline(const std::vector<FrameRecord>& records, double threshold_
     const int left = 60, right = 20, top = 20, band = 26, bottom = 60;
     const cv::Rect area(left, top, size.width - left - right, size.height - top - bottom - band);
     const std::size_t n = std::max<std::size_t>(records.size(), 1);
-    double highest = 2 * threshold_bits;
+    double highest = 10 * threshold_bits;
     for (const auto& r : records)
         if (r.uncertainty_bits && std::isfinite(*r.uncertainty_bits)) highest = std::max(highest, *r.uncertainty_bits);
-    const double y_max = std::min(highest * 1.05, 20 * threshold_bits);  // a first view's spike does not flatten the rest
-    const PlotAxes axes{.area = area, .x_max = static_cast<double>(n), .y_max = y_max};
+    // Logarithmic, as the bits span decades: the rise to several bits after a first view, the
+    // fall through the threshold and the operation a decade below it all show (values under
+    // y_min sit on the axis).
+    const double y_min = threshold_bits / 10, y_max = highest * 1.2;
+    const PlotAxes axes{.area = area, .x_max = static_cast<double>(n), .y_min = y_min, .y_max = y_max, .log_y = true};
 
     // Operating intervals shaded, and the state band underneath.
     for (std::size_t i = 0; i < records.size(); ++i) {
@@ -139,7 +142,9 @@ cv::Mat plot_timeline(const std::vector<FrameRecord>& records, double threshold_
             cv::line(plot, {x, area.y}, {x, area.y + 6}, cv::Scalar(0, 0, 0), 1);
             draw_text(plot, records[i].transitions[k].name, {x + 2, area.y + 14 + 12 * static_cast<int>(k)}, 0.35);
         }
-    draw_y_labels(plot, axes, {0.0, y_max / 2, y_max}, "%.2f");
+    std::vector<double> labels;
+    for (double value = y_min; value <= y_max; value *= 10) labels.push_back(value);
+    draw_y_labels(plot, axes, labels, "%.3g");
     draw_text(plot, "bit", {6, area.y + area.height / 2 + 24}, 0.4);
     const int legend_y = size.height - 14;
     draw_text(plot, "frame 0 .. " + std::to_string(records.size()), {area.x, legend_y});

@@ -33,8 +33,8 @@ struct FrameRecord {
 };
 
 // {"frame", "mode", "state", "foa": {"x","y","w","h"} or null, "target", "detections",
-//  "uncertainty_bits", "transitions", "ms": {stage: ms}}; an infinite uncertainty (the first
-// view of a target) is written as null, as JSON has no infinity.
+//  "uncertainty_bits", "transitions", "ms": {stage: ms}}; an uncertainty that is not finite is
+// written as null, as JSON has no infinity.
 nlohmann::ordered_json to_json(const FrameRecord& record);
 
 class AttentionController;

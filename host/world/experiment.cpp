@@ -22,6 +22,16 @@ constexpr std::array<double, 6> sweep_pans{0.0, 0.7, -0.7, 1.3, -1.3, 0.35};
 constexpr int fruitless_limit = 5;   // FOAs without the target before the head looks elsewhere
 constexpr int ior_radius = 56;       // pixels around an inspected direction in the attention map
 
+// The camera's pose as the controller takes it: camera to world (the task frame) coordinates.
+Eigen::Isometry3d camera_to_world(const CameraPose& pose) {
+    Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
+    transform.linear().col(0) = Eigen::Vector3d(pose.right.x, pose.right.y, pose.right.z);
+    transform.linear().col(1) = Eigen::Vector3d(pose.down.x, pose.down.y, pose.down.z);
+    transform.linear().col(2) = Eigen::Vector3d(pose.forward.x, pose.forward.y, pose.forward.z);
+    transform.translation() = Eigen::Vector3d(pose.centre.x, pose.centre.y, pose.centre.z);
+    return transform;
+}
+
 double milliseconds(std::chrono::steady_clock::time_point from, std::chrono::steady_clock::time_point to) {
     return std::chrono::duration<double, std::milli>(to - from).count();
 }
@@ -49,6 +59,8 @@ ExperimentConfig checked(const ExperimentConfig& config) {
     if (config.max_frames < 1) throw Error("the experiment needs max_frames >= 1");
     if (config.ior_frames < 0) throw Error("the experiment needs ior_frames >= 0");
     if (!(config.fps > 0)) throw Error("the experiment needs fps > 0");
+    if (!(config.head_jitter >= 0)) throw Error("the experiment needs head_jitter >= 0 radians");
+    if (!(config.localisation_noise >= 0)) throw Error("the experiment needs localisation_noise >= 0 metres");
     return config;
 }
 
@@ -58,7 +70,8 @@ Experiment::Experiment(const ExperimentConfig& config)
     : config_(checked(config)),
       world_(WorldConfig{.seed = config.seed}),
       pipeline_(Config{}, config.backend, config.pipeline_options),
-      controller_(signs_host_config(config.host), signs_task(world_, camera_, config.experiment)) {}
+      controller_(signs_host_config(config.host), signs_task(world_, camera_, config.experiment)),
+      noise_random_(config.seed) {}
 
 std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const {
     const CameraPose pose = robot_.camera();
@@ -91,7 +104,11 @@ cv::Mat Experiment::inhibit_inspected(const cv::Mat& map) const {
 bool Experiment::step() {
     const double time = frame_index_ / config_.fps;
     const auto started = std::chrono::steady_clock::now();
-    render(world_.scene_at(time), robot_.camera(), camera_, frame_);
+    std::normal_distribution<double> jitter(0.0, config_.head_jitter);
+    RobotState jittered = robot_;
+    jittered.pan += jitter(noise_random_);
+    jittered.tilt += jitter(noise_random_);
+    render(world_.scene_at(time), jittered.camera(), camera_, frame_);
     const auto rendered = std::chrono::steady_clock::now();
     if (moved_) pipeline_.reset();  // LS compares frames of one view: the beliefs of the last are void
     Maps maps = pipeline_.process(frame_);  // headers only: the pipeline keeps the buffers
@@ -99,7 +116,11 @@ bool Experiment::step() {
     maps.saliency = inhibit_inspected(maps.saliency);
     const auto maps_done = std::chrono::steady_clock::now();
     const bool operation_done = operating_ && !base_.busy();
-    const Decision decision = controller_.step(frame_, maps, {.view_moved = moved_, .operation_done = operation_done});
+    std::normal_distribution<double> localisation(0.0, config_.localisation_noise);
+    Eigen::Isometry3d told_pose = camera_to_world(robot_.camera());
+    told_pose.translation() += Eigen::Vector3d(localisation(noise_random_), localisation(noise_random_), 0.0);
+    const Decision decision =
+        controller_.step(frame_, maps, {.view_moved = moved_, .operation_done = operation_done, .camera_pose = told_pose});
     record_ = to_record(decision, frame_index_, controller_);
     record_.ms = decision.ms;  // "host", as the controller measured it
     record_.ms["render"] = milliseconds(started, rendered);

@@ -6,6 +6,7 @@
 //   2: three signs one after another; after each the head turns away to search; a person walks
 //      in front of the second sign while it is being observed (lost, tt, and found again).
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct ExperimentConfig {
     double approach_distance = 1.0;  // metres in front of a sign where the operation ends
     int explore_frames = 30;         // frames of BU_e after the task (and the way back) before the run ends
     int ior_frames = 40;             // frames an inspected direction stays inhibited
+    // σ of the head's pan and tilt, radians, about where the controller is told it points: the
+    // encoders' and the vibration's noise of the simulated sensor, a new draw each frame (seeded
+    // by `seed`). It makes repeated views of a still sign differ, as a real camera's do.
+    double head_jitter = 3e-4;
+    // σ of the robot's localisation, metres on x and y: the camera position the controller is
+    // told differs from the true one by a new draw each frame.
+    double localisation_noise = 0.003;
 };
 
 class Experiment {
@@ -62,6 +70,7 @@ private:
     Pipeline pipeline_;
     AttentionController controller_;
     RobotState robot_;
+    std::mt19937 noise_random_;
     HeadControl head_;
     BaseControl base_;
     cv::Mat frame_;
