@@ -1,6 +1,6 @@
-// The main paper's experiments in the simulated world: the states in the paper's order, every
-// target reached in order, t1 only under the threshold, the occlusion, mostly top-down frames,
-// and the same timeline for the same seed.
+// The main paper's experiments in the simulated world: experiment 2's transitions, every target
+// reached in order, t1 only under the threshold, the loss in operation, the
+// uncertainty's rise and fall, mostly top-down frames, and the same timeline for the same seed.
 #include <cmath>
 #include <set>
 
@@ -79,20 +79,41 @@ void expect_the_uncertainty_curve_of_fig_8(const ExperimentRun& run) {
     EXPECT_GE(under, operating * 9 / 10) << under << " of " << operating << " TD_o frames under the threshold";
 }
 
-TEST(Experiment, TwoVisitsTheThreeSignsInOrderThroughAnOcclusionMostlyTopDown) {
+// The paper's experiment 2 (its Figs. 7 and 8): each sign found (bt), certain (t1), operated on
+// and done (t2), one after another; the second is lost while the robot approaches it (the
+// person stands in front of it) for more than L frames, so t2 fires in TD_o, the search resumes
+// bottom-up where the sign was, and it is found again. The run ends with the task (b1). The
+// paper's sequence also hands over from the first sign's operation to the second's observation
+// (t2 bt in one frame); this world's signs are too far apart for that, so a search comes between.
+TEST(Experiment, TwoVisitsTheThreeSignsInOrderLosingTheSecondInOperation) {
     const ExperimentRun run = run_experiment(2);
     EXPECT_EQ(run.reached, (std::vector<std::string>{"sign 1", "sign 2", "sign 3"}));
-    // Each sign: found (bt), certain (t1), operated on and done (t2); sign 2 is hidden by the
-    // person once for longer than L frames (tb) and found again.
-    const std::vector<std::string> expected{"bt sign 1", "t1 sign 1", "t2 sign 1", "bt sign 2", "tb sign 2", "bt sign 2",
-                                            "t1 sign 2", "t2 sign 2", "bt sign 3", "t1 sign 3", "t2 sign 3", "b1 sign 3"};
+    const std::vector<std::string> expected{"bt sign 1", "t1 sign 1", "t2 sign 1", "bt sign 2", "t1 sign 2", "t2 sign 2",
+                                            "bt sign 2", "t1 sign 2", "t2 sign 2", "bt sign 3", "t1 sign 3", "t2 sign 3",
+                                            "b1 sign 3"};
     EXPECT_EQ(state_changes(run), expected);
-    int tt = 0, top_down = 0;
-    for (const FrameRecord& r : run.records) {
-        for (const auto& t : r.transitions) tt += t.name == "tt";
+    // The loss: L frames in TD_o without a detection of sign 2, then t2 from TD_o.
+    const int L = HostConfig{}.switching.L;
+    int top_down = 0, tt = 0;
+    bool lost_in_operation = false;
+    for (std::size_t i = 0; i < run.records.size(); ++i) {
+        const FrameRecord& r = run.records[i];
         top_down += r.state == State::TD_s || r.state == State::TD_o;
+        for (const auto& t : r.transitions) {
+            tt += t.name == "tt";
+            if (t.name != "t2" || r.uncertainty_bits.has_value()) continue;  // a t2 when done has its detection
+            ASSERT_EQ(t.target, "sign 2");
+            ASSERT_GT(i, static_cast<std::size_t>(L));
+            lost_in_operation = true;
+            EXPECT_EQ(run.records[i - L - 1].state, State::TD_o);
+            for (std::size_t k = i - L; k < i; ++k) {
+                EXPECT_EQ(run.records[k].state, State::TD_o) << "frame " << k;
+                EXPECT_FALSE(run.records[k].uncertainty_bits.has_value()) << "frame " << k << ": sign 2 seen";
+            }
+        }
     }
-    EXPECT_EQ(tt, HostConfig{}.switching.L) << "the occlusion: L frames of tt before tb";
+    EXPECT_TRUE(lost_in_operation);
+    EXPECT_EQ(tt, 0) << "no loss in TD_s";
     EXPECT_GT(2 * top_down, static_cast<int>(run.records.size())) << "most frames are top-down";
     EXPECT_EQ(run.records.back().state, State::BU_e);
     expect_t1_only_under_the_threshold(run);

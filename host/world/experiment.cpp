@@ -18,9 +18,10 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 // Where the head looks when the bottom-up search has nothing left in view, in turn.
-constexpr std::array<double, 6> sweep_pans{0.0, 0.7, -0.7, 1.3, -1.3, 0.35};
-constexpr int fruitless_limit = 5;   // FOAs without the target before the head looks elsewhere
+constexpr std::array<double, 6> sweep_pans{0.0, 0.8, -0.8, 1.6, -1.6, 0.4};
+constexpr int fruitless_limit = 3;   // FOAs without the target before the head looks elsewhere
 constexpr int ior_radius = 56;       // pixels around an inspected direction in the attention map
+constexpr int look_back_frames = 40; // after a loss, frames the head keeps looking where the target was
 
 // The camera's pose as the controller takes it: camera to world (the task frame) coordinates.
 Eigen::Isometry3d camera_to_world(const CameraPose& pose) {
@@ -126,6 +127,7 @@ bool Experiment::step() {
     record_.ms["render"] = milliseconds(started, rendered);
     record_.ms["maps"] = milliseconds(rendered, maps_done);
 
+    if (decision.estimate) last_estimate_ = glm::dvec3((*decision.estimate)[0], (*decision.estimate)[1], (*decision.estimate)[2]);
     react(decision, operation_done);
     const bool head_moved = head_.step(robot_, 1 / config_.fps, config_.limits);
     const bool base_moved = base_.step(robot_, 1 / config_.fps, config_.limits);
@@ -133,11 +135,16 @@ bool Experiment::step() {
     if (base_moved) inspected_.clear();  // directions seen from elsewhere say nothing here
     ++frame_index_;
     if (decision.state == State::BU_e && !reached_.empty() && !base_.busy()) ++explored_;
-    return frame_index_ < config_.max_frames && explored_ < config_.explore_frames;
+    // Experiment 2 ends with its last sign, as the paper's did; experiment 1 explores on the way back.
+    const bool over = config_.experiment == 2 ? decision.state == State::BU_e : explored_ >= config_.explore_frames;
+    return frame_index_ < config_.max_frames && !over;
 }
 
 void Experiment::react(const Decision& decision, bool operation_done) {
     for (const TransitionEvent& e : decision.transitions) {
+        // A target lost (t2 in operation, tb in observation): the search looks first where it was.
+        if ((e.name == Transition::t2 && !operation_done) || e.name == Transition::tb) lost_ = Lost{last_estimate_, frame_index_};
+        if (e.name == Transition::bt) lost_.reset();
         if (e.name == Transition::t2) {
             if (operation_done) reached_.push_back(controller_.task()[e.target].name);
             operating_ = false;
@@ -145,7 +152,7 @@ void Experiment::react(const Decision& decision, bool operation_done) {
             inspected_.clear();
             fruitless_ = 0;
             // Experiment 2: the head turns away to search for the next sign; experiment 1: done.
-            if (config_.experiment == 2) head_.look_at(sweep_pans[sweep_++ % sweep_pans.size()], 0.0);
+            if (config_.experiment == 2 && operation_done) head_.look_at(sweep_pans[sweep_++ % sweep_pans.size()], 0.0);
         }
         if (e.name == Transition::bt) head_.stop();  // hold still: repeated views make the observation certain
         if (e.name == Transition::b1 && config_.experiment == 1) {  // done: explore on the way back
@@ -155,24 +162,11 @@ void Experiment::react(const Decision& decision, bool operation_done) {
     }
     switch (decision.state) {
         case State::BU_s: search(decision); break;
-        case State::TD_s:
-            // Experiment 2's occlusion: the person crosses in front of the second sign once.
-            if (config_.experiment == 2 && !occlusion_scripted_ && record_.target == "sign 2" && decision.detection &&
-                decision.detection->position) {
-                const CameraPose pose = robot_.camera();
-                const cv::Vec3d& p = *decision.detection->position;
-                const glm::dvec3 sign = pose.to_world({p[0], p[1], p[2]});
-                // Halfway to the sign, from 0.9 m aside into the line of sight, standing there for
-                // 2 s (longer than L frames: tt, then tb) and on to 2 m beyond.
-                const glm::dvec3 middle = pose.centre + 0.5 * (sign - pose.centre);
-                const glm::dvec3 across = glm::normalize(glm::cross(sign - pose.centre, glm::dvec3(0, 0, 1)));
-                world_.walk_person(middle - 0.9 * across, middle, middle + 2.0 * across, frame_index_ / config_.fps, 2.0);
-                occlusion_scripted_ = true;
-            }
-            break;
+        case State::TD_s: break;
         case State::TD_o:
             if (!decision.detection) break;
             if (!operating_) approach(*decision.detection);
+            if (config_.experiment == 2 && !occlusion_scripted_ && record_.target == "sign 2") occlude(*decision.detection);
             // The head follows the sign, slowly enough that it stays in the top-down window.
             head_.follow(head_angles_towards((decision.detection->box.tl() + decision.detection->box.br()) * 0.5).first,
                          robot_.tilt);
@@ -181,10 +175,34 @@ void Experiment::react(const Decision& decision, bool operation_done) {
     }
 }
 
+// Experiment 2's occlusion: as the robot starts towards the second sign, the person walks from
+// 0.9 m aside to half a metre in front of it, stands there for 2 s (longer than L frames: the
+// sign is lost in TD_o) and walks on 2 m beyond. The robot stops half a metre short of the person.
+void Experiment::occlude(const Detection& detection) {
+    if (!detection.position) return;
+    const CameraPose pose = robot_.camera();
+    const cv::Vec3d& p = *detection.position;
+    const glm::dvec3 sign = pose.to_world({p[0], p[1], p[2]});
+    const glm::dvec3 towards_robot = glm::normalize(glm::dvec3(pose.centre.x - sign.x, pose.centre.y - sign.y, 0.0));
+    const glm::dvec3 in_front = sign + 0.5 * towards_robot;
+    const glm::dvec3 across = glm::cross(towards_robot, glm::dvec3(0, 0, 1));
+    world_.walk_person(in_front - 0.9 * across, in_front, in_front + 2.0 * across, frame_index_ / config_.fps, 2.0);
+    occlusion_scripted_ = true;
+}
+
 // BU_s: the detector looked in the FOA and found nothing: remember the direction, and after a
-// few such FOAs (or with nothing salient left) turn the head to look elsewhere.
+// few such FOAs (or with nothing salient left) turn the head to look elsewhere. For a while after
+// a loss the head keeps looking where the target was (its track's last estimate in the world):
+// the target is most likely still there, behind whatever hid it.
 void Experiment::search(const Decision& decision) {
     if (decision.detection || moved_) return;
+    if (lost_ && frame_index_ - lost_->frame <= look_back_frames) {
+        if (decision.foa) inspected_here(*decision.foa);
+        const CameraPose pose = robot_.camera();
+        const glm::dvec3 d = lost_->where - pose.centre;
+        head_.look_at(std::remainder(std::atan2(d.y, d.x) - robot_.heading, 2 * pi), std::atan2(d.z, std::hypot(d.x, d.y)));
+        return;
+    }
     if (decision.foa) inspected_here(*decision.foa);
     if (++fruitless_ < fruitless_limit && decision.foa) return;
     fruitless_ = 0;

@@ -31,7 +31,7 @@ struct ExperimentConfig {
     HostConfig host;
     MotionLimits limits;
     double approach_distance = 1.0;  // metres in front of a sign where the operation ends
-    int explore_frames = 30;         // frames of BU_e after the task (and the way back) before the run ends
+    int explore_frames = 30;         // experiment 1: frames of BU_e after the task and the way back before the run ends
     int ior_frames = 40;             // frames an inspected direction stays inhibited
     // σ of the head's pan and tilt, radians, about where the controller is told it points: the
     // encoders' and the vibration's noise of the simulated sensor, a new draw each frame (seeded
@@ -51,6 +51,7 @@ public:
     const FrameRecord& record() const { return record_; }
     const std::vector<std::string>& targets_reached() const { return reached_; }
     const AttentionController& controller() const { return controller_; }
+    const RobotState& robot() const { return robot_; }  // after the last step
     double fps() const { return config_.fps; }
     const std::string& pipeline_notice() const { return pipeline_.notice(); }
 
@@ -58,6 +59,7 @@ private:
     void react(const Decision& decision, bool operation_done);
     void search(const Decision& decision);
     void approach(const Detection& detection);
+    void occlude(const Detection& detection);
     void explore(const Decision& decision);
     // Where the camera would look to centre an image point: (pan, tilt) of the robot's head.
     std::pair<double, double> head_angles_towards(cv::Point2d pixel) const;
@@ -88,6 +90,12 @@ private:
     };
     std::vector<Inspected> inspected_;  // directions looked at from here (3-D IOR)
     std::vector<std::string> reached_;
+    glm::dvec3 last_estimate_{0.0};  // the current target's last estimated position, world
+    struct Lost {
+        glm::dvec3 where;  // world
+        long frame;        // when
+    };
+    std::optional<Lost> lost_;  // the last target lost, until one is found
 };
 
 }  // namespace saccade
