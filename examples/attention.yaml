@@ -56,7 +56,7 @@ surprise:
   B: 3.3333333               # initial inverse scale β: 1/(1 − ξ); leave out to derive it from xi
   xi: 0.7                    # forgetting factor ξ
   formula: exact             # exact | as_printed
-  memory: paper              # paper | accumulate
+  memory: accumulate         # accumulate | paper
 
 fixations:
   ior_radius: 0.16666667     # inhibition of return: 1/6 of min(width, height)

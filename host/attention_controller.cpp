@@ -56,11 +56,14 @@ Measurement measurement(const Detection& detection, const std::optional<Eigen::I
     return {*camera_pose * z, rotation * R * rotation.transpose() + position * position * Eigen::Matrix3d::Identity()};
 }
 
-// LS compares two frames of one view (the paper: "two consecutive input images without
-// interframe motion"); across a motion of the camera it would measure the change of viewpoint,
-// so where the view moved the FOA comes from S.
-const cv::Mat& attention_map(const Maps& maps, AttentionMap which, bool view_moved) {
-    return which == AttentionMap::saliency || view_moved ? maps.saliency : maps.surprise;
+// LS compares frames of one view (the paper: "two consecutive input images without interframe
+// motion"); across a motion of the camera it would measure the change of viewpoint, so where the
+// view moved the FOA comes from S. So it does where nothing changed: LS then has no peak.
+const cv::Mat& attention_map(const Maps& maps, const FoaConfig& config, bool view_moved) {
+    if (config.map == AttentionMap::saliency || view_moved) return maps.saliency;
+    double peak = 0;
+    cv::minMaxLoc(maps.surprise, nullptr, &peak);
+    return peak >= config.surprise_floor ? maps.surprise : maps.saliency;
 }
 
 }  // namespace
@@ -122,7 +125,7 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     std::optional<Detection> next_target;  // the task's next target, in the current one's window
     const State state = machine_.state();
     if (state == State::BU_e || state == State::BU_s) {
-        if (const auto region = selector_.next(attention_map(maps, config_.foa.map, context.view_moved), frame.size()))
+        if (const auto region = selector_.next(attention_map(maps, config_.foa, context.view_moved), frame.size()))
             decision.foa = region->box;
         // In BU_e the robot only looks: no task, nothing to detect.
         if (state == State::BU_s && decision.foa) decision.detection = detect(*machine_.target(), frame, *decision.foa);

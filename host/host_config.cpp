@@ -26,6 +26,7 @@ void validate(const HostConfig& config, const std::string& where) {
     check("switching.uncertainty_threshold", s.uncertainty_threshold, s.uncertainty_threshold > 0, "> 0");
 
     const FoaConfig& f = config.foa;
+    check("foa.surprise_floor", f.surprise_floor, f.surprise_floor >= 0, ">= 0");
     check("foa.fraction", f.fraction, f.fraction > 0 && f.fraction <= 1, "(0, 1]");
     check("foa.margin", f.margin, f.margin >= 0, ">= 0");
     check("foa.min_side", f.min_side, f.min_side >= 1, ">= 1");

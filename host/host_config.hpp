@@ -70,6 +70,10 @@ enum class AttentionMap { surprise, saliency };
 // FOA selection from an attention map (see foa.hpp).
 struct FoaConfig {
     AttentionMap map = AttentionMap::surprise;
+    // With map = surprise: below this peak of LS, in bits, nothing changed in view and the FOA
+    // comes from S. With the default accumulated beliefs a still scene's LS falls by orders of
+    // magnitude below it within 20 frames; a disc that leaves fruits.jpg gives a tenth of a bit.
+    float surprise_floor = 0.01f;
     // A region is the connected area around a maximum above this fraction of its value.
     float fraction = 0.5f;
     // Added on each side of the region's or the target's box, as a fraction of its side: a

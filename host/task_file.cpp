@@ -76,6 +76,7 @@ const std::vector<Field<TaskFile>>& task_fields() {
                                            [](TaskFile& t) -> auto& { return t.host.switching; }),
         section<TaskFile, FoaConfig>("foa",
                                      {field<FoaConfig>("map", [](auto& f) -> auto& { return f.map; }),
+                                      field<FoaConfig>("surprise_floor", [](auto& f) -> auto& { return f.surprise_floor; }),
                                       field<FoaConfig>("fraction", [](auto& f) -> auto& { return f.fraction; }),
                                       field<FoaConfig>("margin", [](auto& f) -> auto& { return f.margin; }),
                                       field<FoaConfig>("min_side", [](auto& f) -> auto& { return f.min_side; }),

@@ -37,9 +37,9 @@ void main() {
             st(pc.alpha + i, n + pc.A);
             st(pc.beta + i, pc.xi * pc.B + 1.0);
             st(pc.out_plane + i, 0.0);
-        } else if (pc.accumulate != 0u) {  // the belief carries over, forgetting with ξ
+        } else if (pc.accumulate != 0u) {  // the belief carries over, forgetting with ξ towards A
             const float alpha0 = ld(pc.alpha + i), beta0 = ld(pc.beta + i);
-            precise float alpha1 = pc.xi * alpha0 + n;
+            precise float alpha1 = pc.xi * alpha0 + (1.0 - pc.xi) * pc.A + n;
             precise float beta1 = pc.xi * beta0 + 1.0;
             st(pc.out_plane + i, kl_bits(alpha1, beta1, alpha0, beta0));
             st(pc.alpha + i, alpha1);

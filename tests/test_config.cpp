@@ -110,7 +110,9 @@ TEST(Config, DefaultsAreThePaperValuesAndValid) {
     // B is the fixed point of β ← ξβ + 1.
     EXPECT_FLOAT_EQ(config.surprise.xi * config.surprise.B + 1.0f, config.surprise.B);
     EXPECT_EQ(config.surprise.formula, SurpriseFormula::exact);
-    EXPECT_EQ(config.surprise.memory, SurpriseMemory::paper);
+    // Not the paper's eqs. 2 and 4 (`paper`), under which an object that leaves is no surprise:
+    // docs/configuration.md says why.
+    EXPECT_EQ(config.surprise.memory, SurpriseMemory::accumulate);
     EXPECT_FLOAT_EQ(config.fixations.ior_radius, 1.0f / 6.0f);
 }
 

@@ -44,6 +44,7 @@ TEST(HostConfig, EachBadValueNamesItsKeyAndRange) {
         {[](HostConfig& c) { c.switching.L = -1; }, "switching.L = -1 is out of range: allowed >= 0"},
         {[](HostConfig& c) { c.switching.uncertainty_threshold = 0; }, "switching.uncertainty_threshold = 0 is out of range: allowed > 0"},
         {[](HostConfig& c) { c.foa.fraction = 1.5f; }, "foa.fraction = 1.5 is out of range: allowed (0, 1]"},
+        {[](HostConfig& c) { c.foa.surprise_floor = -1; }, "foa.surprise_floor = -1 is out of range: allowed >= 0"},
         {[](HostConfig& c) { c.foa.margin = -0.1f; }, "foa.margin = -0.1 is out of range: allowed >= 0"},
         {[](HostConfig& c) { c.foa.min_side = 0; }, "foa.min_side = 0 is out of range: allowed >= 1"},
         {[](HostConfig& c) { c.foa.max_side = 16; }, "foa.max_side = 16 is out of range: allowed >= foa.min_side (32)"},

@@ -249,18 +249,33 @@ TEST(HostController, ANewTaskStartsTheSearchFromExploring) {
     EXPECT_EQ(names(d.transitions), "bt");
 }
 
-// End to end with the library's pipeline: on a grey scene the marker is the salient and, from
-// the second frame on, the surprising region (LS is zero on a first frame).
-TEST(HostController, FindsTheMarkerOnThePipelinesSurpriseMap) {
+// End to end with the library's pipeline: on a grey scene the marker is the salient region; on a
+// first frame LS is zero everywhere, so the FOA comes from S and finds it at once.
+TEST(HostController, FindsTheMarkerWithThePipelinesMaps) {
     Pipeline pipeline(Config{}, Backend::cpu);
     AttentionController controller(HostConfig{}, {marker(7)});
     const cv::Mat frame = scene({{7, at_7}});
-    Decision d = controller.step(frame, pipeline.process(frame));
-    EXPECT_FALSE(d.foa);
-    d = controller.step(frame, pipeline.process(frame));
+    const Decision d = controller.step(frame, pipeline.process(frame));
     ASSERT_TRUE(d.foa);
     EXPECT_TRUE(d.foa->contains(centre_7));
     EXPECT_EQ(names(d.transitions), "bt");
+}
+
+// Where LS has no peak of foa.surprise_floor bits nothing changed in view: the FOA comes from S.
+TEST(HostController, TakesTheFoaFromSaliencyWhereNothingChanged) {
+    HostConfig config;
+    AttentionController controller(config, {marker(7)});
+    const cv::Mat frame = scene({{7, at_7}});
+    Maps maps = maps_with_peaks({{distractor, 0.5f * config.foa.surprise_floor}});
+    maps.saliency = maps_with_peaks({{centre_7, 1.0f}}).saliency;
+    Decision d = controller.step(frame, maps);
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(centre_7));
+    config.foa.surprise_floor = 0.1f * config.foa.surprise_floor;
+    AttentionController sensitive(config, {marker(7)});
+    d = sensitive.step(frame, maps);
+    ASSERT_TRUE(d.foa);
+    EXPECT_TRUE(d.foa->contains(distractor)) << "above its floor, LS";
 }
 
 }  // namespace

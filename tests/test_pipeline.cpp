@@ -158,6 +158,36 @@ TEST(Pipeline, SurpriseIsHigherForAnOnsetThanForAStaticScene) {
     EXPECT_LT(cv::norm(maps.to_input(where) - cv::Point2f(480, 120)), 48.0);
 }
 
+// The paper's LS is for "onset, offset, and motion": with the defaults, an object that leaves a
+// still scene gives its place the frame's LS peak, well above the still frames' peaks, and how
+// much depends on ξ.
+TEST(Pipeline, SurpriseIsHighestWhereAnObjectLeftAStillScene) {
+    const cv::Mat background = sample_image();
+    cv::Mat with_object = background.clone();
+    cv::circle(with_object, {480, 120}, 30, cv::Scalar(255, 0, 255), cv::FILLED);
+    std::vector<double> offset_peaks;
+    for (const float xi : {0.5f, 0.7f}) {
+        Config config;
+        config.surprise.xi = xi;
+        config.surprise.B = 1 / (1 - xi);
+        Pipeline pipeline(config);
+        double still_peak = 0;
+        for (int frame = 0; frame < 30; ++frame) {
+            double peak = 0;
+            cv::minMaxLoc(pipeline.process(with_object).surprise, nullptr, &peak);
+            if (frame >= 20) still_peak = std::max(still_peak, peak);
+        }
+        const Maps& maps = pipeline.process(background);
+        double offset_peak = 0;
+        cv::Point where;
+        cv::minMaxLoc(maps.surprise, nullptr, &offset_peak, nullptr, &where);
+        EXPECT_GE(offset_peak, 1.5 * still_peak) << "xi " << xi;
+        EXPECT_LT(cv::norm(maps.to_input(where) - cv::Point2f(480, 120)), 48.0) << "xi " << xi;
+        offset_peaks.push_back(offset_peak);
+    }
+    EXPECT_GT(offset_peaks[0], 1.5 * offset_peaks[1]) << "ξ matters: a shorter memory, a larger offset";
+}
+
 // The top-down bias: weights set on a running pipeline act as the configuration's would.
 TEST(Pipeline, SetWeightsActsAsConfiguredWeights) {
     const WeightsConfig intensity_only{.intensity = 1, .color = 0, .orientation = 0};

@@ -74,7 +74,7 @@ cv::Mat second_frame_surprise(const cv::Mat& S0, const cv::Mat& S1, const Surpri
 TEST(Surprise, OnsetIsMoreSurprisingThanAStaticSceneInBits) {
     const cv::Mat S0 = (cv::Mat_<float>(1, 3) << 0.8f, 0.0f, 0.0f);
     const cv::Mat S1 = (cv::Mat_<float>(1, 3) << 0.8f, 0.8f, 0.0f);
-    const SurpriseConfig config;
+    const SurpriseConfig config{.memory = SurpriseMemory::paper};
     const cv::Mat LS = second_frame_surprise(S0, S1, config);
     const float static_pixel = LS.at<float>(0), onset = LS.at<float>(1), empty = LS.at<float>(2);
     EXPECT_GT(onset, static_pixel);
@@ -88,7 +88,7 @@ TEST(Surprise, OnsetIsMoreSurprisingThanAStaticSceneInBits) {
 TEST(Surprise, AsPrintedAddsTheNormalisedSaliencyInNats) {
     const cv::Mat S0 = (cv::Mat_<float>(1, 3) << 1.0f, 0.0f, 0.5f);
     const cv::Mat S1 = (cv::Mat_<float>(1, 3) << 1.0f, 0.5f, 0.25f);
-    SurpriseConfig config;
+    SurpriseConfig config{.memory = SurpriseMemory::paper};
     const cv::Mat exact = second_frame_surprise(S0, S1, config);
     config.formula = SurpriseFormula::as_printed;
     const cv::Mat printed = second_frame_surprise(S0, S1, config);
@@ -108,7 +108,29 @@ TEST(Surprise, AccumulatedBeliefsStopBeingSurprisedByAStaticScene) {
     for (int frame = 0; frame < 60; ++frame) cpu::surprise(S, config, state, LS);
     EXPECT_GT(early, 0.f);
     EXPECT_LT(LS.at<float>(0), 1e-3f * early);
-    EXPECT_NEAR(state.alpha.at<float>(0) / state.beta.at<float>(0), 1.0f, 1e-3) << "the belief's mean tracks n";
+    // α → A + n/(1 − ξ), β → B = 1/(1 − ξ): the belief's mean tracks n, plus (1 − ξ)·A.
+    EXPECT_NEAR(state.alpha.at<float>(0) / state.beta.at<float>(0), 1.0f + (1 - config.xi) * config.A, 1e-3);
+    EXPECT_NEAR(state.alpha.at<float>(1) / state.beta.at<float>(1), 0.4f + (1 - config.xi) * config.A, 1e-3);
+}
+
+// Accumulate mode forgets towards the prior: a pixel dark for a long time keeps α near A, so a
+// flicker of a thousandth of the map's maximum there is no surprise (with α → 0 it would be tens
+// of bits), while an object that leaves (an offset) is one.
+TEST(Surprise, AccumulatedBeliefsOfADarkPixelStayNearThePriorAndOffsetsAreSurprising) {
+    const SurpriseConfig config;  // the default: accumulate
+    ASSERT_EQ(config.memory, SurpriseMemory::accumulate);
+    const cv::Mat still = (cv::Mat_<float>(1, 3) << 1.0f, 0.0f, 0.5f);
+    cpu::SurpriseState state;
+    cv::Mat LS;
+    for (int frame = 0; frame < 100; ++frame) cpu::surprise(still, config, state, LS);
+    EXPECT_NEAR(state.alpha.at<float>(1), config.A, 1e-4);
+    const cv::Mat flicker = (cv::Mat_<float>(1, 3) << 1.0f, 0.001f, 0.5f);
+    cpu::surprise(flicker, config, state, LS);
+    EXPECT_LT(LS.at<float>(1), 0.01f);
+    const cv::Mat offset = (cv::Mat_<float>(1, 3) << 1.0f, 0.0f, 0.0f);  // pixel 2's object leaves
+    cpu::surprise(offset, config, state, LS);
+    EXPECT_GT(LS.at<float>(2), 0.05f);
+    EXPECT_GT(LS.at<float>(2), 100 * LS.at<float>(0)) << "pixel 0 stayed";
 }
 
 TEST(Surprise, PaperModeForgetsTheBeliefsAtEveryFrame) {
@@ -117,7 +139,7 @@ TEST(Surprise, PaperModeForgetsTheBeliefsAtEveryFrame) {
     const cv::Mat S = (cv::Mat_<float>(1, 2) << 1.0f, 0.5f);
     cpu::SurpriseState state;
     cv::Mat LS;
-    const SurpriseConfig config;
+    const SurpriseConfig config{.memory = SurpriseMemory::paper};
     cpu::surprise(S, config, state, LS);
     cpu::surprise(S, config, state, LS);
     const cv::Mat second = LS.clone();

@@ -27,7 +27,7 @@ TEST(TaskFile, ReadsEveryKeyIntoItsField) {
 operation_frames: 12
 camera: {fx: 500, fy: 510, cx: 320, cy: 240}
 switching: {L: 7, uncertainty_threshold: 0.2}
-foa: {map: saliency, fraction: 0.4, margin: 0.5, min_side: 40, max_side: 300, ior_decay: 0.8}
+foa: {map: saliency, surprise_floor: 0.02, fraction: 0.4, margin: 0.5, min_side: 40, max_side: 300, ior_decay: 0.8}
 tracking: {image: {measurement_sigma: 3, initial_position_sigma: 6}, space: {acceleration_sigma: 0.0001},
            orientation_sigma: 0.002, position_sigma: 0.02}
 )", "t.yaml", "/tasks");
@@ -45,6 +45,7 @@ tracking: {image: {measurement_sigma: 3, initial_position_sigma: 6}, space: {acc
     EXPECT_EQ(task.host.switching.L, 7);
     EXPECT_EQ(task.host.foa.map, AttentionMap::saliency);
     EXPECT_FLOAT_EQ(task.host.foa.ior_decay, 0.8f);
+    EXPECT_FLOAT_EQ(task.host.foa.surprise_floor, 0.02f);
     EXPECT_FLOAT_EQ(task.host.tracking.image.measurement_sigma, 3);
     EXPECT_FLOAT_EQ(task.host.tracking.space.acceleration_sigma, 0.0001f);
     EXPECT_FLOAT_EQ(task.host.tracking.image.initial_position_sigma, 6);

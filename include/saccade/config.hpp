@@ -73,7 +73,7 @@ struct SurpriseConfig {
     float xi = 0.7f;                // forgetting factor ξ ∈ (0, 1)
     float B = 1.0f / (1.0f - 0.7f); // initial inverse scale β; default the fixed point 1/(1−ξ)
     SurpriseFormula formula = SurpriseFormula::exact;
-    SurpriseMemory memory = SurpriseMemory::paper;
+    SurpriseMemory memory = SurpriseMemory::accumulate;
 };
 
 struct FixationsConfig {

@@ -34,15 +34,18 @@ void surprise_paper(const cv::Mat& n, const SurpriseConfig& config, SurpriseStat
     cv::swap(state.n, state.n_now);
 }
 
-// Accumulate mode: the belief carries over, both parameters forgetting with ξ.
+// Accumulate mode: the belief carries over, both parameters forgetting with ξ, α towards the
+// prior's A: without it α of a pixel that stays dark tends to 0, where lnΓ(α) ≈ −ln α makes a
+// flicker of a thousandth of the map's maximum there tens of bits of surprise.
 void surprise_accumulate(const cv::Mat& n, const SurpriseConfig& config, SurpriseState& state, cv::Mat& LS) {
+    const float towards_prior = (1.0f - config.xi) * config.A;
     for (int y = 0; y < n.rows; ++y) {
         const float* now = n.ptr<float>(y);
         float* alpha = state.alpha.ptr<float>(y);
         float* beta = state.beta.ptr<float>(y);
         float* out = LS.ptr<float>(y);
         for (int x = 0; x < n.cols; ++x) {
-            const float alpha1 = config.xi * alpha[x] + now[x];
+            const float alpha1 = config.xi * alpha[x] + towards_prior + now[x];
             const float beta1 = config.xi * beta[x] + 1.0f;
             out[x] = kl_bits(config, alpha1, beta1, alpha[x], beta[x]);
             alpha[x] = alpha1;
