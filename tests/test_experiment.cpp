@@ -114,7 +114,9 @@ TEST(Experiment, TwoVisitsTheThreeSignsInOrderLosingTheSecondInOperation) {
     }
     EXPECT_TRUE(lost_in_operation);
     EXPECT_EQ(tt, 0) << "no loss in TD_s";
-    EXPECT_GT(2 * top_down, static_cast<int>(run.records.size())) << "most frames are top-down";
+    // The head turns towards the FOAs: under a quarter of the frames bottom-up (the paper's run: 8 %).
+    EXPECT_LT(4 * (static_cast<int>(run.records.size()) - top_down), static_cast<int>(run.records.size()))
+        << run.records.size() - top_down << " of " << run.records.size() << " frames bottom-up";
     EXPECT_EQ(run.records.back().state, State::BU_e);
     expect_t1_only_under_the_threshold(run);
     expect_the_uncertainty_curve_of_fig_8(run);

@@ -17,8 +17,7 @@ namespace saccade {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-// Where the head looks when the bottom-up search has nothing left in view, in turn.
-constexpr std::array<double, 6> sweep_pans{0.0, 0.8, -0.8, 1.6, -1.6, 0.4};
+constexpr double pan_limit = 1.6;    // radians the head turns at most either side of the base's heading
 constexpr int fruitless_limit = 3;   // FOAs without the target before the head looks elsewhere
 constexpr int ior_radius = 56;       // pixels around an inspected direction in the attention map
 constexpr int look_back_frames = 40; // after a loss, frames the head keeps looking where the target was
@@ -150,9 +149,7 @@ void Experiment::react(const Decision& decision, bool operation_done) {
             operating_ = false;
             base_.stop();  // an approach whose target was lost ends here
             inspected_.clear();
-            fruitless_ = 0;
-            // Experiment 2: the head turns away to search for the next sign; experiment 1: done.
-            if (config_.experiment == 2 && operation_done) head_.look_at(sweep_pans[sweep_++ % sweep_pans.size()], 0.0);
+            fruitless_ = 0;  // experiment 2: the search for the next sign starts from this view
         }
         if (e.name == Transition::bt) head_.stop();  // hold still: repeated views make the observation certain
         if (e.name == Transition::b1 && config_.experiment == 1) {  // done: explore on the way back
@@ -191,7 +188,7 @@ void Experiment::occlude(const Detection& detection) {
 }
 
 // BU_s: the detector looked in the FOA and found nothing: remember the direction, and after a
-// few such FOAs (or with nothing salient left) turn the head to look elsewhere. For a while after
+// few such FOAs (or with nothing salient left) turn the head towards the FOA. For a while after
 // a loss the head keeps looking where the target was (its track's last estimate in the world):
 // the target is most likely still there, behind whatever hid it.
 void Experiment::search(const Decision& decision) {
@@ -206,7 +203,17 @@ void Experiment::search(const Decision& decision) {
     if (decision.foa) inspected_here(*decision.foa);
     if (++fruitless_ < fruitless_limit && decision.foa) return;
     fruitless_ = 0;
-    head_.look_at(sweep_pans[sweep_++ % sweep_pans.size()], 0.0);
+    turn_towards(decision.foa);
+}
+
+// The head turns as far as it can to the side of the FOA, the most salient or surprising
+// direction left in view: what lies beyond it comes into view, and while the head turns the FOAs
+// come from S and the detector runs in each. At the end of its range it turns back the other way.
+void Experiment::turn_towards(const std::optional<cv::Rect>& foa) {
+    double side = foa ? (head_angles_towards((foa->tl() + foa->br()) * 0.5).first > robot_.pan ? 1.0 : -1.0) : -scan_side_;
+    if (std::abs(robot_.pan - side * pan_limit) < 0.05) side = -side;
+    scan_side_ = side;
+    head_.look_at(side * pan_limit, 0.0);
 }
 
 // TD_o: turn the base towards the sign and drive to approach_distance in front of it. The head

@@ -3,8 +3,9 @@
 // move the robot's head and base, and the world tells the controller whether the view moved and
 // whether an operation is done.
 //   1: find a sign, approach it to 1 m, then explore (BU_e): turn 180° and drive back.
-//   2: three signs one after another; after each the head turns away to search; a person walks
-//      in front of the second sign while it is being observed (lost, tt, and found again).
+//   2: three signs one after another; after each the head searches towards the FOAs; a person
+//      stands in front of the second sign while the robot approaches it (lost in TD_o, t2, and
+//      found again where it was).
 #include <optional>
 #include <random>
 #include <string>
@@ -58,6 +59,7 @@ public:
 private:
     void react(const Decision& decision, bool operation_done);
     void search(const Decision& decision);
+    void turn_towards(const std::optional<cv::Rect>& foa);
     void approach(const Detection& detection);
     void occlude(const Detection& detection);
     void explore(const Decision& decision);
@@ -82,7 +84,7 @@ private:
     bool operating_ = false;         // an approach is planned and running
     bool occlusion_scripted_ = false;
     int fruitless_ = 0;              // FOAs in a row without the target while searching
-    int sweep_ = 0;                  // the next search direction of the head
+    double scan_side_ = 1.0;         // the side the head last turned to while searching: +1 left, −1 right
     int explored_ = 0;               // frames in BU_e after the task
     struct Inspected {
         glm::dvec3 direction;  // world, from the camera
