@@ -114,8 +114,8 @@ TEST(Experiment, TwoVisitsTheThreeSignsInOrderLosingTheSecondInOperation) {
     }
     EXPECT_TRUE(lost_in_operation);
     EXPECT_EQ(tt, 0) << "no loss in TD_s";
-    // The head turns towards the FOAs: under a quarter of the frames bottom-up (the paper's run: 8 %).
-    EXPECT_LT(4 * (static_cast<int>(run.records.size()) - top_down), static_cast<int>(run.records.size()))
+    // The head turns towards the FOAs: at most 15 % of the frames bottom-up (the paper's run: 8 %).
+    EXPECT_LE(100 * (static_cast<int>(run.records.size()) - top_down), 15 * static_cast<int>(run.records.size()))
         << run.records.size() - top_down << " of " << run.records.size() << " frames bottom-up";
     EXPECT_EQ(run.records.back().state, State::BU_e);
     expect_t1_only_under_the_threshold(run);

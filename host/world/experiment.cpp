@@ -173,8 +173,9 @@ void Experiment::react(const Decision& decision, bool operation_done) {
 }
 
 // Experiment 2's occlusion: as the robot starts towards the second sign, the person walks from
-// 0.9 m aside to half a metre in front of it, stands there for 2 s (longer than L frames: the
-// sign is lost in TD_o) and walks on 2 m beyond. The robot stops half a metre short of the person.
+// 0.9 m aside to half a metre in front of it, stands there for 1 s and walks on 2 m beyond. The
+// sign is hidden for about 2 s, longer than L frames (so it is lost in TD_o), as long as in the
+// paper's run (lost at frame 111, found again at 127). The robot stops short of the person.
 void Experiment::occlude(const Detection& detection) {
     if (!detection.position) return;
     const CameraPose pose = robot_.camera();
@@ -183,7 +184,7 @@ void Experiment::occlude(const Detection& detection) {
     const glm::dvec3 towards_robot = glm::normalize(glm::dvec3(pose.centre.x - sign.x, pose.centre.y - sign.y, 0.0));
     const glm::dvec3 in_front = sign + 0.5 * towards_robot;
     const glm::dvec3 across = glm::cross(towards_robot, glm::dvec3(0, 0, 1));
-    world_.walk_person(in_front - 0.9 * across, in_front, in_front + 2.0 * across, frame_index_ / config_.fps, 2.0);
+    world_.walk_person(in_front - 0.9 * across, in_front, in_front + 2.0 * across, frame_index_ / config_.fps, 1.0);
     occlusion_scripted_ = true;
 }
 
