@@ -39,14 +39,14 @@ Measurement measurement(const Detection& detection, const std::optional<Eigen::I
                         const TrackingConfig& tracking) {
     if (!detection.position) {
         const cv::Rect& b = detection.box;
-        const double r = double(tracking.image.measurement_sigma) * tracking.image.measurement_sigma;
         return {Eigen::Vector3d(b.x + b.width / 2.0, b.y + b.height / 2.0, std::sqrt(double(b.area()))),
-                r * Eigen::Matrix3d::Identity()};
+                measurement_covariance(tracking.image, 3)};
     }
     const cv::Vec3d& p = *detection.position;
     Eigen::Vector3d z(p[0], p[1], p[2]);
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity() * (double(tracking.space.measurement_sigma) * tracking.space.measurement_sigma);
-    if (detection.position_covariance) R = Eigen::Matrix3d(Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(detection.position_covariance->val));
+    Eigen::Matrix3d R = detection.position_covariance
+                            ? Eigen::Matrix3d(Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(detection.position_covariance->val))
+                            : Eigen::Matrix3d(measurement_covariance(tracking.space, 3));
     if (!camera_pose) return {z, R};
     const double across = z.norm() * tracking.orientation_sigma;
     const Eigen::Vector3d u = z.normalized();  // the line of sight

@@ -17,10 +17,12 @@ Gaussian prior_at(const Eigen::VectorXd& z, const KalmanConfig& config) {
 
 }  // namespace
 
-double Tracker::observe(const Eigen::VectorXd& z) {
-    const double r = double(config_.measurement_sigma) * config_.measurement_sigma;
-    return observe(z, r * Eigen::MatrixXd::Identity(z.size(), z.size()));
+Eigen::MatrixXd measurement_covariance(const KalmanConfig& config, Eigen::Index axes) {
+    const double r = double(config.measurement_sigma) * config.measurement_sigma;
+    return r * Eigen::MatrixXd::Identity(axes, axes);
 }
+
+double Tracker::observe(const Eigen::VectorXd& z) { return observe(z, measurement_covariance(config_, z.size())); }
 
 double Tracker::observe(const Eigen::VectorXd& z, const Eigen::MatrixXd& R) {
     if (filter_) filter_->predict();

@@ -73,17 +73,23 @@ Experiment::Experiment(const ExperimentConfig& config)
       controller_(signs_host_config(config.host), signs_task(world_, camera_, config.experiment)),
       noise_random_(config.seed) {}
 
-std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const {
+glm::dvec3 Experiment::direction_of(cv::Point2d pixel) const {
     const CameraPose pose = robot_.camera();
-    const glm::dvec3 d = pose.to_world({(pixel.x - camera_.cx) / camera_.fx, (pixel.y - camera_.cy) / camera_.fy, 1.0}) - pose.centre;
+    return pose.to_world({(pixel.x - camera_.cx) / camera_.fx, (pixel.y - camera_.cy) / camera_.fy, 1.0}) - pose.centre;
+}
+
+glm::dvec3 Experiment::in_world(const cv::Vec3d& camera_point) const {
+    return robot_.camera().to_world({camera_point[0], camera_point[1], camera_point[2]});
+}
+
+std::pair<double, double> Experiment::head_angles_along(const glm::dvec3& d) const {
     return {std::atan2(d.y, d.x) - robot_.heading, std::atan2(d.z, std::hypot(d.x, d.y))};
 }
 
+std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const { return head_angles_along(direction_of(pixel)); }
+
 void Experiment::inspected_here(const cv::Rect& foa) {
-    const CameraPose pose = robot_.camera();
-    const cv::Point2d c = (foa.tl() + foa.br()) * 0.5;
-    inspected_.push_back({glm::normalize(pose.to_world({(c.x - camera_.cx) / camera_.fx, (c.y - camera_.cy) / camera_.fy, 1.0}) - pose.centre),
-                          frame_index_});
+    inspected_.push_back({glm::normalize(direction_of((foa.tl() + foa.br()) * 0.5)), frame_index_});
 }
 
 // IOR in the world's 3-D space: the directions inspected from here in the last ior_frames frames
@@ -178,10 +184,8 @@ void Experiment::react(const Decision& decision, bool operation_done) {
 // paper's run (lost at frame 111, found again at 127). The robot stops short of the person.
 void Experiment::occlude(const Detection& detection) {
     if (!detection.position) return;
-    const CameraPose pose = robot_.camera();
-    const cv::Vec3d& p = *detection.position;
-    const glm::dvec3 sign = pose.to_world({p[0], p[1], p[2]});
-    const glm::dvec3 towards_robot = glm::normalize(glm::dvec3(pose.centre.x - sign.x, pose.centre.y - sign.y, 0.0));
+    const glm::dvec3 sign = in_world(*detection.position), camera = robot_.camera().centre;
+    const glm::dvec3 towards_robot = glm::normalize(glm::dvec3(camera.x - sign.x, camera.y - sign.y, 0.0));
     const glm::dvec3 in_front = sign + 0.5 * towards_robot;
     const glm::dvec3 across = glm::cross(towards_robot, glm::dvec3(0, 0, 1));
     world_.walk_person(in_front - 0.9 * across, in_front, in_front + 2.0 * across, frame_index_ / config_.fps, 1.0);
@@ -194,14 +198,12 @@ void Experiment::occlude(const Detection& detection) {
 // the target is most likely still there, behind whatever hid it.
 void Experiment::search(const Decision& decision) {
     if (decision.detection || moved_) return;
+    if (decision.foa) inspected_here(*decision.foa);
     if (lost_ && frame_index_ - lost_->frame <= look_back_frames) {
-        if (decision.foa) inspected_here(*decision.foa);
-        const CameraPose pose = robot_.camera();
-        const glm::dvec3 d = lost_->where - pose.centre;
-        head_.look_at(std::remainder(std::atan2(d.y, d.x) - robot_.heading, 2 * pi), std::atan2(d.z, std::hypot(d.x, d.y)));
+        const auto [pan, tilt] = head_angles_along(lost_->where - robot_.camera().centre);
+        head_.look_at(std::remainder(pan, 2 * pi), tilt);
         return;
     }
-    if (decision.foa) inspected_here(*decision.foa);
     if (++fruitless_ < fruitless_limit && decision.foa) return;
     fruitless_ = 0;
     turn_towards(decision.foa);
@@ -222,9 +224,7 @@ void Experiment::turn_towards(const std::optional<cv::Rect>& foa) {
 // straight ahead.
 void Experiment::approach(const Detection& detection) {
     if (!detection.position) return;
-    const CameraPose pose = robot_.camera();
-    const cv::Vec3d& p = *detection.position;
-    const glm::dvec3 sign = pose.to_world({p[0], p[1], p[2]});
+    const glm::dvec3 sign = in_world(*detection.position);
     const double bearing = std::atan2(sign.y - robot_.y, sign.x - robot_.x);
     const double turn = std::remainder(bearing - robot_.heading, 2 * pi);
     base_.turn(turn);
