@@ -71,8 +71,9 @@ enum class AttentionMap { surprise, saliency };
 struct FoaConfig {
     AttentionMap map = AttentionMap::surprise;
     // With map = surprise: below this peak of LS, in bits, nothing changed in view and the FOA
-    // comes from S. With the default accumulated beliefs a still scene's LS falls by orders of
-    // magnitude below it within 20 frames; a disc that leaves fruits.jpg gives a tenth of a bit.
+    // comes from S. With the default accumulated beliefs a still scene's LS falls under a
+    // thousandth of its first value within 60 frames, and an object that leaves stands out
+    // (the tests Surprise.AccumulatedBeliefs… and Pipeline.SurpriseIsHighestWhere…).
     float surprise_floor = 0.01f;
     // A region is the connected area around a maximum above this fraction of its value.
     float fraction = 0.5f;

@@ -87,6 +87,40 @@ TEST(SimulatedWorld, EverySignShowsItsMarkerWhereTheGeometrySaysWithItsPose) {
     }
 }
 
+// The ArUco noise model (corner_sigma 0.5 px) against the world: from 1 to 4 m in front of each
+// sign, looking a little aside, the position's error along the line of sight and across it lies
+// within 3 σ of marker_position_covariance (with 0.15 px it does not). The error is
+// mostly a bias that changes with the viewpoint; the model treats it as noise.
+TEST(SimulatedWorld, ArucoPositionErrorsLieWithinTheirCovariance) {
+    SimulatedWorld world;
+    const PinholeCamera camera;
+    const ArucoDetectorConfig config{.dictionary = "DICT_4X4_50", .marker_length = world.marker_length(), .camera = camera};
+    ArucoDetector detector(config);
+    cv::Mat image;
+    for (const Sign& sign : world.signs())
+        for (const double distance : {1.0, 2.0, 3.0, 4.0}) {
+            RobotState robot;
+            robot.x = sign.centre.x + distance * std::cos(sign.yaw);
+            robot.y = sign.centre.y + distance * std::sin(sign.yaw);
+            const glm::dvec3 d = sign.centre - glm::dvec3(robot.x, robot.y, robot.camera_height);
+            robot.pan = std::atan2(d.y, d.x) + 0.1;
+            robot.tilt = std::atan2(d.z, std::hypot(d.x, d.y));
+            const CameraPose pose = robot.camera();
+            render(world.scene_at(0), pose, camera, image);
+            const auto found = detector.detect(image);
+            const auto mine = std::find_if(found.begin(), found.end(), [&](const Detection& x) { return x.identity == sign.marker_id; });
+            ASSERT_NE(mine, found.end()) << "sign " << sign.marker_id << " at " << distance << " m";
+            const glm::dvec3 truth = pose.to_camera(sign.centre);
+            const cv::Vec3d t(truth.x, truth.y, truth.z), error = *mine->position - t, u = cv::normalize(t);
+            const double along = error.dot(u), across = cv::norm(error - along * u);
+            const cv::Matx33d C = *mine->position_covariance;
+            const double sigma_along = std::sqrt((u.t() * C * u)(0));
+            const double sigma_across = config.corner_sigma * t[2] / camera.fx;
+            EXPECT_LE(std::abs(along), 3 * sigma_along) << "sign " << sign.marker_id << " at " << distance << " m";
+            EXPECT_LE(across, 3 * sigma_across) << "sign " << sign.marker_id << " at " << distance << " m";
+        }
+}
+
 TEST(SimulatedWorld, RendersTheSameImageForTheSameTimeAndMovesThePerson) {
     SimulatedWorld world, twin;
     RobotState robot;

@@ -14,8 +14,8 @@ struct ArucoDetectorConfig {
     double marker_length = 0.2;              // side of the black square, metres
     std::optional<PinholeCamera> camera;     // for the 3-D pose (no lens distortion); without it, no position
     // σ of a corner, pixels, which gives the position's covariance. In the simulated world the
-    // positions' error against its geometry is 0.2–0.6 px across the line of sight and 0.3–1.0 px
-    // along it (a marker 1 to 8 m away), mostly a bias that changes with the viewpoint.
+    // positions' error against its geometry lies within 3 σ of it (a test asserts it), mostly a
+    // bias that changes with the viewpoint.
     double corner_sigma = 0.5;
 };
 
