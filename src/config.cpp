@@ -195,7 +195,8 @@ yaml::Field<GoncalvesConfig> profiles_section() {
     using yaml::section;
     std::vector<yaml::Field<Profiles>> profiles;
     for (const auto& [name, profile] : profile_names)  // names with static storage: Field keeps a string_view
-        profiles.push_back(section<Profiles, TaskWeights>(name, weight_fields(), [profile](Profiles& t) -> auto& { return t[profile]; }));
+        // (An init-capture: Clang before 16 cannot capture a structured binding.)
+        profiles.push_back(section<Profiles, TaskWeights>(name, weight_fields(), [p = profile](Profiles& t) -> auto& { return t[p]; }));
     return section<GoncalvesConfig, Profiles>("profiles", std::move(profiles), [](GoncalvesConfig& g) -> auto& { return g.profiles; });
 }
 

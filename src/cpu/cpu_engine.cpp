@@ -99,11 +99,11 @@ private:
         clock_.time_region([&] {
             cv::parallel_for_(cv::Range(0, static_cast<int>(pyramid_jobs_.size())), [&](const cv::Range& range) {
                 for (int job = range.start; job < range.end; ++job) {
-                    const auto [colour, index, level] = pyramid_jobs_[job];
-                    if (colour) {
-                        colour_features(job, index);
+                    const PyramidJob& pyramid_job = pyramid_jobs_[job];
+                    if (pyramid_job.colour) {
+                        colour_features(job, pyramid_job.index);
                     } else {
-                        const int theta = index;
+                        const int theta = pyramid_job.index, level = pyramid_job.level;
                         clock_.time_job(job, Pass::gabor, [&] {
                             cpu::gabor(intensity_[level], kernels_, theta, orientation_[theta][level],
                                        gabor_scratch_[(level - first_center()) * orientations() + theta]);
@@ -128,7 +128,7 @@ private:
     // Passes 4–5 for pair p of the colour channels: (I, RG, BY)(c) − (I, RG, BY)(s)↑, and from it
     // the I, RG±, BY± feature maps; `job` is its slot in the pass clock.
     void colour_features(std::size_t job, int p) {
-        const auto [c, s] = pairs_[p];
+        const int c = pairs_[p].center, s = pairs_[p].surround;  // not a structured binding: the lambda captures them
         clock_.time_job(job, Pass::center_surround, [&] {
             cpu::center_surround(pyramid_[c], pyramid_[s], s - c, sizes_.maps[c], differences_[p], surround_scratch_[p]);
         });
