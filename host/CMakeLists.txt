@@ -42,6 +42,7 @@ target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic -Wno-missin
 # over one and its outputs, and what the subcommands share. A library of its own so that the
 # tests can drive a run in the process, with a capture of their own (a camera that stops).
 add_library(saccade_run STATIC
+  build_info.cpp
   cli_support.cpp
   input_file.cpp
   map_files.cpp

@@ -10,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include "bench_command.hpp"
+#include "build_info.hpp"
 #include "demo_command.hpp"
 #include "devices_command.hpp"
 #include "cli_support.hpp"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     log_to_stderr();
     CLI::App app{"saccade: where a camera looks next (Itti-Koch saliency and Bayesian local surprise)."};
     app.require_subcommand(1);
+    app.set_version_flag("--version", saccade::cli::version_text());
     // A bad option is one line too, as every other error (CLI11 would add "Run with --help ...").
     app.failure_message([](const CLI::App*, const CLI::Error& error) { return "saccade: " + saccade::cli::one_line(error.what()) + "\n"; });
     saccade::cli::add_saliency_command(app);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "build_info.hpp"
 #include "cli_support.hpp"
 #include "report/annotate.hpp"
 #include "saccade/error.hpp"
@@ -34,7 +35,8 @@ nlohmann::ordered_json summary(const std::vector<FrameRecord>& records, const st
     }
     nlohmann::ordered_json timings;  // mean milliseconds per frame of each stage
     for (const auto& [stage, ms] : total_ms) timings[stage] = records.empty() ? 0.0 : ms / static_cast<double>(records.size());
-    return {{"frames", records.size()},
+    return {{"saccade", build_json()},
+            {"frames", records.size()},
             {"frames_per_state", per_state},
             {"transitions", transitions},
             {"targets_reached", targets_reached},

@@ -21,7 +21,18 @@ foreach(source ${shader_sources})
 endforeach()
 add_custom_target(saccade_shaders DEPENDS ${shader_headers})
 
+# saccade::git_commit() is generated at every build (cmake/git_commit.cmake), so that a build
+# after a commit names the new commit; saccade::version() is the project's version.
+set(git_commit_source ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)
+add_custom_target(saccade_git_commit BYPRODUCTS ${git_commit_source}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${git_commit_source}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake
+  COMMENT "git commit for saccade::git_commit()" VERBATIM)
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS SACCADE_VERSION="${PROJECT_VERSION}")
+
 add_library(saccade SHARED
+  version.cpp
+  ${git_commit_source}
   config.cpp
   yaml_fields.cpp
   maps.cpp
@@ -69,7 +80,7 @@ set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${
 target_include_directories(saccade
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR})
-add_dependencies(saccade saccade_shaders)
+add_dependencies(saccade saccade_shaders saccade_git_commit)
 target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE yaml-cpp Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
 target_compile_options(saccade PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan's C structs are zero-initialised as `{VK_STRUCTURE_TYPE_…}` and filled field by field.

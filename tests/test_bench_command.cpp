@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "program_fixture.hpp"
+#include "saccade/version.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -23,6 +24,8 @@ TEST_F(BenchCommandTest, JsonHasEveryRowWithPositiveTimes) {
     ASSERT_EQ(result.status, 0) << result.err;
     const json report = json::parse(read_text(temp("bench.json")));
     for (const char* key : {"cpu", "cores", "vulkan_device", "vulkan_driver"}) EXPECT_TRUE(report["machine"].contains(key)) << key;
+    EXPECT_EQ(report["saccade"]["version"], std::string(saccade::version()));
+    EXPECT_EQ(report["saccade"]["commit"], std::string(saccade::git_commit()));
 
     std::set<std::string> tasks;
     std::set<std::string> with_device_memory;

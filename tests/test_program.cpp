@@ -11,6 +11,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "program_fixture.hpp"
+#include "saccade/version.hpp"
 #include "program_video.hpp"
 #include "test_data.hpp"
 
@@ -258,6 +260,18 @@ TEST_F(ProgramTest, RefusesAnUnknownOption) {
 }
 
 TEST_F(ProgramTest, RefusesAMissingSubcommand) { EXPECT_EQ(run("").status, failure_status); }
+
+// The version, the commit it was built from (12 hex digits in a git checkout, "-dirty" with
+// changes), and the version's entry in CHANGELOG.md.
+TEST_F(ProgramTest, VersionNamesTheReleaseAndTheCommit) {
+    const ProgramResult result = run("--version");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.out, "saccade " + std::string(saccade::version()) + " (commit " + std::string(saccade::git_commit()) + ")\n");
+    EXPECT_TRUE(std::regex_match(std::string(saccade::version()), std::regex(R"(\d+\.\d+\.\d+)"))) << saccade::version();
+    EXPECT_TRUE(std::regex_match(std::string(saccade::git_commit()), std::regex(R"([0-9a-f]{12}(-dirty)?|unknown)"))) << saccade::git_commit();
+    const std::string changelog = read_text(fs::path(SACCADE_SOURCE_DIR) / "CHANGELOG.md");
+    EXPECT_NE(changelog.find("## [" + std::string(saccade::version()) + "]"), std::string::npos);
+}
 
 TEST_F(ProgramTest, HelpNamesTheSubcommands) {
     const ProgramResult result = run("--help");

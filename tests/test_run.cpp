@@ -9,6 +9,7 @@
 
 #include "program_fixture.hpp"
 #include "run_output_checks.hpp"
+#include "saccade/version.hpp"
 #include "test_data.hpp"
 
 namespace {
@@ -53,6 +54,8 @@ TEST_F(RunTest, FindsTheFaceInMegamindAndEveryStateChangeHasItsTransition) {
     // The summary and the video agree with the timeline.
     const json summary = json::parse(read_text(out() / "summary.json"));
     EXPECT_EQ(summary["frames"], 80);
+    EXPECT_EQ(summary["saccade"]["version"], std::string(saccade::version()));
+    EXPECT_EQ(summary["saccade"]["commit"], std::string(saccade::git_commit()));
     long per_state = 0, transitions = 0;
     for (const auto& [name, count] : summary["frames_per_state"].items()) per_state += count.get<long>();
     for (const json& line : lines) transitions += static_cast<long>(line["transitions"].size());

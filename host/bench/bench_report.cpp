@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "build_info.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade::cli {
@@ -44,7 +45,8 @@ void print_table(const BenchResults& results, const MachineInfo& machine, std::o
 }
 
 void write_json(const BenchResults& results, const MachineInfo& machine, const std::filesystem::path& file) {
-    nlohmann::json report{{"machine",
+    nlohmann::json report{{"saccade", build_json()},
+                          {"machine",
                            {{"cpu", machine.cpu},
                             {"cores", machine.cores},
                             {"vulkan_device", machine.vulkan_device},

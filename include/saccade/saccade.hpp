@@ -9,3 +9,4 @@
 #include "saccade/maps.hpp"
 #include "saccade/pipeline.hpp"
 #include "saccade/postprocess.hpp"
+#include "saccade/version.hpp"

@@ -1,0 +1,15 @@
+#include "build_info.hpp"
+
+#include "saccade/version.hpp"
+
+namespace saccade::cli {
+
+std::string version_text() {
+    return "saccade " + std::string(version()) + " (commit " + std::string(git_commit()) + ")";
+}
+
+nlohmann::ordered_json build_json() {
+    return {{"version", std::string(version())}, {"commit", std::string(git_commit())}};
+}
+
+}  // namespace saccade::cli
