@@ -51,9 +51,10 @@ add_library(saccade_run STATIC
   frame_source.cpp
   run_outputs.cpp
   run_session.cpp
+  selftest_results.cpp
 )
 target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_run PUBLIC saccade saccade_host opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_run PUBLIC saccade saccade_host opencv_videoio CLI11::CLI11 PRIVATE saccade_pass_runner opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_run PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # The `saccade` program.
@@ -67,6 +68,7 @@ add_executable(saccade_cli
   heatmap.cpp
   fovea_outputs.cpp
   bench_command.cpp
+  selftest_command.cpp
   bench/bench_frames.cpp
   bench/timing_row.cpp
   bench/machine_info.cpp
@@ -80,7 +82,7 @@ add_executable(saccade_cli
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_cli PRIVATE saccade saccade_host saccade_run opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade saccade_host saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 # `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
 target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

@@ -17,6 +17,7 @@
 #include "eval_command.hpp"
 #include "run_command.hpp"
 #include "saliency_command.hpp"
+#include "selftest_command.hpp"
 
 namespace {
 
@@ -44,8 +45,11 @@ int main(int argc, char** argv) {
     saccade::cli::add_demo_command(app);
     saccade::cli::add_devices_command(app);
     saccade::cli::add_bench_command(app);
+    saccade::cli::add_selftest_command(app);
     try {
         app.parse(argc, argv);
+    } catch (const CLI::RuntimeError& error) {  // before ParseError, which it derives from
+        return error.get_exit_code();  // a command that said why itself (selftest: a pass out of tolerance)
     } catch (const CLI::ParseError& error) {
         return app.exit(error) == 0 ? 0 : failure_status;  // --help is a ParseError with status 0
     } catch (const std::exception& error) {

@@ -90,9 +90,10 @@ install(TARGETS saccade EXPORT saccadeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Each pass alone on both backends (src/pass_runner.hpp), for the conformance tests and the per-pass
-# benchmarks; not installed.
-add_library(saccade_pass_runner STATIC pass_runner.cpp)
+# Each pass alone on both backends (src/pass_runner.hpp) and its conformance check
+# (src/conformance.hpp), for the conformance tests, `saccade selftest` and the per-pass benchmarks;
+# not installed.
+add_library(saccade_pass_runner STATIC pass_runner.cpp conformance.cpp)
 target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(saccade_pass_runner PUBLIC saccade Vulkan::Headers glm::glm)
 target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)

@@ -13,9 +13,9 @@ using Compute = std::function<void(const cv::Mat& input, cv::Mat& out)>;
 
 }  // namespace
 
-PassRunner::PassRunner(const Config& config, const cv::Mat& bgr)
+PassRunner::PassRunner(const Config& config, const cv::Mat& bgr, int device)
     : config_(config.for_frame(bgr.cols, bgr.rows)), bgr_(bgr),
-      engine_(config, PipelineOptions{.keep_features = true}, vulkan::PlaneReuse::none),
+      engine_(config, PipelineOptions{.keep_features = true, .device = device}, vulkan::PlaneReuse::none),
       kernels_(cpu::make_gabor_kernels(config.gabor)) {
     engine_.process(bgr_);
     engine_.download_all();

@@ -30,8 +30,8 @@ struct PassOutput {
 
 class PassRunner {
 public:
-    // Throws saccade::Error when no Vulkan device is usable.
-    PassRunner(const Config& config, const cv::Mat& bgr);
+    // Throws saccade::Error when no Vulkan device is usable. device: as PipelineOptions::device.
+    PassRunner(const Config& config, const cv::Mat& bgr, int device = -1);
     PassRunner(const PassRunner&) = delete;  // the passes' functions point into it
     PassRunner& operator=(const PassRunner&) = delete;
 

@@ -23,21 +23,6 @@ private:
     long messages_before_ = 0;
 };
 
-// max − min over all channels; 1 for a flat map.
-inline double value_range(const cv::Mat& map) {
-    double lo = 0, hi = 0;
-    cv::minMaxLoc(map.reshape(1), &lo, &hi);
-    return hi - lo > 0 ? hi - lo : 1.0;
-}
-
-// max |a − b| over the range of `reference`.
-inline double relative_max_diff(const cv::Mat& reference, const cv::Mat& other) {
-    EXPECT_EQ(reference.size(), other.size());
-    EXPECT_EQ(reference.type(), other.type());
-    if (reference.size() != other.size() || reference.type() != other.type()) return 1e30;
-    return cv::norm(reference, other, cv::NORM_INF) / value_range(reference);
-}
-
 inline double correlation(const cv::Mat& a, const cv::Mat& b) {
     cv::Scalar mean_a, std_a, mean_b, std_b;
     cv::meanStdDev(a, mean_a, std_a);

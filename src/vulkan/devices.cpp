@@ -34,6 +34,24 @@ std::string driver_text(VkPhysicalDevice device, const VkPhysicalDevicePropertie
     return std::string(driver.driverName) + " (" + driver.driverInfo + ")";
 }
 
+DeviceInfo describe(VkPhysicalDevice device, int index, int chosen) {
+    VkPhysicalDeviceProperties properties;
+    vulkan::vk.vkGetPhysicalDeviceProperties(device, &properties);
+    DeviceInfo info;
+    info.index = index;
+    info.name = properties.deviceName;
+    info.type = type_name(properties.deviceType);
+    info.driver = driver_text(device, properties);
+    info.api_version = version_string(properties.apiVersion);
+    info.has_compute_queue = vulkan::compute_queue_family(device) >= 0;
+    info.max_workgroup_invocations = properties.limits.maxComputeWorkGroupInvocations;
+    info.max_storage_buffer_range = properties.limits.maxStorageBufferRange;
+    info.max_push_constants_size = properties.limits.maxPushConstantsSize;
+    info.timestamp_period_ns = properties.limits.timestampComputeAndGraphics ? properties.limits.timestampPeriod : 0;
+    info.chosen_by_default = index == chosen;
+    return info;
+}
+
 }  // namespace
 
 std::vector<DeviceInfo> list_vulkan_devices() {
@@ -41,24 +59,15 @@ std::vector<DeviceInfo> list_vulkan_devices() {
     const auto devices = instance.physical_devices();
     const int chosen = vulkan::default_device(devices);
     std::vector<DeviceInfo> list;
-    for (std::size_t i = 0; i < devices.size(); ++i) {
-        VkPhysicalDeviceProperties properties;
-        vulkan::vk.vkGetPhysicalDeviceProperties(devices[i], &properties);
-        DeviceInfo info;
-        info.index = static_cast<int>(i);
-        info.name = properties.deviceName;
-        info.type = type_name(properties.deviceType);
-        info.driver = driver_text(devices[i], properties);
-        info.api_version = version_string(properties.apiVersion);
-        info.has_compute_queue = vulkan::compute_queue_family(devices[i]) >= 0;
-        info.max_workgroup_invocations = properties.limits.maxComputeWorkGroupInvocations;
-        info.max_storage_buffer_range = properties.limits.maxStorageBufferRange;
-        info.max_push_constants_size = properties.limits.maxPushConstantsSize;
-        info.timestamp_period_ns = properties.limits.timestampComputeAndGraphics ? properties.limits.timestampPeriod : 0;
-        info.chosen_by_default = static_cast<int>(i) == chosen;
-        list.push_back(info);
-    }
+    for (std::size_t i = 0; i < devices.size(); ++i) list.push_back(describe(devices[i], static_cast<int>(i), chosen));
     return list;
+}
+
+DeviceInfo vulkan_device(int requested) {
+    const vulkan::Instance instance;
+    const auto devices = instance.physical_devices();
+    const int index = vulkan::resolve_device(devices, requested);
+    return describe(devices[index], index, vulkan::default_device(devices));
 }
 
 }  // namespace saccade
