@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.22)
 project(saccade VERSION 0.1.0 DESCRIPTION "Visual attention for robots: Itti–Koch saliency and local surprise" LANGUAGES CXX)
 

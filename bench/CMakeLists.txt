@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 find_package(benchmark REQUIRED)
 add_executable(saccade_bench_passes bench_pipeline.cpp)
 target_link_libraries(saccade_bench_passes PRIVATE saccade benchmark::benchmark opencv_imgcodecs opencv_videoio)

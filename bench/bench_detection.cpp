@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Detection in the FOA against the whole image (DESIGN.md, Conventions): a Haar face cascade on
 // 60 frames of Megamind.avi (720×528) after its fade-in from black. The FOA is the top-down window around the face as
 // the host keeps it: the last box found in it, grown by the margin. Each benchmark reports the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Each pass of the pass table alone, on each backend, on the first frame of vtest.avi scaled to
 // 640×480, as the conformance tests run them (src/pass_runner.hpp).
 //   BM_CpuPass/<pass>: the pass's CPU reference function on every input of the frame (each level,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // A 640×480 frame through the whole pipeline (saliency and surprise): the CPU backend with 1 and
 // 2 threads, the Vulkan backend on its default device (SACCADE_VK_DEVICE picks another), upload
 // and download included. Reports page faults per frame (the per-frame path must not allocate) and

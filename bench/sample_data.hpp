@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The sample data scripts/setup copies: SACCADE_DATA, as for the tests, else the build's folder.
 #include <cstdlib>

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # Writes OUTPUT (a C++ source defining saccade::git_commit()) from the git checkout at SOURCE_DIR,
 # at build time, so that a rebuild after a commit carries the new commit. The file is rewritten
 # only when the commit changes: an unchanged checkout relinks nothing.

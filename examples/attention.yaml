@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # saccade configuration: every key at its default (docs/configuration.md explains each one).
 # A key left out keeps its default; an unknown key or a value out of range is an error.
 

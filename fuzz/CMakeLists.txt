@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # What the fuzz targets do with their bytes: a library of its own, which the test suite also links
 # to run the kept corpus.
 add_library(saccade_fuzz_inputs STATIC fuzz_inputs.cpp)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What each fuzz target does with its bytes, shared with the test suite, which runs the kept
 // corpus (fuzz/corpus/<target>/) through the same functions: an input may be refused with

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)

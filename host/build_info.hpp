@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Which build wrote a result: `saccade --version` and the "saccade" entry of bench JSON and
 // summary.json, so that results from two builds can be told apart.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A folder of human fixations as `saccade eval` reads it (docs/evaluation.md): fixmaps/ (grey
 // fixation-density images), fixpts/ (binary images with the fixated pixels set, or CSV files of

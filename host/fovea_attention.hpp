@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Attention shifts with the goncalves model (Gonçalves, Sec. 4 and 6): the region of interest is
 // the maximum of the salience S over every level of the fovea; each visit resets the visited map

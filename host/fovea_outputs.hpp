@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What `saccade saliency` writes for the goncalves model: its fovea maps as pictures over the
 // image and its fixations (the regions of interest) as the program's JSON.

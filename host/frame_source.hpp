@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The frames `saccade run` works on: a video file, a folder of images (in name order) or a camera
 // (`camera:N`, OpenCV's device N).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The range check of the host configuration, with the message shape of the library's
 // configuration: `where: key = value is out of range: allowed …`.
 #include "host_config.hpp"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The checks the `saccade` program makes on an input file before the library sees its frames.
 #include <filesystem>

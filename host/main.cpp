@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The `saccade` program: one CLI11 subcommand per job. Any failure is one line on stderr,
 // "saccade: <message>", and exit status 2 (DESIGN.md, Conventions).
 #include <algorithm>

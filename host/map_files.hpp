@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Saliency maps as files, the way benchmarks and pysaliency read them: float32 TIFF, 8-bit PNG
 // scaled to the map's maximum, or NumPy's .npy (float32). Reading takes any of these and any

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where and how `saccade saliency` writes the maps of an input: one folder per input with every
 // map (DIR/<stem>/saliency.tiff, conspicuity_*.tiff, frame_NNNNNN_*.tiff), or with --flat one file

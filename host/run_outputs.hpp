@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a run of the controller leaves in its output folder: timeline.jsonl (a line a frame, as it
 // goes), and at the end summary.json, timeline.png (the paper's Fig. 8), the annotated video and

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `saccade run` without its command line: the attention controller over the frames of a source,
 // with its outputs (run_outputs.hpp) in the output folder. The program opens the source from

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Task files: what `saccade run` looks for and how (targets with their detectors, the host's
 // configuration), in YAML. examples/tasks/ has some; docs/host.md lists every key.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // across_scale_sum: ⊕ of the normalised feature maps at the map level, z selecting the sum, each
 // map's plane at the map level (its chain's last) with the N(·) that the normalize pass left in

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // across_scale_sum, stage 2: Ō = Σ_θ N(⊕ N(O_θ)), one workgroup (the map level is small).
 #extension GL_GOOGLE_include_directive : require

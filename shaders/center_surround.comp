@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // center_surround: F(c) − F(s)↑ for one (c, s) pair over the centre level's maps (its pixels
 // inside the frame), all its feature maps in one dispatch, four channels at a time from the vec4

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // channels, stage 2: BGR8 → (I, RG, BY) of pyramid level 0 as vec4s (src/cpu/channels.cpp), where a
 // centre is at level 0; otherwise channels_pyr_down makes level 1 straight from the frame.

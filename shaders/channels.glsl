@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The (I, RG, BY) of one BGR8 pixel (src/cpu/channels.cpp's opponency, in its order of
 // operations), shared by channels and channels_pyr_down.
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // channels, stage 1: max(r + g + b) over the frame, for the hue threshold relative to max(I).
 // A grid-stride loop over quads of pixels per invocation, a tree in shared memory per workgroup,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // channels, stage 2, where no centre is at level 0: pyramid level 1 straight from the BGR8 frame,
 // pyr_down (shaders/pyr_down.glsl) over the (I, RG, BY) of each source pixel as channels makes

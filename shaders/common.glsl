@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Shared by every pass shader: the one storage buffer (the arena) that holds every plane of a
 // frame, addressed in 32-bit words; offsets come from the push constants and the feature table.
 // Every plane is float32 except the frame's BGRX words and the header words.

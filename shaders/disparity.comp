@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // disparity: Gonçalves' D_a, a cascade correlation of I^(2) of the left (the frame) and the right
 // image (src/cpu/disparity.cpp, which documents the rules). Level by level, coarse to fine, since

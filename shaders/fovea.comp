@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // fovea: the BGR8 frame → F, the mean intensity (r+g+b)/3 of every cell of every level
 // (src/cpu/fovea.cpp), and ΔF = F − the previous frame's F, which it keeps for the next frame.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The uploaded frame: one word per pixel, its bytes B, G, R and a fourth that is not read, rows
 // packed without padding (Arena::write_bgrx8). One fetch per pixel: with three bytes a pixel, a
 // pixel took up to three.

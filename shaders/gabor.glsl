@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The Gabor taps of src/cpu/gabor.cpp's separable form, as the host writes them (FrameLayout::
 // gabor_taps): per group of four θ (one per vec4 lane), per offset j = 0 … radius, six vec4s.
 // exp(i·k·(x cos θ + y sin θ)) = exp(i·k·cos θ·x) · exp(i·k·sin θ·y): a complex filter along the

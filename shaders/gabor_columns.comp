@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // gabor, stage 2: along the columns of the row-filtered planes (gabor_rows.comp), for four θ at
 // once: even + i·odd = Σ_j v_j · (a + i·b)(y + j) − DC, v_j = g(j)·exp(i·k·sin θ·j)/Σg, then the

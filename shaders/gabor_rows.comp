@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // gabor, stage 1: along the rows of the intensity levels, for four θ at once (z = group of θ):
 // a + i·b = Σ_j u_j · I(x + j), u_j = g(j)·exp(i·k·cos θ·j), and d = Σ_j g(j) · I(x + j), with

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // gaussian_derivatives: per level, I^(k) = (G_x^(k) * F)² + (G_y^(k) * F)² for k = 0, 1, 2 and
 // M = (G_x^(1) * ΔF)² + (G_y^(1) * ΔF)² (src/cpu/gaussian_derivatives.cpp). Separable: the taps

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // normalize: N(·) of every feature map in one dispatch, one workgroup per map (the map's row of
 // the feature table), the reductions in shared memory. maxima: N(·) of the map at its centre

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // N(·) of src/cpu/normalize.cpp by one workgroup of normalize_group_size invocations, with the
 // reductions (min, max, the sum, count and largest of the local maxima) in shared memory.
 // Include after common.glsl; the including shader declares local_size_x = normalize_group_size.

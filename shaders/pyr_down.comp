@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // pyr_down: one level of the pyramid from the one above (shaders/pyr_down.glsl), a block of
 // outputs per invocation.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // One level from the one above, [1 4 6 4 1]/16 separable, reflect-101, 2× decimation, in
 // cv::pyrDown's order of operations (rows first, then the column); four channels at once, as
 // vec4s. The including shader defines source(): pixel i (row-major) of the level above, wherever

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // center_surround, stage 2: every feature map brought to the map level, into the last plane of
 // its chain (src/vulkan/frame_layout.hpp), where ⊕ adds it and the iterative N(·) works on it.

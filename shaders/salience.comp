@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // salience: Gonçalves' eq. 7, S = Σ w·map (src/cpu/salience.cpp): I^(0), I^(1), I^(2) and M
 // divided by their maxima over the fovea (a map whose maximum is 0 adds 0), then D, E, P, T, H

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // saliency: S = G ∗ (Σ w_f N(F̄_f) / Σ w_f), G the Gaussian of saliency.blur, separable with
 // reflect-101 (rows first, the taps from −reach to reach, as src/cpu/saliency.cpp), one workgroup

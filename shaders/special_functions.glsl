@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // GLSL twins of src/special_functions.hpp for the surprise pass, in float.
 
 // lnΓ(x), x > 0: Lanczos (g = 7, 9 terms), branch-free; below 1 through lnΓ(x) = lnΓ(x+1) − ln x,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // Not a pass: evaluates the GLSL lnΓ and ψ of the surprise pass at given points, for the test
 // that checks them against std::lgamma and a double digamma.

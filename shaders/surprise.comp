@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #version 450
 // surprise: local surprise LS in bits (src/cpu/surprise.cpp), one workgroup: max(S) in shared
 // memory, then n = S / max(S) and the KL of the updated against the previous Gamma belief per

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # The library: configuration, the pass table with its CPU reference and Vulkan backends, winner-take-all.
 find_package(Vulkan REQUIRED)  # the headers only: the loader is opened at run time (src/vulkan/loader.cpp)
 find_package(glm REQUIRED)

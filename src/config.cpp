@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The configuration loader: YAML text → Config, and the range check of every value.
 // Errors name the source, the full key (`surprise.xi`) and what is allowed, so that a user can
 // fix the file without reading this code.

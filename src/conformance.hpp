@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The conformance of every pass of both models: each pass's CPU reference function against its
 // shader on the Vulkan backend's own inputs (src/pass_runner.hpp), so that a pass is judged alone,

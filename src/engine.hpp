@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a backend implements behind saccade::Pipeline: passes 1–8 on one 8-bit BGR frame.
 #include <cstddef>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What both backends of the goncalves model do on the host before the passes: check the
 // caller's inputs, place the windows, and make the per-cell maps that are parameters of the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The frame's surround: what both backends take as the frame (src/feature_maps.hpp). Beyond its
 // borders a camera sees nothing, so the frame is extended by two pixels of the map level on each

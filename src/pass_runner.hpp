@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Each pass of the pass table alone, on both backends, on one frame. The Vulkan backend runs the
 // frame and its arena is brought to the host; each pass's CPU reference function then runs on the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The pass table of DESIGN.md: the spine that every backend mirrors pass for pass. Each pass is
 // one CPU function in src/cpu/<name>.cpp (and, on the Vulkan backend, one shader <name>.comp).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // lnΓ, ψ and the Gamma KL of the surprise pass, templated so that tests can run them in double.
 // shaders/surprise.comp carries the GLSL twins of these.

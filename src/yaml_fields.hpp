@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Reading YAML into plain structs with errors that name the source, the full key and what is
 // expected (`task.yaml:4:12: targets[0].id: expected an integer, got `x``), and the range check

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the goncalves model's tests share: its configuration and the message of an expected error.
 #include <functional>

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # Installs the built project into a temporary prefix, builds examples/embed against it with
 # find_package(saccade) and runs it on a sample video. Run by ctest as `cmake -P`.
 set(prefix "${BINARY_DIR}/embed-test/prefix")

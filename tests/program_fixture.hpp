@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Running the real `saccade` binary in a test: a fresh folder under the system's temporary
 // directory per test, the exit status, stdout and stderr.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Videos, frame files and positions for the tests that run the `saccade` program on images and videos.
 #include <cstdio>

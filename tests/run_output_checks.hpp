@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a run of the controller that stopped after some frames (on an error or at its end) leaves
 // in its output folder, checked the same way for every fault: complete and readable.

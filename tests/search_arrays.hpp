@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The search arrays of the literature (Treisman's, as Itti & Koch 2000 draw them): a 7 × 5 grid
 // of bars, one of which differs in colour, orientation or intensity, on black or on grey.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // `saccade bench` end to end on a few frames: it runs, and its JSON holds every row. The figures
 // themselves are never asserted (they are the machine's, not the program's).
 #include <map>

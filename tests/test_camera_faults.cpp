@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // A camera that stops delivering (unplugged, its driver gone, a read that timed out): the run
 // ends with an error that names the camera and the frames it gave, every output of those frames
 // is complete and readable, and a run built afterwards (a new controller and pipeline) goes on.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The configuration loader: defaults, every key, derived B, range checks and error messages.
 #include <cmath>
 #include <filesystem>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where the tests find the sample data that scripts/setup copies from Debian's opencv-doc.
 #include <filesystem>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The detectors on real data: the frontal-face cascade on Megamind.avi, ArUco on a rendered marker.
 #include <fstream>
 

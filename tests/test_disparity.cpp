@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The goncalves model's stereo disparity D on the CPU (src/cpu/disparity.cpp): a texture shifted
 // by a known number of pixels in the right image gives that disparity, worked out by hand below
 // for a geometry whose cells are whole pixels; no shift and no right image give D = 0; a right

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The main paper's experiments in the simulated world: experiment 2's transitions, every target
 // reached in order, t1 only under the threshold, the loss in operation, the
 // uncertainty's rise and fall, mostly top-down frames, and the same timeline for the same seed.

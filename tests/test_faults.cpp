@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Faults: a lost Vulkan device, device memory running out, a frame too large for memory or for
 // 32-bit offsets, a corrupt shader blob. Each is a saccade::Error, nothing stays allocated, and
 // a pipeline or controller made afterwards goes on.

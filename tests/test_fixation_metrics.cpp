@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The fixation metrics (src/fixation_metrics.cpp): analytic cases, and small examples worked by
 // hand for each metric, with points and with a density.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The goncalves model on the CPU: the fovea's geometry and sampling, each Gaussian-derivative
 // filter against its analytic response, motion, and the checks of the caller's inputs.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Attention with the goncalves model: the monitor profile over a static scene visits every region
 // and none twice in a row; the search profile, given a target's model, attends the target first
 // among distractors that win without the model.

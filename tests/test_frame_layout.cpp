@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The Vulkan arena's layout: no two planes that are live at the same time share a word, and the
 // words of a pyramid level that is dead are reused.
 #include <gtest/gtest.h>

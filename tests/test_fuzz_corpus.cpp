@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The fuzz targets' kept corpus (fuzz/corpus/<target>/, grown by scripts/fuzz) and the inputs
 // that once found a bug (fuzz/regressions/<target>/), run through the same functions as the
 // targets: each input is accepted or refused with saccade::Error, nothing else.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The host configuration's range check: defaults pass, each bad value names its key and range.
 #include <limits>
 #include <string>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The attention controller on synthetic scenes: ArUco markers on a grey image and attention maps
 // with peaks where we put them, so that each frame's FOA, detection and transition is known.
 #include <memory>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // FOA selection on synthetic attention maps: the region's box, the fraction of the peak, the
 // side bounds, the descending order and the inhibition of return with its decay.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The switching of Fig. 2 of the main paper from scripted runs: each transition, when it fires
 // and when it must not, and a whole task as in the paper's experiment 2.
 #include <string>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The observation uncertainty: the Gaussian KL against known values and a Monte-Carlo
 // estimate, and its course along a Kalman track (falls for a still target, rises at a jump).
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // What makes the map a saliency map, on both backends: a small object's conspicuity does not
 // depend on where it falls on the map's grid (the anti-aliased ⊕), no border attracts fixations
 // by construction (frames of uniform random noise), and frames of any size from 64 pixels a side

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The pipeline object: map shapes and ranges, the 42 feature maps, frame types, sizes, beliefs.
 #include <chrono>
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Pop-out with the stimuli of the literature (Treisman's search arrays, as Itti & Koch 2000 use
 // them): a red bar among green ones, a green bar among red ones, an odd orientation and an odd
 // intensity, on black and on grey, the singleton at a random place of the array. The first

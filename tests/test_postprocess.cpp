@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The post-processing benchmarks apply to a map (src/postprocess.cpp): blur, centre bias, the
 // map over the input frame.
 #include <cmath>

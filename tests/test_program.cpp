@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The `saccade` program end to end: the real binary on the sample data and on broken inputs,
 // each test in a fresh folder under the system's temporary directory.
 #include <sys/wait.h>

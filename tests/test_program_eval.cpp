@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // `saccade saliency --flat` and `saccade eval` end to end: benchmark outputs, folders and batches
 // with a bad file among them, the matching of maps to fixations by stem and its errors.
 #include <filesystem>

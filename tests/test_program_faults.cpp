@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The program under faults and untrusted inputs: a device lost midway (SACCADE_VK_FAULT) is one
 // line and status 2 with every output of the frames before it complete, or with --backend auto a
 // one-line notice and a run that goes on on the CPU; output names that would leave the output

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // `saccade saliency` with model goncalves: the fovea's salience S, the disparity D of a stereo
 // pair (--right) and the regions of interest, end to end through the real binary; the files hold
 // what the library computes for the same inputs.

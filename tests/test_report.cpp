@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The reports: the JSONL record, the annotated frame, the timeline plot, the contact sheet.
 #include <cmath>
 #include <limits>

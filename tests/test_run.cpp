@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // `saccade run`: the attention controller over Megamind.avi with the face task, its outputs and
 // their agreement, and the errors of task files and broken videos.
 #include <algorithm>

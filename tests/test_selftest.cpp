@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // `saccade selftest`: every pass of both models against the CPU reference on the device, with the
 // conformance tests' own checks (src/conformance.hpp); its exit status and its report.
 #include <limits>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The short soak: a few hundred frames through the controller on each backend, frame sizes
 // changing midway, with bounded memory growth; and reallocation on a size change that gives back
 // exactly what the old size held.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The local-surprise pass: the Gamma KL, the printed formula, onsets against static scenes, bits.
 #include <cmath>
 #include <numbers>

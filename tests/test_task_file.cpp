@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Task files: the examples load and make their detectors; keys go where they belong.
 #include <gtest/gtest.h>
 

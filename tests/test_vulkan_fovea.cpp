@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Conformance of the goncalves model's passes: the CPU reference function against the shader on
 // the Vulkan backend's own inputs (its F and ΔF for the derivatives, its maps for the salience),
 // so that each pass is judged alone (src/conformance.hpp, where the tolerances are argued). Two

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Conformance of every pass: the CPU reference function against the shader on the same inputs.
 // Each pass's inputs are the Vulkan backend's own planes of the frame before it, downloaded from
 // the arena, so that a pass is judged alone and differences do not accumulate (src/pass_runner.hpp,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The Vulkan backend end to end through saccade::Pipeline, against the CPU backend: S and LS
 // correlate ≥ 0.999 and give the same first five attended locations; a 30-frame video; bad
 // input; frame size changes; backend selection and its errors.

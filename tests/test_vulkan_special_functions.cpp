@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The GLSL lnΓ and ψ of the surprise pass against std::lgamma and a double-precision digamma,
 // over α from 1e-4 (accumulate mode forgets α towards 0 where n stays 0) to 200 (beyond the
 // accumulate-mode fixed point n/(1 − ξ) for ξ up to 0.99), which covers paper mode's [A, A + 2].

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Q-learning of the weight profiles in the simulated world: on a fixed seed the learned policy
 // finds the signs in fewer fixations than uniform weights, and it survives a file round trip.
 #include <chrono>

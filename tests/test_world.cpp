@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The simulated world: the trapezoidal velocity profile, the camera geometry, rendering.
 #include <algorithm>
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What every Vulkan test shares: the validation layer on (ctest sets SACCADE_VK_VALIDATION=1 too;
 // this also covers running the binary by hand) and a check that it reported nothing; a missing

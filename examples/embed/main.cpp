@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // Embedding saccade: the saliency and surprise maps of a video and where to look in each frame.
 #include <iostream>
 

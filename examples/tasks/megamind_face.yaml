@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # The face in Megamind.avi (scripts/setup copies it to .cache/data):
 #   saccade run --input .cache/data/Megamind.avi --task examples/tasks/megamind_face.yaml --out out
 targets:

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: 2026 The saccade authors
+# SPDX-License-Identifier: Apache-2.0
 # Walking people in vtest.avi (scripts/setup copies it to .cache/data):
 #   saccade run --input .cache/data/vtest.avi --task examples/tasks/vtest_people.yaml --out out
 targets:

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The frames every row of `saccade bench` is timed on, read once so that each task sees the
 // same images and no task's time includes decoding.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Haar cascades the bench searches for, as Debian's opencv-data installs them. People walk
 // through vtest.avi, so the full body comes first: the one-target rows and the controller's task

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The paper's Table I search rows: one and three Haar-cascade targets, in the FOA and in the
 // whole image, on the same frames.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a benchmark's figures depend on: the CPU, its cores, the Vulkan device.
 #include <string>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What one camera stream holds in memory: a video at 1920×1080 decoded and stepped through the
 // pipeline and the attention controller, the process's resident memory (VmRSS) and its peak

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a user would pick instead of saccade, timed on the same frames: OpenCV's saliency module.
 #include <string>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // saccade's own rows on one backend: the maps (saliency and surprise, upload and download
 // included), each pass's time (device time on Vulkan, wall time on the CPU) and a whole

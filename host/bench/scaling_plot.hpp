@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The scaling rows of `saccade bench --scaling` as a picture: milliseconds per frame against the
 // frame size and per batch call against the streams in it, one line per backend.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How the maps' time grows: with the frame size (320×240 to 1920×1080) and with the number of
 // camera streams in one PipelineBatch (1, 2, 4, 8).

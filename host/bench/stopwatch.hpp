@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Milliseconds of one call, on the monotonic clock, and of a task on each of a run of frames.
 #include <chrono>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Detection of task targets in a region of an image: the FOA in the attention loop, or the whole
 // image for comparison.

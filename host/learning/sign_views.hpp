@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The learning environment of the weight policy: views of the simulated world in which the task
 // is to attend a sign (the task-relevant regions), among the bright spots, the blue wall and the

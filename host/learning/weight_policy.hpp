@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Learning the weights of S, as Gonçalves proposes (Sec. 4–5): Q-learning over (task, state)
 // whose actions are weight profiles, rewarded for attending a task-relevant region. The state is

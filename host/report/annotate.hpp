@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Pictures of what the host did: the annotated video frame, the timeline of the paper's Fig. 8,
 // a contact sheet of representative frames as in its Figs. 6–7.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One line of timeline.jsonl: what the host decided at a frame, in the form the reports read.
 #include <map>

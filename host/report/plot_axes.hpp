@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the report's plots share: a data area in the image with the value ranges it shows, the
 // mapping of values to pixels (linear, or logarithmic for times that span decades), text, value

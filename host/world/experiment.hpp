@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The main paper's experiments in the simulated world (its Sec. IV): the controller's decisions
 // move the robot's head and base, and the world tells the controller whether the view moved and

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How the simulated robot moves: the head turns at a bounded rate towards where it is told to
 // look; the base runs a queue of moves (turn on the spot, drive straight), each with a

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Textures of the things that stand in the simulated world (BGRA, alpha 0 see-through).
 #include <string>

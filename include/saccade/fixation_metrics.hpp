@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How well a saliency map predicts where people look: the metrics of Bylinskii, Judd, Oliva,
 // Torralba and Durand, "What do different evaluation metrics tell us about saliency models?"

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Gonçalves' multi-resolution fovea (model: goncalves): levels of size × size cells, level 0
 // the whole image, the last one an unsampled size × size window around the fovea centre, and the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What saliency benchmarks do to a map before they score it (docs/evaluation.md): bring it to the
 // image's size, blur it, mix in a centre bias. `saccade saliency` writes maps with these steps and

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Which saccade this is: the release version and the git commit it was built from, so that
 // results from two builds (bench JSON, summary.json, bug reports) can be told apart.

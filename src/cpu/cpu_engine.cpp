@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The CPU reference backend: the pass table run in order on one frame, every buffer allocated
 // once per frame size (Workspace) and reused, the independent maps of a pass spread over
 // OpenCV's thread pool. Each pass's wall time goes to Maps::pass_times (cpu/pass_clock.hpp).

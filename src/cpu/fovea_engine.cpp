@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The CPU backend of the goncalves model: the fovea, its Gaussian-derivative and motion maps, the
 // stereo disparity where a right image comes with the frame, and the salience, on one frame, with
 // the previous frame's fovea kept for the frame difference.

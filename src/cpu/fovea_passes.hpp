@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The CPU reference of the goncalves model's passes (src/pass_table.hpp): fovea,
 // gaussian_derivatives, disparity, salience. Maps are fovea stacks (saccade/fovea.hpp): levels·size rows of

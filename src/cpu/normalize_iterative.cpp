@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The iterative N(·) of Itti & Koch (2001, J. Electronic Imaging 10(1)), as the iLab
 // Neuromorphic Vision Toolkit (maxNormalizeFancy) implements it: the map scaled to [0, M], then
 // `iterations` times M ← max(M + c_ex²·G_ex ∗ M − c_inh²·G_inh ∗ M − C_inh·max(M), 0). The

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The wall time of each pass of the pass table on the CPU backend, for Maps::pass_times as the
 // Vulkan backend's timestamps give them, so that the slowest pass is visible on both backends.

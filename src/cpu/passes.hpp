@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The CPU reference backend: one function per pass of the pass table (src/pass_table.hpp), with
 // the pass's name. Every output is written into a caller-owned cv::Mat that is reused when it

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one storage buffer that holds every plane of a frame (see frame_layout.hpp), allocated once
 // per frame size. Device-local memory; where that memory is also host-visible (lavapipe,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Vulkan instance and one logical device with its compute queue. With SACCADE_VK_VALIDATION=1
 // in the environment the instance enables VK_LAYER_KHRONOS_validation and counts every warning

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // list_vulkan_devices (include/saccade/devices.hpp): what `saccade devices` prints.
 #include "saccade/devices.hpp"
 

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Device faults on demand, for the tests of what happens after them: a lost device at a submit,
 // device memory running out at an allocation. Set in the process by inject_fault(), or for the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // The Vulkan backend of the goncalves model: the passes fovea, gaussian_derivatives, disparity and
 // salience as compute shaders over one arena, recorded once per frame size into one command
 // buffer, and again when a right image starts or stops coming with the frames (the right image's

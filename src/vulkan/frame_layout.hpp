@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where every plane of a frame lives in the arena, in 32-bit words: computed once per frame size.
 // The order groups what crosses to the host: first what is uploaded every frame (the header, the

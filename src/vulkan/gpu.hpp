@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A Vulkan device ready for the passes: its context and its warmed pipelines, shared by every
 // engine in the process that asks for the same device (creating them costs 0.1–1 s on lavapipe).

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The compute pipelines, one per shader in shaders/ (SPIR-V embedded at build time), all with
 // the same layout: one storage buffer (the arena) and up to 128 bytes of push constants.

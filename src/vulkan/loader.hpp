@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Vulkan loader, opened at run time (dlopen), so that a machine without libvulkan still runs
 // the CPU backend and `vulkan` can say what is missing instead of the program failing to start.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Per-pass device times from timestamp queries: one timestamp where the frame's passes start and
 // one after each pass, in a query pool that the recorded command buffer resets every frame.

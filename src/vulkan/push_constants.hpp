@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The push-constant blocks of the shaders, member for member. Push constants use the std430
 // layout: a uvec2 is aligned to 8 bytes, a vec3 to 16; the alignas and static_asserts keep the

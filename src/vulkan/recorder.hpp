@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One command buffer over one arena, recorded once and submitted as often as needed: the
 // descriptor set that binds the arena, the dispatches with their push constants and the

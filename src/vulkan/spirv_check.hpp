@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A check of an embedded SPIR-V blob before the driver sees it: a blob that is empty, truncated
 // or not SPIR-V would otherwise be undefined behaviour in vkCreateShaderModule (drivers crash

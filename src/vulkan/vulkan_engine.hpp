@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Vulkan backend: passes 1–8 of the pass table as compute shaders on one device, every plane
 // of a frame in one arena (frame_layout.hpp), all passes recorded once per frame size into one

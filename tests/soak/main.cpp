@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 // saccade_soak: one soak run (tests/soak/soak.hpp), its memory figures in one line on stdout;
 // exit status 1 when resident or device memory grew by more than --limit percent, 2 on an error.
 #include <cmath>

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A long run through the attention controller that measures the memory it holds: resident set
 // and Vulkan device memory after a warm-up and at the end. A run that keeps going for hours must
