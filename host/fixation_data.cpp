@@ -106,7 +106,7 @@ FixationFolder load_fixation_folder(const fs::path& folder) {
     for (const auto& [stem, file] : has_maps ? maps : points) {
         Fixations f;
         if (has_maps) {
-            f.density = reading(file, [&] { return read_map(file); });
+            f.density = reading(file, [&file = file] { return read_map(file); });
             f.size = f.density.size();
         }
         if (has_points) {

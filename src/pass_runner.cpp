@@ -79,8 +79,8 @@ PassRunner::PassRunner(const Config& config, const cv::Mat& bgr, int device)
             });
         if (config_.normalize.method == NormalizeMethod::maxima)  // the iterative N(·) overwrote the device's
             add(Pass::center_surround, what + " at the map level", reduced_[k], feature(k),
-                [this, c, scratch = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
-                    cpu::to_map_level(in, c, layout().map_level, layout().map_sizes, out, scratch);
+                [this, center_level = c, scratch = cv::Mat()](const cv::Mat& in, cv::Mat& out) mutable {
+                    cpu::to_map_level(in, center_level, layout().map_level, layout().map_sizes, out, scratch);
                 });
         add(Pass::normalize, what, normalised_[k], feature(k),
             [this, k](const cv::Mat& in, cv::Mat& out) { cpu::normalize(in, reduced_[k], config_.normalize, out); });

@@ -147,7 +147,8 @@ private:
                 for (int job = range.start; job < range.end; ++job) {
                     const std::size_t k = orientation_jobs_[job];
                     const int theta = static_cast<int>((k - colour_maps()) / pairs_.size());
-                    const auto [c, s] = pairs_[(k - colour_maps()) % pairs_.size()];
+                    const CenterSurroundPair& pair = pairs_[(k - colour_maps()) % pairs_.size()];
+                    const int c = pair.center, s = pair.surround;  // not a structured binding: the lambda captures them
                     cv::Mat& difference = orientation_differences_[job];
                     clock_.time_job(job, Pass::center_surround, [&] {
                         cpu::center_surround(orientation_[theta][c], orientation_[theta][s], s - c, sizes_.maps[c], difference,
