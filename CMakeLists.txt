@@ -45,9 +45,15 @@ if(SACCADE_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# find_package(saccade) after `cmake --install`: the target saccade::saccade.
+# find_package(saccade) after `cmake --install`, and from this build folder as it is
+# (-Dsaccade_DIR=BUILD or CMAKE_PREFIX_PATH=BUILD): the target saccade::saccade. pkg-config saccade
+# after `cmake --install`.
 include(CMakePackageConfigHelpers)
 install(EXPORT saccadeTargets NAMESPACE saccade:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/saccade)
+export(EXPORT saccadeTargets NAMESPACE saccade:: FILE ${PROJECT_BINARY_DIR}/saccadeTargets.cmake)
+file(RELATIVE_PATH pc_prefix_from_pcfiledir /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+configure_file(cmake/saccade.pc.in ${PROJECT_BINARY_DIR}/saccade.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/saccade.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 configure_package_config_file(cmake/saccadeConfig.cmake.in ${PROJECT_BINARY_DIR}/saccadeConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/saccade)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/saccadeConfigVersion.cmake COMPATIBILITY SameMinorVersion)

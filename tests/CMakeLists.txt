@@ -22,9 +22,11 @@ gtest_discover_tests(saccade_tests DISCOVERY_TIMEOUT 60 PROPERTIES
   ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/cache"
   ENVIRONMENT_MODIFICATION "SACCADE_VK_VALIDATION=set:1")
 
-# The README's embedding example, built against the installed package in a temporary prefix.
+# The README's embedding example, built against the installed package in a temporary prefix, against
+# the build folder, and through pkg-config.
 add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
   -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DDATA_DIR=${SACCADE_DATA_DIR}
+  -DCXX=${CMAKE_CXX_COMPILER} -DVERSION=${PROJECT_VERSION}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_embed.cmake)
 
 # The soak (tests/soak/): the short one is a suite of saccade_tests, the long one is
