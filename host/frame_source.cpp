@@ -17,9 +17,6 @@ namespace saccade::cli {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// N of `camera:N`, or none.
 std::optional<int> camera_index(const std::string& input) {
     constexpr std::string_view prefix = "camera:";
     if (!input.starts_with(prefix)) return std::nullopt;
@@ -30,8 +27,6 @@ std::optional<int> camera_index(const std::string& input) {
         throw Error(input + ": a camera is camera:N with N a device number (0, 1, ...)");
     return index;
 }
-
-}  // namespace
 
 FrameSource::FrameSource(const std::string& input) : input_(input) {
     if (const auto index = camera_index(input)) {

@@ -5,6 +5,7 @@
 // (`camera:N`, OpenCV's device N).
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,10 @@
 #include <opencv2/videoio.hpp>
 
 namespace saccade::cli {
+
+// N of `camera:N`, or none for any other input. Throws saccade::Error for `camera:` followed by
+// anything but a device number.
+std::optional<int> camera_index(const std::string& input);
 
 class FrameSource {
 public:

@@ -19,6 +19,7 @@
 #include <spdlog/spdlog.h>
 
 #include "cli_support.hpp"
+#include "frame_source.hpp"
 #include "fovea_attention.hpp"
 #include "fovea_outputs.hpp"
 #include "heatmap.hpp"
@@ -122,11 +123,17 @@ auto read_right(const std::string& right, const Read& read) {
     }
 }
 
-// A video's frames, with those of its right video in step where it has one.
+// A video's or a camera's frames, with those of its right video in step where it has one.
 class StereoVideo {
 public:
-    StereoVideo(const std::string& input, const std::string& right) : left_(open_video(input)) {
-        if (!left_.isOpened()) throw Error("neither an image (by its extension) nor a video that OpenCV can open");
+    StereoVideo(const std::string& input, const std::string& right) {
+        if (const auto camera = camera_index(input)) {
+            left_ = open_camera(*camera);
+            if (!left_.isOpened()) throw Error("camera " + std::to_string(*camera) + " cannot be opened");
+        } else {
+            left_ = open_video(input);
+            if (!left_.isOpened()) throw Error("neither an image (by its extension) nor a video that OpenCV can open");
+        }
         if (right.empty()) return;
         right_ = read_right(right, [&] {
             cv::VideoCapture video = open_video(right);
@@ -174,9 +181,11 @@ public:
     // quiet: no progress line of the video's frames (a batch shows its own).
     void process(const std::string& input, const std::string& right, bool quiet) {
         try {
-            check_input_file(input);
+            const bool camera = camera_index(input).has_value();
+            if (!camera) check_input_file(input);
             writer_.begin(input);
-            if (has_image_extension(input)) process_image(input, right);
+            if (camera) process_video(input, right, quiet, true);
+            else if (has_image_extension(input)) process_image(input, right);
             else process_video(input, right, quiet);
         } catch (const Error& error) {
             throw_named(input, error);
@@ -292,11 +301,11 @@ private:
 
     // All frames go through the pipeline, as one sequence, so that surprise (and the goncalves
     // model's motion) compares each frame with the one before; --every only thins out the files
-    // written.
-    void process_video(const std::string& input, const std::string& right, bool quiet) {
+    // written. A camera has no end: one that stops delivering is an error, as in `saccade run`.
+    void process_video(const std::string& input, const std::string& right, bool quiet, bool camera = false) {
         StereoVideo video(input, right);
-        const long declared_frames = video.declared_frames();
-        if (declared_frames <= 0)
+        const long declared_frames = camera ? 0 : video.declared_frames();
+        if (declared_frames <= 0 && !camera)
             spdlog::warn("{}: the container declares no frame count, so a truncated video goes unnoticed", input);
         pipeline_.reset();
         attention_.reset();
@@ -326,6 +335,7 @@ private:
             notice_.show(pipeline_.notice());
             progress.show(frame + 1);
         }
+        if (camera) throw Error(fmt::format("the camera stopped delivering after {} frames", frame));
         if (frame == 0) throw Error("no frame of the video can be decoded");
         if (frame < declared_frames)
             throw Error(fmt::format("the video breaks off after {} of the {} frames its container declares "
@@ -379,7 +389,8 @@ void add_saliency_command(CLI::App& app) {
         "An image's files go to DIR/<stem>/: saliency.tiff, conspicuity_{intensity,color,orientation}.tiff "
         "(float32, at the map level) and heatmap.png (the saliency map over the image, fixations numbered). "
         "A video is one sequence; its files go to DIR/<stem>/frame_NNNNNN_{saliency,surprise}.tiff. A folder as INPUT "
-        "is every image in it, in name order.\n"
+        "is every image in it, in name order. A camera (camera:N) is a video without an end: its files go to "
+        "DIR/camera:N/ as it delivers frames, and one that stops delivering is an error.\n"
         "For benchmarks, --flat writes one map per input, DIR/<stem>.<ext> (a video's DIR/<stem>_NNNNNN.<ext>), and "
         "nothing else, at the input's size unless --size map; --format chooses tiff or npy (float32) or png (8-bit, "
         "scaled to the map's maximum); --blur and --center-bias post-process the saliency map (docs/evaluation.md).\n"
@@ -395,7 +406,10 @@ void add_saliency_command(CLI::App& app) {
         "frame (the fovea follows them).\n"
         "A single input that fails is one line on stderr and exit status 2. Of several, each that fails is reported "
         "on stderr as it is met, the others are still written, and the exit status is 2 at the end.");
-    command->add_option("INPUT", options->inputs, "image or video files, or folders of images, processed in order; images independently")
+    command->add_option("INPUT", options->inputs,
+                        "image or video files, folders of images, or camera:N (OpenCV's device N; stop it with Ctrl-C), "
+                        "processed in order; images independently")
+        ->type_name("INPUT|IMAGE_DIR|camera:N")
         ->required();
     command->add_option("--out", options->out, "the folder to write the maps into (created if missing)")
         ->type_name("DIR")

@@ -222,6 +222,13 @@ TEST_F(ProgramTest, ListsTheVulkanDevices) {
     EXPECT_NE(result.out.find("compute queue: yes"), std::string::npos) << result.out;
 }
 
+// camera:N is read as `saccade run` reads it; no test machine has a camera, so this checks that
+// the input goes to the camera (and its errors name it), not that frames come.
+TEST_F(ProgramTest, TakesACameraAsInputAndNamesOneThatCannotBeOpened) {
+    expect_failure(run("saliency camera:97 --out " + quoted(out())), "camera:97: camera 97 cannot be opened");
+    expect_failure(run("saliency camera:x --out " + quoted(out())), "camera:x: a camera is camera:N with N a device number");
+}
+
 TEST_F(ProgramTest, RefusesAnOutputFolderThatCannotBeCreated) {
     const ProgramResult result =
         run("saliency " + quoted(saccade::test::data_file("fruits.jpg")) + " --out /proc/forbidden");
