@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // The `saccade` program: one CLI11 subcommand per job. Any failure is one line on stderr,
-// "saccade: <message>", and exit status 2 (DESIGN.md, Conventions).
+// "saccade: <message>", and exit status 2 (DESIGN.md, Conventions); `selftest` exits with 1 when
+// it ran but a pass is out of tolerance.
 #include <algorithm>
 #include <exception>
 #include <iostream>

@@ -3,6 +3,7 @@
 #include "selftest_command.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -70,7 +71,13 @@ struct SelftestOptions {
     std::string backend = "vulkan";
     int device = -1;
     std::string json_file;
+    double tolerance_scale = 1;
 };
+
+// JSON has no NaN or infinity (nlohmann would write null): those differences are written as text.
+nlohmann::ordered_json json_number(double value) {
+    return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(fmt::format("{}", value));
+}
 
 void run_selftest(const SelftestOptions& options) {
     const DeviceInfo device = vulkan_device(options.device);  // no device usable: saccade::Error, exit status 2
@@ -80,7 +87,9 @@ void run_selftest(const SelftestOptions& options) {
     int failed = 0, total = 0;
     for (const SelftestCase& c : selftest_cases()) {
         const std::string size = fmt::format("{}x{}", c.size.width, c.size.height);
-        for (const PassResult& r : by_pass(c.run(c.size, device.index))) {
+        std::vector<PassCheck> checks = c.run(c.size, device.index);
+        for (PassCheck& check : checks) check.tolerance *= options.tolerance_scale;
+        for (const PassResult& r : by_pass(checks)) {
             ++total;
             failed += r.passed() ? 0 : 1;
             std::cout << fmt::format("{:<9} {:<26} {:>7}  {:<20} max diff {:<9.2g} {} {:<7.0e} {}  (worst of {}: {})\n", c.model,
@@ -88,7 +97,7 @@ void run_selftest(const SelftestOptions& options) {
                                      r.passed() ? "pass" : "FAIL", r.outputs, r.worst)
                       << std::flush;
             results.push_back({{"model", c.model}, {"case", c.name}, {"size", {c.size.width, c.size.height}},
-                               {"pass", r.pass}, {"difference", r.difference}, {"tolerance", r.tolerance},
+                               {"pass", r.pass}, {"difference", json_number(r.difference)}, {"tolerance", r.tolerance},
                                {"passed", r.passed()}, {"outputs", r.outputs}, {"worst", r.worst}});
         }
     }
@@ -105,6 +114,7 @@ void run_selftest(const SelftestOptions& options) {
                                               {"type", device.type},
                                               {"driver", device.driver},
                                               {"api_version", device.api_version}}},
+                                            {"tolerance_scale", options.tolerance_scale},
                                             {"passed", failed == 0 && messages == 0},
                                             {"validation_messages", messages},
                                             {"results", results}};
@@ -126,7 +136,13 @@ void add_selftest_command(CLI::App& app) {
         ->default_val("vulkan");
     command->add_option("--device", options->device, "Vulkan device index (see `saccade devices`); default: SACCADE_VK_DEVICE, else the preferred device")
         ->check(CLI::NonNegativeNumber);
-    command->add_option("--json", options->json_file, "Also write the results, with the device and the build, to FILE as JSON");
+    command->add_option("--json", options->json_file, "Also write the results, with the device and the build, to FILE as JSON")
+        ->type_name("FILE");
+    command->add_option("--tolerance-scale", options->tolerance_scale,
+                        "Multiply every tolerance by X > 0: below 1 shows how much margin each pass has")
+        ->type_name("X")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     command->footer("Synthetic frames of 640x480, 641x479, 333x257 and 200x150; each pass judged alone on the device's own "
                     "inputs, with the tolerances of the conformance tests. Exit status 0: every pass within tolerance; "
                     "1: some pass out of it; 2: no usable Vulkan device (or another error). Attach the output to a bug report.");

@@ -77,7 +77,6 @@ public:
     std::vector<PassCheck> check(Pass pass) const;
     std::vector<PassCheck> check_all() const;
 
-    Pipeline& pipeline() const { return *pipeline_; }
     const FoveaInputs& inputs() const { return inputs_; }
     const cv::Mat& frame() const { return second_; }       // the second frame
     const cv::Mat& first_F() const { return first_F_; }    // F of the first
@@ -87,7 +86,7 @@ private:
     Config config_;
     cv::Mat second_, right_, first_F_;
     FoveaInputs inputs_;
-    std::unique_ptr<Pipeline> pipeline_;
+    std::unique_ptr<Pipeline> pipeline_;  // kept private: another frame through it would overwrite maps()
     const FoveaMaps* maps_ = nullptr;
 };
 

@@ -52,6 +52,30 @@ TEST_F(Selftest, ChecksEveryPassOfBothModelsAndPassesOnThisDevice) {
     EXPECT_NE(result.out.find("selftest: all " + std::to_string(lines) + " passes within tolerance"), std::string::npos) << result.out;
 }
 
+// Tolerances a million times tighter than the argued ones: the passes whose backends differ at
+// all now fail, and the exit status says so; the exact ones (difference 0) still pass.
+TEST_F(Selftest, ExitsWithStatus1WhenAPassIsOutOfTolerance) {
+    const test::ProgramResult result = run("selftest --tolerance-scale 1e-6 --json " + test::quoted(temp("selftest.json")));
+    ASSERT_EQ(result.status, 1) << result.out << result.err;
+    const json report = json::parse(test::read_text(temp("selftest.json")));
+    EXPECT_FALSE(report["passed"]);
+    EXPECT_EQ(report["tolerance_scale"], 1e-6);
+    int failed = 0, exact = 0;
+    for (const json& r : report["results"]) {
+        failed += !r["passed"].get<bool>();
+        exact += r["difference"] == 0.0;
+        EXPECT_EQ(r["passed"].get<bool>(), r["difference"].get<double>() <= r["tolerance"].get<double>()) << r.dump();
+    }
+    EXPECT_GT(failed, 0);
+    EXPECT_EQ(failed + exact, static_cast<int>(report["results"].size()));
+    EXPECT_NE(result.out.find(" FAIL  (worst of "), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("selftest: " + std::to_string(failed) + " of " + std::to_string(report["results"].size()) +
+                              " passes out of tolerance"),
+              std::string::npos)
+        << result.out;
+    test::expect_failure(run("selftest --tolerance-scale 0"), "--tolerance-scale");
+}
+
 TEST_F(Selftest, ExitsWithStatus2WhenNoVulkanDeviceIsUsable) {
     test::expect_failure(run("selftest", "VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json"), "Vulkan");
     test::expect_failure(run("selftest --device 99"), "--device 99");

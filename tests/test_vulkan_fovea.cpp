@@ -74,9 +74,10 @@ TEST_P(VulkanFovea, Salience) { expect_conformant(Pass::salience); }
 TEST_P(VulkanFovea, EndToEndAsTheCpuBackend) {
     const cv::Mat& second = conformance_->frame();
     const FoveaInputs& inputs = conformance_->inputs();
-    Pipeline& vulkan = conformance_->pipeline();
+    Pipeline vulkan(config_, Backend::vulkan);
     Pipeline cpu(config_, Backend::cpu);
     cpu.process(second, inputs);
+    vulkan.process(second, inputs);
     const FoveaMaps& c = cpu.process(second, inputs).fovea;  // ΔF = 0 on both: the same frame twice
     const FoveaMaps& v = vulkan.process(second, inputs).fovea;
     EXPECT_LE(relative_max_diff(c.S, v.S), derivative_tolerance);

@@ -5,7 +5,7 @@
 // the arena, so that a pass is judged alone and differences do not accumulate (src/pass_runner.hpp,
 // which the per-pass benchmarks time too).
 //
-// The tolerances, pass by pass, and why: src/conformance.cpp.
+// The tolerances, pass by pass, and why: src/conformance.hpp.
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
@@ -129,6 +129,8 @@ TEST_P(VulkanSurprise, MatchesTheCpuPassFrameByFrame) {
     const std::vector<PassCheck> checks = check_surprise(config, frames);
     ASSERT_EQ(checks.size(), frames.size());
     for (const PassCheck& check : checks) EXPECT_LE(check.difference, check.tolerance) << check.what;
+    Pipeline vulkan(config, Backend::vulkan);
+    EXPECT_EQ(cv::countNonZero(vulkan.process(frames[0]).surprise), 0) << "no surprise without a previous frame";
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, VulkanSurprise,

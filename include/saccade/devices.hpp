@@ -26,8 +26,8 @@ struct DeviceInfo {
 // Throws saccade::Error when there is no Vulkan loader or no instance can be created.
 std::vector<DeviceInfo> list_vulkan_devices();
 // The device the vulkan backend takes for `requested` (as PipelineOptions::device: −1 for
-// SACCADE_VK_DEVICE, else the default). Throws saccade::Error as a pipeline would: no loader, no
-// device, an index out of range or a device without a compute queue.
+// SACCADE_VK_DEVICE, else the default). Throws saccade::Error for no loader, no device, an index
+// out of range or a device without a compute queue (a pipeline also refuses one below Vulkan 1.1).
 DeviceInfo vulkan_device(int requested = -1);
 
 // Bytes of device memory that saccade's Vulkan pipelines hold now, all devices together (the
