@@ -24,12 +24,18 @@ std::optional<int> camera_index(const std::string& input) {
     const char* digits = input.data() + prefix.size();
     const auto [end, error] = std::from_chars(digits, input.data() + input.size(), index);
     if (error != std::errc() || end != input.data() + input.size() || index < 0)
-        throw Error(input + ": a camera is camera:N with N a device number (0, 1, ...)");
+        throw Error("a camera is camera:N with N a device number (0, 1, ...)");
     return index;
 }
 
 FrameSource::FrameSource(const std::string& input) : input_(input) {
-    if (const auto index = camera_index(input)) {
+    std::optional<int> camera;
+    try {
+        camera = camera_index(input);
+    } catch (const Error& e) {
+        throw Error(input + ": " + e.what());
+    }
+    if (const auto index = camera) {
         camera_ = true;
         video_ = std::make_unique<cv::VideoCapture>(open_camera(*index));
         if (!video_->isOpened()) throw Error(input + ": camera " + std::to_string(*index) + " cannot be opened");

@@ -15,7 +15,7 @@
 namespace saccade::cli {
 
 // N of `camera:N`, or none for any other input. Throws saccade::Error for `camera:` followed by
-// anything but a device number.
+// anything but a device number (the message does not name the input: the caller does).
 std::optional<int> camera_index(const std::string& input);
 
 class FrameSource {

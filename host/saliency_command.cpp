@@ -143,7 +143,7 @@ public:
     }
     long declared_frames() { return std::lround(left_.get(cv::CAP_PROP_FRAME_COUNT)); }  // <= 0: unknown
     bool read(cv::Mat& left, cv::Mat& right, long frame) {
-        if (!left_.read(left)) return false;
+        if (!left_.read(left) || left.empty()) return false;  // some camera drivers "read" empty images when the device goes away
         if (right_.isOpened() && !right_.read(right))
             throw Error(fmt::format("the right video ends at frame {}, before the left one", frame));
         return true;

@@ -225,8 +225,12 @@ TEST_F(ProgramTest, ListsTheVulkanDevices) {
 // camera:N is read as `saccade run` reads it; no test machine has a camera, so this checks that
 // the input goes to the camera (and its errors name it), not that frames come.
 TEST_F(ProgramTest, TakesACameraAsInputAndNamesOneThatCannotBeOpened) {
-    expect_failure(run("saliency camera:97 --out " + quoted(out())), "camera:97: camera 97 cannot be opened");
-    expect_failure(run("saliency camera:x --out " + quoted(out())), "camera:x: a camera is camera:N with N a device number");
+    const ProgramResult unopened = run("saliency camera:97 --out " + quoted(out()));
+    expect_failure(unopened, "");
+    EXPECT_EQ(unopened.last_error_line(), "saccade: camera:97: camera 97 cannot be opened");
+    const ProgramResult malformed = run("saliency camera:x --out " + quoted(out()));
+    expect_failure(malformed, "");
+    EXPECT_EQ(malformed.last_error_line(), "saccade: camera:x: a camera is camera:N with N a device number (0, 1, ...)");
 }
 
 TEST_F(ProgramTest, RefusesAnOutputFolderThatCannotBeCreated) {
