@@ -6,10 +6,20 @@
 set(commit "unknown")
 find_package(Git QUIET)
 if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} rev-parse --short=12 HEAD
-    OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status ERROR_QUIET)
-  if(status EQUAL 0)
-    set(commit "${head}")
+  # The checkout must be saccade's own: a source archive unpacked inside another repository
+  # would otherwise report that repository's commit.
+  execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} rev-parse --show-toplevel HEAD
+    OUTPUT_VARIABLE answer OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE status ERROR_QUIET)
+  string(REPLACE "\n" ";" answer "${answer}")
+  list(LENGTH answer count)
+  if(status EQUAL 0 AND count EQUAL 2)
+    list(GET answer 0 toplevel)
+    list(GET answer 1 head)
+    file(REAL_PATH "${SOURCE_DIR}" source)
+    file(REAL_PATH "${toplevel}" toplevel)
+  endif()
+  if(status EQUAL 0 AND count EQUAL 2 AND toplevel STREQUAL source)
+    string(SUBSTRING "${head}" 0 12 commit)  # 12 hex digits always (--short would lengthen an ambiguous one)
     execute_process(COMMAND ${GIT_EXECUTABLE} -C ${SOURCE_DIR} diff --quiet HEAD -- RESULT_VARIABLE dirty ERROR_QUIET)
     if(NOT dirty EQUAL 0)
       string(APPEND commit "-dirty")
