@@ -10,6 +10,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# OFF: the library alone, with only what it needs (OpenCV core and imgproc, yaml-cpp, the Vulkan
+# headers, glm, glslang): no host library, program, tests, benchmarks or fuzz targets.
+option(SACCADE_BUILD_PROGRAM "Build the host library and the saccade program, and with them the tests and benchmarks" ON)
 option(SACCADE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SACCADE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 # scripts/sanitize builds every target with -DSACCADE_SANITIZE=address,undefined: any report
@@ -28,21 +31,29 @@ set(SACCADE_DATA_DIR "${PROJECT_SOURCE_DIR}/.cache/data" CACHE PATH "Sample data
 
 include(GNUInstallDirs)
 
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect calib3d aruco)
+if(SACCADE_BUILD_FUZZ AND NOT SACCADE_BUILD_PROGRAM)
+  message(FATAL_ERROR "SACCADE_BUILD_FUZZ needs SACCADE_BUILD_PROGRAM (the task-file target fuzzes the host's reader)")
+endif()
+set(opencv_components core imgproc)  # the library's
+if(SACCADE_BUILD_PROGRAM)
+  list(APPEND opencv_components imgcodecs videoio objdetect calib3d aruco saliency)
+endif()
+find_package(OpenCV REQUIRED COMPONENTS ${opencv_components})
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
-add_subdirectory(host)
-if(SACCADE_BUILD_TESTS OR SACCADE_BUILD_FUZZ)
-  add_subdirectory(fuzz)  # the fuzz inputs, which the tests run too; the targets only with SACCADE_BUILD_FUZZ
-endif()
-
-if(SACCADE_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
-endif()
-if(SACCADE_BUILD_BENCH)
-  add_subdirectory(bench)
+if(SACCADE_BUILD_PROGRAM)
+  add_subdirectory(host)
+  if(SACCADE_BUILD_TESTS OR SACCADE_BUILD_FUZZ)
+    add_subdirectory(fuzz)  # the fuzz inputs, which the tests run too; the targets only with SACCADE_BUILD_FUZZ
+  endif()
+  if(SACCADE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(SACCADE_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
 endif()
 
 # find_package(saccade) after `cmake --install`, and from this build folder as it is

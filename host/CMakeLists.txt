@@ -56,7 +56,7 @@ add_library(saccade_run STATIC
   selftest_results.cpp
 )
 target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_run PUBLIC saccade saccade_host opencv_videoio CLI11::CLI11 PRIVATE saccade_pass_runner opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_run PUBLIC saccade saccade_host saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_run PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 
 # The `saccade` program.

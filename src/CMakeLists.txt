@@ -84,6 +84,7 @@ target_include_directories(saccade
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(saccade saccade_shaders saccade_git_commit)
 target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE yaml-cpp Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
+target_compile_features(saccade PUBLIC cxx_std_20)  # its headers need C++20, so its users do too
 target_compile_options(saccade PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan's C structs are zero-initialised as `{VK_STRUCTURE_TYPE_…}` and filled field by field.
 file(GLOB vulkan_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*.cpp)
@@ -94,8 +95,10 @@ install(TARGETS saccade EXPORT saccadeTargets
 
 # Each pass alone on both backends (src/pass_runner.hpp) and its conformance check
 # (src/conformance.hpp), for the conformance tests, `saccade selftest` and the per-pass benchmarks;
-# not installed.
-add_library(saccade_pass_runner STATIC pass_runner.cpp conformance.cpp)
-target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(saccade_pass_runner PUBLIC saccade Vulkan::Headers glm::glm)
-target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)
+# not installed, and not built for the library alone.
+if(SACCADE_BUILD_PROGRAM)
+  add_library(saccade_pass_runner STATIC pass_runner.cpp conformance.cpp)
+  target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(saccade_pass_runner PUBLIC saccade Vulkan::Headers glm::glm)
+  target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)
+endif()

@@ -29,6 +29,11 @@ add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
   -DCXX=${CMAKE_CXX_COMPILER} -DVERSION=${PROJECT_VERSION}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_embed.cmake)
 
+# -DSACCADE_BUILD_PROGRAM=OFF needs none of the program's packages.
+add_test(NAME LibraryOnlyBuild COMMAND ${CMAKE_COMMAND}
+  -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/library_only_build.cmake)
+
 # The soak (tests/soak/): the short one is a suite of saccade_tests, the long one is
 # scripts/soak's saccade_soak.
 find_package(spdlog REQUIRED)
