@@ -11,6 +11,8 @@
 
 #include "detection/aruco_detector.hpp"
 #include "detection/cascade_detector.hpp"
+#include "foa.hpp"
+#include "host_config.hpp"
 #include "saccade/error.hpp"
 #include "test_data.hpp"
 
@@ -46,6 +48,27 @@ TEST(CascadeDetector, FindsTheFaceInMegamindInTheWholeImageAndInARegionAroundIt)
     }
     EXPECT_GE(whole, 9) << "of " << frames.size() << " frames";
     EXPECT_GE(in_region, 0.8 * whole);
+}
+
+// The people of vtest.avi (the benchmark's "search 1 target" rows): a person the whole-image
+// search finds is found again in the top-down FOA around its box. The FOA's small crop is
+// upscaled by a power of the scale factor, so that the scales searched there are the whole
+// image's; upscaled by FOA side / 96 instead, as before, it found 46 of the 58 (79 %). What is
+// still missed the cascade misses on the crop's other pixel grid.
+TEST(CascadeDetector, FindsInTheTopDownFoaWhatTheWholeImageSearchFound) {
+    CascadeDetector detector({.cascade = "/usr/share/opencv4/haarcascades/haarcascade_fullbody.xml"});
+    cv::VideoCapture video(test::data_file("vtest.avi").string());
+    int whole = 0, in_foa = 0;
+    cv::Mat frame;
+    for (int i = 0; i < 60 && video.read(frame); ++i) {
+        cv::resize(frame, frame, {640, 480}, 0, 0, cv::INTER_AREA);
+        const auto found = detector.detect(frame);
+        if (found.empty()) continue;
+        ++whole;
+        in_foa += detector.detect(frame, top_down_foa(found.front().box, frame.size(), FoaConfig{})).empty() ? 0 : 1;
+    }
+    EXPECT_GE(whole, 50) << "of 60 frames";
+    EXPECT_GE(in_foa, 0.85 * whole) << in_foa << " of " << whole;
 }
 
 TEST(CascadeDetector, SearchesOnlyTheRegion) {

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "detection/cascade_detector.hpp"
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "saccade/error.hpp"
@@ -29,7 +31,13 @@ std::vector<Detection> CascadeDetector::detect(const cv::Mat& image, cv::Rect re
     if (region.empty()) return {};
     grey_crop(image, region, grey_);
     const int side = std::min(region.width, region.height);
-    const double upscale = side < config_.upscale_below ? static_cast<double>(config_.upscale_below) / side : 1.0;
+    // A power of the scale factor, so that the scales searched in the region are those of the
+    // whole image (and some smaller ones): an arbitrary factor would put them between the whole
+    // image's, and a target found there could be missed in the FOA around it.
+    const double upscale = side < config_.upscale_below
+                               ? std::pow(config_.scale_factor, std::ceil(std::log(static_cast<double>(config_.upscale_below) / side) /
+                                                                          std::log(config_.scale_factor)))
+                               : 1.0;
     const cv::Mat* searched = &grey_;
     if (upscale > 1.0) {
         cv::resize(grey_, scaled_, {}, upscale, upscale, cv::INTER_LINEAR);
