@@ -15,8 +15,9 @@ struct CascadeDetectorConfig {
     double scale_factor = 1.1;      // cv::CascadeClassifier::detectMultiScale
     int min_neighbors = 3;
     int min_size = 24;              // pixels of the searched image, after upscaling
-    // A region whose smaller side is under this many pixels is upscaled to it before the search,
-    // so that a tight FOA around a small target still holds the cascade's window.
+    // A region whose smaller side is under this many pixels is upscaled to at least it before the
+    // search (by a power of scale_factor), so that a tight FOA around a small target still holds
+    // the cascade's window.
     int upscale_below = 96;
 };
 
