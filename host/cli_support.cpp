@@ -64,7 +64,9 @@ cv::VideoCapture open_video(const std::string& path) { return open_quietly(path)
 // camera that stalls.
 cv::VideoCapture open_camera(int index) {
     cv::VideoCapture camera = open_quietly(index, cv::CAP_V4L2);
-    return camera.isOpened() ? camera : open_quietly(index);
+    if (!camera.isOpened()) camera = open_quietly(index);
+    if (!camera.isOpened()) throw Error("camera " + std::to_string(index) + " cannot be opened");
+    return camera;
 }
 
 CLI::Validator at_least(int minimum) { return CLI::Range(minimum, std::numeric_limits<int>::max()).description(""); }

@@ -40,6 +40,7 @@ private:
 // file that is not a video the one message that matters is the program's.
 cv::VideoCapture open_video(const std::string& path);
 // A camera's read gives up after OpenCV's V4L2 timeout where V4L2 can open it (cli_support.cpp).
+// Throws saccade::Error ("camera N cannot be opened") when no backend opens it.
 cv::VideoCapture open_camera(int index);
 
 // --config FILE (the defaults without one) for a subcommand that works on the Itti model's maps;

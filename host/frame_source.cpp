@@ -29,17 +29,14 @@ std::optional<int> camera_index(const std::string& input) {
 }
 
 FrameSource::FrameSource(const std::string& input) : input_(input) {
-    std::optional<int> camera;
     try {
-        camera = camera_index(input);
+        if (const auto index = camera_index(input)) {
+            camera_ = true;
+            video_ = std::make_unique<cv::VideoCapture>(open_camera(*index));
+            return;
+        }
     } catch (const Error& e) {
         throw Error(input + ": " + e.what());
-    }
-    if (const auto index = camera) {
-        camera_ = true;
-        video_ = std::make_unique<cv::VideoCapture>(open_camera(*index));
-        if (!video_->isOpened()) throw Error(input + ": camera " + std::to_string(*index) + " cannot be opened");
-        return;
     }
     if (fs::is_directory(input)) {
         for (const auto& entry : fs::directory_iterator(fs::path(input)))

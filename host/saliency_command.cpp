@@ -126,10 +126,9 @@ auto read_right(const std::string& right, const Read& read) {
 // A video's or a camera's frames, with those of its right video in step where it has one.
 class StereoVideo {
 public:
-    StereoVideo(const std::string& input, const std::string& right) {
-        if (const auto camera = camera_index(input)) {
-            left_ = open_camera(*camera);
-            if (!left_.isOpened()) throw Error("camera " + std::to_string(*camera) + " cannot be opened");
+    StereoVideo(const std::string& input, const std::string& right) : camera_(camera_index(input).has_value()) {
+        if (camera_) {
+            left_ = open_camera(*camera_index(input));
         } else {
             left_ = open_video(input);
             if (!left_.isOpened()) throw Error("neither an image (by its extension) nor a video that OpenCV can open");
@@ -141,7 +140,8 @@ public:
             return video;
         });
     }
-    long declared_frames() { return std::lround(left_.get(cv::CAP_PROP_FRAME_COUNT)); }  // <= 0: unknown
+    bool camera() const { return camera_; }  // a camera has no end, and declares no frames
+    long declared_frames() { return camera_ ? 0 : std::lround(left_.get(cv::CAP_PROP_FRAME_COUNT)); }  // <= 0: unknown
     bool read(cv::Mat& left, cv::Mat& right, long frame) {
         if (!left_.read(left) || left.empty()) return false;  // some camera drivers "read" empty images when the device goes away
         if (right_.isOpened() && !right_.read(right))
@@ -150,6 +150,7 @@ public:
     }
 
 private:
+    bool camera_;
     cv::VideoCapture left_, right_;
 };
 
@@ -184,8 +185,7 @@ public:
             const bool camera = camera_index(input).has_value();
             if (!camera) check_input_file(input);
             writer_.begin(input);
-            if (camera) process_video(input, right, quiet, true);
-            else if (has_image_extension(input)) process_image(input, right);
+            if (!camera && has_image_extension(input)) process_image(input, right);
             else process_video(input, right, quiet);
         } catch (const Error& error) {
             throw_named(input, error);
@@ -302,10 +302,10 @@ private:
     // All frames go through the pipeline, as one sequence, so that surprise (and the goncalves
     // model's motion) compares each frame with the one before; --every only thins out the files
     // written. A camera has no end: one that stops delivering is an error, as in `saccade run`.
-    void process_video(const std::string& input, const std::string& right, bool quiet, bool camera = false) {
+    void process_video(const std::string& input, const std::string& right, bool quiet) {
         StereoVideo video(input, right);
-        const long declared_frames = camera ? 0 : video.declared_frames();
-        if (declared_frames <= 0 && !camera)
+        const long declared_frames = video.declared_frames();
+        if (declared_frames <= 0 && !video.camera())
             spdlog::warn("{}: the container declares no frame count, so a truncated video goes unnoticed", input);
         pipeline_.reset();
         attention_.reset();
@@ -335,7 +335,7 @@ private:
             notice_.show(pipeline_.notice());
             progress.show(frame + 1);
         }
-        if (camera) throw Error(fmt::format("the camera stopped delivering after {} frames", frame));
+        if (video.camera()) throw Error(fmt::format("the camera stopped delivering after {} frames", frame));
         if (frame == 0) throw Error("no frame of the video can be decoded");
         if (frame < declared_frames)
             throw Error(fmt::format("the video breaks off after {} of the {} frames its container declares "

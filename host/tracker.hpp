@@ -10,14 +10,14 @@
 
 namespace saccade {
 
+// σ_m² I over `axes` axes: the covariance of a measurement whose detector gives none.
+Eigen::MatrixXd measurement_covariance(const KalmanConfig& config, Eigen::Index axes);
+
 // The track of the current target and its observation uncertainty (Sec. III-C of the main
 // paper): each frame with a detection, the belief predicted from the last frame (the prior) is
 // updated with the measurement (the posterior), and the uncertainty is KL(posterior ‖ prior)
 // in bits. Repeated views of a target that behaves as the model expects change the belief
 // less and less, so the uncertainty falls; a surprise (a jump) raises it.
-// σ_m² I over `axes` axes: the covariance of a measurement whose detector gives none.
-Eigen::MatrixXd measurement_covariance(const KalmanConfig& config, Eigen::Index axes);
-
 class Tracker {
 public:
     explicit Tracker(const KalmanConfig& config) : config_(config) {}

@@ -26,11 +26,14 @@ double tolerance_of(Pass pass, const std::string& what) {
     }
 }
 
+// max |cpu − vulkan| / scale; +∞ when their sizes or types differ.
+double max_diff(const cv::Mat& cpu, const cv::Mat& vulkan, double scale) {
+    if (cpu.size() != vulkan.size() || cpu.type() != vulkan.type()) return std::numeric_limits<double>::infinity();
+    return cv::norm(cpu, vulkan, cv::NORM_INF) / scale;
+}
+
 PassCheck compare(Pass pass, std::string what, const cv::Mat& cpu, const cv::Mat& vulkan, double scale, double tolerance) {
-    const double difference = cpu.size() == vulkan.size() && cpu.type() == vulkan.type()
-                                  ? cv::norm(cpu, vulkan, cv::NORM_INF) / scale
-                                  : std::numeric_limits<double>::infinity();
-    return {std::string(pass_name(pass)), std::move(what), difference, tolerance};
+    return {std::string(pass_name(pass)), std::move(what), max_diff(cpu, vulkan, scale), tolerance};
 }
 
 // The right camera's view: every point 6 pixels further left.
@@ -57,10 +60,7 @@ double value_range(const cv::Mat& map) {
     return hi - lo > 0 ? hi - lo : 1.0;
 }
 
-double relative_max_diff(const cv::Mat& reference, const cv::Mat& other) {
-    if (reference.size() != other.size() || reference.type() != other.type()) return std::numeric_limits<double>::infinity();
-    return cv::norm(reference, other, cv::NORM_INF) / value_range(reference);
-}
+double relative_max_diff(const cv::Mat& reference, const cv::Mat& other) { return max_diff(reference, other, value_range(reference)); }
 
 std::vector<PassCheck> check_pass(PassRunner& runner, Pass pass) {
     runner.run_cpu(pass);
