@@ -40,7 +40,6 @@ std::vector<Field<TargetSpec>> target_fields() {
             field<TargetSpec>("scale_factor", [](auto& t) -> auto& { return t.scale_factor; }),
             field<TargetSpec>("min_neighbors", [](auto& t) -> auto& { return t.min_neighbors; }),
             field<TargetSpec>("min_size", [](auto& t) -> auto& { return t.min_size; }),
-            field<TargetSpec>("upscale_below", [](auto& t) -> auto& { return t.upscale_below; }),
             field<TargetSpec>("dictionary", [](auto& t) -> auto& { return t.dictionary; }),
             field<TargetSpec>("marker_length", [](auto& t) -> auto& { return t.marker_length; }),
             field<TargetSpec>("corner_sigma", [](auto& t) -> auto& { return t.corner_sigma; })};
@@ -97,7 +96,7 @@ const std::vector<Field<TaskFile>>& task_fields() {
 }
 
 // Keys that belong to one kind of detector only.
-const std::set<std::string> cascade_keys{"cascade", "scale_factor", "min_neighbors", "min_size", "upscale_below"};
+const std::set<std::string> cascade_keys{"cascade", "scale_factor", "min_neighbors", "min_size"};
 const std::set<std::string> aruco_keys{"dictionary", "marker_length", "corner_sigma"};
 
 void validate_target(const TargetSpec& t, const std::string& prefix, const std::set<std::string>& seen,
@@ -115,7 +114,6 @@ void validate_target(const TargetSpec& t, const std::string& prefix, const std::
         check(prefix + "scale_factor", t.scale_factor, t.scale_factor > 1 && t.scale_factor <= 2, "1 < scale_factor <= 2");
         check(prefix + "min_neighbors", t.min_neighbors, t.min_neighbors >= 0, ">= 0");
         check(prefix + "min_size", t.min_size, t.min_size >= 1, ">= 1");
-        check(prefix + "upscale_below", t.upscale_below, t.upscale_below >= 0, ">= 0");
     } else {
         check(prefix + "marker_length", t.marker_length, t.marker_length > 0, "> 0 metres");
         check(prefix + "corner_sigma", t.corner_sigma, t.corner_sigma > 0, "> 0 pixels");
@@ -157,7 +155,7 @@ std::vector<TaskTarget> make_task(const TaskFile& task, const std::string& where
                 const std::filesystem::path given(t.cascade);
                 const std::filesystem::path file = given.is_absolute() ? given : task.folder / given;
                 detector = std::make_shared<CascadeDetector>(CascadeDetectorConfig{
-                    file, t.identity, t.scale_factor, t.min_neighbors, t.min_size, t.upscale_below});
+                    file, t.identity, t.scale_factor, t.min_neighbors, t.min_size});
             } else {
                 detector = std::make_shared<ArucoDetector>(ArucoDetectorConfig{t.dictionary, t.marker_length, task.camera, t.corner_sigma});
             }

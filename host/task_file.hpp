@@ -23,7 +23,6 @@ struct TargetSpec {
     double scale_factor = 1.1;
     int min_neighbors = 3;
     int min_size = 24;
-    int upscale_below = 96;
     // aruco
     std::string dictionary = "DICT_4X4_50";
     double marker_length = 0.2;  // metres

@@ -37,6 +37,10 @@ TEST_F(BenchCommandTest, JsonHasEveryRowWithPositiveTimes) {
         EXPECT_GT(row["median_ms"].get<double>(), 0) << row.dump();
         EXPECT_EQ(row["frames"], 3) << row.dump();
         EXPECT_EQ(row["size"], "640x480");
+        // The FOA searches find what the whole image's found (issue 16): on these frames, all of it.
+        const bool in_foa = row["task"].get<std::string>().ends_with("in FOA");
+        EXPECT_EQ(row.contains("found_where_whole_found"), in_foa) << row.dump();
+        if (in_foa) EXPECT_GE(row["found_where_whole_found"].get<double>(), 0.95) << row.dump();
         tasks.insert(row["task"].get<std::string>() + "/" + row["backend"].get<std::string>());
         if (row.contains("device_mib")) with_device_memory.insert(row["task"].get<std::string>() + "/" + row["backend"].get<std::string>());
     }

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // The detectors on real data: the frontal-face cascade on Megamind.avi, ArUco on a rendered marker.
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -51,24 +52,31 @@ TEST(CascadeDetector, FindsTheFaceInMegamindInTheWholeImageAndInARegionAroundIt)
 }
 
 // The people of vtest.avi (the benchmark's "search 1 target" rows): a person the whole-image
-// search finds is found again in the top-down FOA around its box. The FOA's small crop is
-// upscaled by a power of the scale factor, so that the scales searched there are the whole
-// image's; upscaled by FOA side / 96 instead, as before, it found 46 of the 58 (79 %). What is
-// still missed the cascade misses on the crop's other pixel grid.
+// search finds is found again in the top-down FOA around it, where it was: the two boxes'
+// intersection is at least half their bounding box (not the same box: the windows of its group
+// that stick out of the FOA are not searched). The FOA is
+// searched with the whole image's windows inside it; searched as a crop of its own (upscaled by a
+// power of the scale factor, as before), it found 51 of the 58 (88 %), some of them elsewhere.
 TEST(CascadeDetector, FindsInTheTopDownFoaWhatTheWholeImageSearchFound) {
     CascadeDetector detector({.cascade = "/usr/share/opencv4/haarcascades/haarcascade_fullbody.xml"});
     cv::VideoCapture video(test::data_file("vtest.avi").string());
-    int whole = 0, in_foa = 0;
+    int whole = 0, in_foa = 0, same_place = 0;
     cv::Mat frame;
     for (int i = 0; i < 60 && video.read(frame); ++i) {
         cv::resize(frame, frame, {640, 480}, 0, 0, cv::INTER_AREA);
         const auto found = detector.detect(frame);
         if (found.empty()) continue;
         ++whole;
-        in_foa += detector.detect(frame, top_down_foa(found.front().box, frame.size(), FoaConfig{})).empty() ? 0 : 1;
+        const cv::Rect target = found.front().box;
+        const auto again = detector.detect(frame, top_down_foa(target, frame.size(), FoaConfig{}));
+        in_foa += again.empty() ? 0 : 1;
+        same_place += std::ranges::any_of(again, [&](const Detection& d) {
+                          return 2 * (d.box & target).area() >= (d.box | target).area();
+                      }) ? 1 : 0;
     }
     EXPECT_GE(whole, 50) << "of 60 frames";
-    EXPECT_GE(in_foa, 0.85 * whole) << in_foa << " of " << whole;
+    EXPECT_GE(in_foa, 0.95 * whole) << in_foa << " of " << whole;
+    EXPECT_GE(same_place, 0.95 * whole) << same_place << " of " << whole;
 }
 
 TEST(CascadeDetector, SearchesOnlyTheRegion) {

@@ -25,7 +25,7 @@ TEST(TaskFile, EveryExampleLoadsAndMakesItsDetectors) {
 TEST(TaskFile, ReadsEveryKeyIntoItsField) {
     const TaskFile task = parse_task(R"(targets:
   - {name: a, detector: aruco, identity: 4, dictionary: DICT_5X5_50, marker_length: 0.3, corner_sigma: 0.7}
-  - {name: b, detector: cascade, cascade: c.xml, scale_factor: 1.2, min_neighbors: 5, min_size: 30, upscale_below: 64}
+  - {name: b, detector: cascade, cascade: c.xml, scale_factor: 1.2, min_neighbors: 5, min_size: 30}
 operation_frames: 12
 camera: {fx: 500, fy: 510, cx: 320, cy: 240}
 switching: {L: 7, uncertainty_threshold: 0.2}
@@ -40,7 +40,7 @@ tracking: {image: {measurement_sigma: 3, initial_position_sigma: 6}, space: {acc
     EXPECT_DOUBLE_EQ(task.targets[0].corner_sigma, 0.7);
     EXPECT_EQ(task.targets[1].cascade, "c.xml");
     EXPECT_DOUBLE_EQ(task.targets[1].scale_factor, 1.2);
-    EXPECT_EQ(task.targets[1].upscale_below, 64);
+    EXPECT_EQ(task.targets[1].min_size, 30);
     EXPECT_EQ(task.operation_frames, 12);
     ASSERT_TRUE(task.camera.has_value());
     EXPECT_DOUBLE_EQ(task.camera->fy, 510);

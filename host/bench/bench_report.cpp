@@ -22,6 +22,14 @@ std::string optional_text(const std::optional<double>& value, const char* format
     return value ? fmt::format(fmt::runtime(format), *value) : std::string("-");
 }
 
+// The row's note, and for an FOA search how much of what the whole image showed it found.
+std::string note(const TimingRow& r) {
+    std::string text = r.note;
+    if (r.found_where_whole_found)
+        text += (text.empty() ? "" : "; ") + fmt::format("found in {:.0f}% of the whole image's finds", 100 * *r.found_where_whole_found);
+    return text.empty() ? "" : "  " + text;
+}
+
 }  // namespace
 
 void print_table(const BenchResults& results, const MachineInfo& machine, std::ostream& out) {
@@ -35,7 +43,7 @@ void print_table(const BenchResults& results, const MachineInfo& machine, std::o
                            fmt::format("{:.3f}", r.min_ms), fmt::format("{:.3f}", r.max_ms), r.frames,
                            r.found_share ? fmt::format("{:.0f}%", 100 * *r.found_share) : std::string("-"),
                            optional_text(r.ratio_to_cpu, "{:.2f}x"), optional_text(r.ratio_to_vulkan, "{:.2f}x"),
-                           optional_text(r.device_mib, "{:.1f}"), r.note.empty() ? "" : "  " + r.note);
+                           optional_text(r.device_mib, "{:.1f}"), note(r));
     if (results.memory.empty()) return;
     constexpr auto memory_line = "{:<40} {:<8} {:<10} {:>6} {:>8} {:>9} {:>10} {:>10}\n";
     out << '\n'
@@ -61,6 +69,7 @@ void write_json(const BenchResults& results, const MachineInfo& machine, const s
                            {"median_ms", r.median_ms}, {"min_ms", r.min_ms},   {"max_ms", r.max_ms},
                            {"frames", r.frames}};
         if (r.found_share) row["found_share"] = *r.found_share;
+        if (r.found_where_whole_found) row["found_where_whole_found"] = *r.found_where_whole_found;
         if (r.ratio_to_cpu) row["ratio_to_cpu"] = *r.ratio_to_cpu;
         if (r.ratio_to_vulkan) row["ratio_to_vulkan"] = *r.ratio_to_vulkan;
         if (r.device_mib) row["device_mib"] = *r.device_mib;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "bench/detection_rows.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "bench/cascades.hpp"
@@ -14,17 +15,26 @@ namespace saccade::cli {
 
 namespace {
 
-// Times and found-counts of one kind of search over the timed frames.
+// Times and found-flags of one kind of search over the timed frames.
 struct Search {
     std::vector<double> ms;
-    int found = 0;
+    std::vector<bool> found;
     void add(double elapsed, bool any) {
         ms.push_back(elapsed);
-        found += any ? 1 : 0;
+        found.push_back(any);
     }
     TimingRow row(std::string task, const std::string& size) const {
         TimingRow r = summarise(std::move(task), "cpu", size, ms);
-        r.found_share = static_cast<double>(found) / static_cast<double>(ms.size());
+        r.found_share = static_cast<double>(std::ranges::count(found, true)) / static_cast<double>(found.size());
+        return r;
+    }
+    // A search in the FOA, beside the whole image's `whole` for the same targets.
+    TimingRow row(std::string task, const std::string& size, const Search& whole) const {
+        TimingRow r = row(std::move(task), size);
+        int both = 0;
+        for (std::size_t i = 0; i < found.size(); ++i) both += found[i] && whole.found[i] ? 1 : 0;
+        if (const auto whole_found = std::ranges::count(whole.found, true); whole_found > 0)
+            r.found_where_whole_found = static_cast<double>(both) / static_cast<double>(whole_found);
         return r;
     }
 };
@@ -68,8 +78,8 @@ std::vector<TimingRow> detection_rows(const std::vector<cv::Mat>& frames, int wa
         three_foa.add(three_foa_ms, found_three_foa);
         three_whole.add(three_whole_ms, found_three_whole);
     }
-    return {one_foa.row("search 1 target in FOA", size), one_whole.row("search 1 target in whole image", size),
-            three_foa.row("search 3 targets in FOA", size), three_whole.row("search 3 targets in whole image", size)};
+    return {one_foa.row("search 1 target in FOA", size, one_whole), one_whole.row("search 1 target in whole image", size),
+            three_foa.row("search 3 targets in FOA", size, three_whole), three_whole.row("search 3 targets in whole image", size)};
 }
 
 }  // namespace saccade::cli

@@ -17,6 +17,9 @@ struct TimingRow {
     // Detection rows: the share of frames in which something was found. A faster search that
     // finds nothing is no gain (DESIGN.md, Conventions).
     std::optional<double> found_share;
+    // FOA rows: of the frames where the whole-image search for the same targets found something,
+    // the share where this search did too (issue 16's target: at least 0.95).
+    std::optional<double> found_where_whole_found;
     // Peer rows: this row's median over saccade's maps median on each backend.
     std::optional<double> ratio_to_cpu, ratio_to_vulkan;
     // Maps rows on the Vulkan backend: the stream's device memory (Pipeline::device_memory_bytes), MiB.

@@ -14,14 +14,13 @@ struct CascadeDetectorConfig {
     int identity = 0;               // the target these detections stand for
     double scale_factor = 1.1;      // cv::CascadeClassifier::detectMultiScale
     int min_neighbors = 3;
-    int min_size = 24;              // pixels of the searched image, after upscaling
-    // A region whose smaller side is under this many pixels is upscaled to at least it before the
-    // search (by a power of scale_factor), so that a tight FOA around a small target still holds
-    // the cascade's window.
-    int upscale_below = 96;
+    int min_size = 24;              // pixels: the smallest window searched
 };
 
-// The paper's detector: an OpenCV cascade, run on the region only.
+// The paper's detector: an OpenCV cascade, run on the region only. A region smaller than the
+// image is searched with exactly the windows of the whole image's search that lie inside it (the
+// same scales, pixel grid and resampled pixels), so that an FOA around a target the whole image
+// shows finds it as the whole-image search does, at the cost of the windows in the FOA only.
 class CascadeDetector final : public Detector {
 public:
     explicit CascadeDetector(const CascadeDetectorConfig& config);  // throws Error for a missing or bad file
@@ -29,9 +28,12 @@ public:
     std::vector<Detection> detect(const cv::Mat& image, cv::Rect region) override;
 
 private:
+    // The raw (ungrouped) windows of the whole image's search that lie inside `region`.
+    std::vector<cv::Rect> windows_in(cv::Rect region);
+
     CascadeDetectorConfig config_;
     cv::CascadeClassifier classifier_;
-    cv::Mat grey_, scaled_;
+    cv::Mat grey_, scaled_, doubled_;
 };
 
 }  // namespace saccade

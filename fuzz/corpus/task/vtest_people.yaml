@@ -5,7 +5,6 @@ targets:
     detector: cascade
     cascade: /usr/share/opencv4/haarcascades/haarcascade_fullbody.xml
     min_size: 32
-    upscale_below: 128      # people are small in vtest.avi: upscale a tight FOA
 operation_frames: 20
 foa:
   map: surprise             # motion makes them surprising
