@@ -21,6 +21,7 @@ add_library(saccade_host STATIC
   detection/detector.cpp
   detection/cascade_detector.cpp
   detection/aruco_detector.cpp
+  detection/world_marker.cpp
   world/trapezoid.cpp
   world/robot.cpp
   world/scene.cpp

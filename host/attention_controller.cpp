@@ -88,8 +88,14 @@ std::optional<Detection> AttentionController::detect(std::size_t target, const c
 }
 
 double AttentionController::track(const Detection& detection, const std::optional<Eigen::Isometry3d>& camera_pose) {
+    // Estimates in the task frame and in the camera's cannot be fused.
+    const bool in_task_frame = detection.position && camera_pose;
+    if (tracker_.tracking() && in_task_frame != tracked_in_task_frame_) tracker_.reset();
     // A detector gives depth always or never, so the kind of the first detection decides.
-    if (!tracker_.tracking()) tracker_ = Tracker(detection.position ? config_.tracking.space : config_.tracking.image);
+    if (!tracker_.tracking()) {
+        tracker_ = Tracker(detection.position ? config_.tracking.space : config_.tracking.image);
+        tracked_in_task_frame_ = in_task_frame;
+    }
     last_box_ = detection.box;
     const Measurement m = measurement(detection, camera_pose, config_.tracking);
     return tracker_.observe(m.z, m.R);

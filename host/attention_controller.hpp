@@ -42,7 +42,8 @@ struct FrameContext {
     std::optional<std::vector<TaskTarget>> new_task;  // a task arrives (accepted in BU_e)
     // The camera's pose in the robot's task frame (camera to task coordinates) when this frame
     // was taken. With it a 3-D detection is tracked in the task frame, so that the robot's own
-    // motion is no motion of the target; give it for every frame of a track or for none.
+    // motion is no motion of the target. A track is in one frame: where the pose comes or goes
+    // while a target is tracked (a world marker seen for the first time), its track starts again.
     std::optional<Eigen::Isometry3d> camera_pose;
 };
 
@@ -97,6 +98,7 @@ private:
     StateMachine machine_;
     FoaSelector selector_;
     Tracker tracker_;
+    bool tracked_in_task_frame_ = false;  // the track's estimates are in the task frame (a pose came with them)
     std::optional<cv::Rect> last_box_;  // the current target's last detection
     std::optional<Pipeline> pipeline_;
 };

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "attention_controller.hpp"
+#include "detection/world_marker.hpp"
 #include "run_outputs.hpp"
 #include "saccade/saccade.hpp"
 #include "task_file.hpp"
@@ -20,7 +21,8 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // The controller over every frame of the input. On plain video no robot acts: an operation is
-// done after the task's operation_frames frames in TD_o, and the view never moves.
+// done after the task's operation_frames frames in TD_o. The camera's pose, and with it whether
+// the view moved, comes from the task's world marker where it has one; else the view never moves.
 class Run {
 public:
     Run(const RunOptions& options, FrameSource source)
@@ -30,7 +32,9 @@ public:
           controller_(task_.host, make_task(task_, options.task),
                       Pipeline(cli::load_itti_config(options.config_file, "run"),
                                options.backend.parsed(), options.backend.pipeline_options())),
-          outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {}
+          outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {
+        if (task_.world_marker) world_marker_.emplace(*task_.world_marker, *task_.camera);
+    }
 
     void go() {
         notice_.show(controller_.pipeline_notice());
@@ -52,7 +56,8 @@ private:
             auto t = std::chrono::steady_clock::now();
             if (!source_.read(frame)) break;
             const double decode_ms = milliseconds_since(t);
-            const FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
+            FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
+            locate_camera(frame, context);
             const Decision decision = controller_.step(frame, context);
             notice_.show(controller_.pipeline_notice());
             FrameRecord record = to_record(decision, i, controller_);
@@ -63,6 +68,19 @@ private:
             progress.show(i + 1, to_string(decision.state));
         }
         stopped_early_ = options_.max_frames > 0 && source_.frames_read() >= options_.max_frames;
+    }
+
+    // The camera's pose from the world marker, held while the marker is out of view (the camera is
+    // then taken to be still), and whether the view moved: since the last frame that counted as
+    // moved, so that a slow drift counts too.
+    void locate_camera(const cv::Mat& frame, FrameContext& context) {
+        if (!world_marker_) return;
+        if (const auto pose = world_marker_->camera_pose(frame)) {
+            context.view_moved = still_pose_ && view_moved(*still_pose_, *pose, *task_.world_marker);
+            if (!still_pose_ || context.view_moved) still_pose_ = pose;
+            pose_ = pose;
+        }
+        context.camera_pose = pose_;
     }
 
     void note_progress(const Decision& decision, const FrameContext& context) {
@@ -77,6 +95,9 @@ private:
     AttentionController controller_;
     RunOutputs outputs_;
     NoticeLine notice_;
+    std::optional<WorldMarker> world_marker_;
+    std::optional<Eigen::Isometry3d> pose_;        // the camera's, from the world marker's last sighting
+    std::optional<Eigen::Isometry3d> still_pose_;  // the camera's where the view last counted as moved
     std::vector<std::string> reached_;
     int frames_operating_ = 0;
     bool stopped_early_ = false;

@@ -65,11 +65,24 @@ Field<TaskFile> camera_field() {
             }};
 }
 
+Field<TaskFile> world_marker_field() {
+    const std::vector<Field<WorldMarkerConfig>> keys{
+        field<WorldMarkerConfig>("id", [](auto& w) -> auto& { return w.id; }),
+        field<WorldMarkerConfig>("dictionary", [](auto& w) -> auto& { return w.dictionary; }),
+        field<WorldMarkerConfig>("marker_length", [](auto& w) -> auto& { return w.marker_length; }),
+        field<WorldMarkerConfig>("still_translation", [](auto& w) -> auto& { return w.still_translation; }),
+        field<WorldMarkerConfig>("still_rotation", [](auto& w) -> auto& { return w.still_rotation; })};
+    return {"world_marker", [keys](const yaml::Value& value, TaskFile& task) {
+                yaml::read_mapping(value.node, "world_marker.", keys, value.where, *value.seen, task.world_marker.emplace());
+            }};
+}
+
 const std::vector<Field<TaskFile>>& task_fields() {
     static const std::vector<Field<TaskFile>> table{
         targets_field(),
         field<TaskFile>("operation_frames", [](auto& t) -> auto& { return t.operation_frames; }),
         camera_field(),
+        world_marker_field(),
         section<TaskFile, SwitchingConfig>("switching",
                                            {field<SwitchingConfig>("L", [](auto& s) -> auto& { return s.L; }),
                                             field<SwitchingConfig>("uncertainty_threshold",
@@ -120,6 +133,27 @@ void validate_target(const TargetSpec& t, const std::string& prefix, const std::
     }
 }
 
+void validate_world_marker(const TaskFile& task, const std::string& where) {
+    const WorldMarkerConfig& w = *task.world_marker;
+    if (!task.camera) throw Error(where + ": world_marker needs camera: its pose comes from the camera's intrinsics");
+    const yaml::RangeCheck check{where};
+    check("world_marker.id", w.id, w.id >= 0, ">= 0");
+    check("world_marker.marker_length", w.marker_length, w.marker_length > 0, "> 0 metres");
+    check("world_marker.still_translation", w.still_translation, w.still_translation > 0, "> 0 metres");
+    check("world_marker.still_rotation", w.still_rotation, w.still_rotation > 0, "> 0 radians");
+    try {
+        aruco_dictionary(w.dictionary);
+    } catch (const Error& e) {
+        throw Error(where + ": world_marker.dictionary: " + e.what());
+    }
+    for (std::size_t i = 0; i < task.targets.size(); ++i) {
+        const TargetSpec& t = task.targets[i];
+        if (t.detector == "aruco" && t.dictionary == w.dictionary && t.identity == w.id)
+            throw Error(where + ": targets[" + std::to_string(i) + "] is marker " + std::to_string(t.identity) +
+                        " of " + t.dictionary + ", the world marker: give the world marker another id");
+    }
+}
+
 }  // namespace
 
 TaskFile parse_task(const std::string& text, const std::string& where, const std::filesystem::path& folder) {
@@ -136,6 +170,7 @@ TaskFile parse_task(const std::string& text, const std::string& where, const std
         check("camera.fx", task.camera->fx, task.camera->fx > 0, "> 0");
         check("camera.fy", task.camera->fy, task.camera->fy > 0, "> 0");
     }
+    if (task.world_marker) validate_world_marker(task, where);
     validate(task.host, where);
     return task;
 }

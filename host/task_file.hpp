@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "attention_controller.hpp"
+#include "detection/world_marker.hpp"
 #include "host_config.hpp"
 #include "pinhole_camera.hpp"
 
@@ -34,6 +35,9 @@ struct TaskFile {
     // On plain video no robot acts: an operation (TD_o) counts as done after this many frames.
     int operation_frames = 30;
     std::optional<PinholeCamera> camera;  // for the ArUco pose; without it the tracker works in the image
+    // A marker fixed in the scene that gives the camera's pose (it needs the camera): the targets'
+    // positions are then tracked in its frame. Without it they are tracked in the camera's.
+    std::optional<WorldMarkerConfig> world_marker;
     HostConfig host;
     std::filesystem::path folder;         // where relative paths in the file start
 };

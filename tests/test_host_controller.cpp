@@ -220,6 +220,25 @@ TEST(HostController, TracksInTheTaskFrameWithTheCamerasPose) {
     EXPECT_NEAR((*d.estimate)[1], p[2], 1e-9) << "the depth lies along the task's y";
 }
 
+// A track is in one frame: where the pose first comes (a world marker seen at last) the target's
+// track starts again in the task frame, instead of fusing the camera's coordinates with the task's.
+TEST(HostController, StartsTheTrackAgainWhereThePoseComes) {
+    AttentionController controller(HostConfig{}, {marker(7, PinholeCamera{500, 500, 320, 240})});
+    const cv::Mat frame = scene({{7, at_7}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    Decision d = controller.step(frame, maps);
+    for (int i = 0; i < 5; ++i) d = controller.step(frame, maps);
+    ASSERT_TRUE(d.detection && d.estimate);
+    const double settled = d.uncertainty_bits;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(10, 0, 0);
+    d = controller.step(frame, maps, {.camera_pose = pose});
+    ASSERT_TRUE(d.detection && d.estimate);
+    const cv::Vec3d& p = *d.detection->position;
+    EXPECT_LT((*d.estimate - pose * Eigen::Vector3d(p[0], p[1], p[2])).norm(), 1e-9) << "at the measurement, not 10 m off";
+    EXPECT_GT(d.uncertainty_bits, settled) << "a new track's first update";
+}
+
 TEST(HostController, RefusesBadInputBeforeActingOnIt) {
     EXPECT_THROW(AttentionController(HostConfig{}, {{"nothing", nullptr}}), Error);
     HostConfig bad;

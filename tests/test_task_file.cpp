@@ -63,5 +63,39 @@ tracking: {image: {measurement_sigma: 3, initial_position_sigma: 6}, space: {acc
     }
 }
 
+TEST(TaskFile, ReadsAndChecksTheWorldMarker) {
+    const std::string camera = "camera: {fx: 500, fy: 500, cx: 320, cy: 240}\n";
+    const std::string target = "targets:\n  - {name: s, detector: aruco, identity: 3}\n";
+    const TaskFile task = parse_task(target + camera +
+                                         "world_marker: {id: 7, dictionary: DICT_5X5_50, marker_length: 0.4, "
+                                         "still_translation: 0.1, still_rotation: 0.05}\n",
+                                     "t.yaml", "/tasks");
+    ASSERT_TRUE(task.world_marker.has_value());
+    EXPECT_EQ(task.world_marker->id, 7);
+    EXPECT_EQ(task.world_marker->dictionary, "DICT_5X5_50");
+    EXPECT_DOUBLE_EQ(task.world_marker->marker_length, 0.4);
+    EXPECT_DOUBLE_EQ(task.world_marker->still_translation, 0.1);
+    EXPECT_DOUBLE_EQ(task.world_marker->still_rotation, 0.05);
+    EXPECT_FALSE(parse_task(target, "t.yaml", "/tasks").world_marker.has_value());
+
+    const auto error = [&](const std::string& text) {
+        try {
+            parse_task(text, "t.yaml", "/tasks");
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(error(target + "world_marker: {id: 0}\n").find("world_marker needs camera"), std::string::npos);
+    EXPECT_NE(error(target + camera + "world_marker: {id: 3}\n").find("targets[0] is marker 3 of DICT_4X4_50, the world marker"),
+              std::string::npos);
+    EXPECT_EQ(error(target + camera + "world_marker: {id: 3, dictionary: DICT_5X5_50}\n"), "no error") << "another dictionary's 3";
+    EXPECT_NE(error(target + camera + "world_marker: {dictionary: DICT_9X9}\n").find("world_marker.dictionary: unknown ArUco dictionary"),
+              std::string::npos);
+    EXPECT_NE(error(target + camera + "world_marker: {still_rotation: 0}\n").find("world_marker.still_rotation = 0 is out of range"),
+              std::string::npos);
+    EXPECT_NE(error(target + camera + "world_marker: {size: 2}\n").find("unknown key world_marker.size"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace saccade

@@ -67,6 +67,7 @@ std::vector<Detection> ArucoDetector::detect(const cv::Mat& image, cv::Rect regi
         detections.push_back({ids[i], cv::boundingRect(corners[i]), 1.0, std::nullopt});
         if (!config_.camera) continue;
         detections.back().position = translations[i];
+        detections.back().rotation = rotations[i];
         detections.back().position_covariance =
             marker_position_covariance(translations[i], config_.corner_sigma, *config_.camera, config_.marker_length);
     }

@@ -17,6 +17,9 @@ struct Detection {
     std::optional<cv::Vec3d> position;  // camera coordinates in metres, where the detector knows depth
     // The covariance of `position` (m²) where the detector models its own error.
     std::optional<cv::Matx33d> position_covariance;
+    // Its orientation in camera coordinates as a rotation vector (Rodrigues), where the detector
+    // knows it: ArUco's marker frame, x to the marker's right, y up, z out of its face.
+    std::optional<cv::Vec3d> rotation;
 };
 
 class Detector {

@@ -30,6 +30,7 @@ nlohmann::ordered_json to_json(const FrameRecord& record) {
             {"target", record.target ? nlohmann::ordered_json(*record.target) : nlohmann::ordered_json()},
             {"detections", detections},
             {"uncertainty_bits", bits},
+            {"estimate", record.estimate.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(record.estimate)},
             {"transitions", names},
             {"ms", record.ms}};
 }
@@ -39,6 +40,7 @@ FrameRecord to_record(const Decision& d, long frame, const AttentionController& 
     if (const auto target = controller.machine().target()) r.target = controller.task()[*target].name;
     if (d.detection) r.detections.push_back({d.detection->identity, d.detection->box});
     if (!std::isnan(d.uncertainty_bits)) r.uncertainty_bits = d.uncertainty_bits;
+    if (d.estimate) r.estimate.assign(d.estimate->begin(), d.estimate->end());
     for (const TransitionEvent& e : d.transitions) r.transitions.push_back({to_string(e.name), controller.task()[e.target].name});
     return r;
 }

@@ -26,6 +26,7 @@ struct FrameRecord {
     std::optional<std::string> target;          // the current target's name; none in BU_e
     std::vector<DetectionRecord> detections;
     std::optional<double> uncertainty_bits;     // none without a detection of the target
+    std::vector<double> estimate;               // Decision::estimate; empty without a track
     struct Fired {
         std::string name;                   // bt, tt, …
         std::optional<std::string> target;  // the target it concerns
@@ -35,7 +36,7 @@ struct FrameRecord {
 };
 
 // {"frame", "mode", "state", "foa": {"x","y","w","h"} or null, "target", "detections",
-//  "uncertainty_bits", "transitions", "ms": {stage: ms}}; an uncertainty that is not finite is
+//  "uncertainty_bits", "estimate": [...] or null, "transitions", "ms": {stage: ms}}; an uncertainty that is not finite is
 // written as null, as JSON has no infinity.
 nlohmann::ordered_json to_json(const FrameRecord& record);
 
