@@ -34,15 +34,30 @@ FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
     if (maps.empty() || maps.size != size_)
         throw Error("FoveaAttention: fovea maps of size " + std::to_string(size_) + " expected, got " +
                     (maps.empty() ? std::string("none") : std::to_string(maps.size)));
+    // Coarse to fine (Sec. 4: "starting at the coarsest resolution level"): the winning region on
+    // level 0, which covers the image, then on each finer level that covers it the winning cell
+    // inside the cell chosen on the level above.
     FoveaFixation best;
     double hi = 0;
-    cv::Point at;
-    cv::minMaxLoc(maps.S, nullptr, &hi, nullptr, &at);
-    best.level = at.y / size_;
-    const cv::Point cell(at.x, at.y % size_);
+    cv::Point cell;
+    cv::minMaxLoc(maps.S.rowRange(0, size_), nullptr, &hi, nullptr, &cell);
+    best.region = cell;
+    const int levels = maps.S.rows / size_;
+    for (int k = 1; k < levels; ++k) {
+        std::optional<cv::Point> finer;
+        double finer_hi = 0;
+        for (int y = 0; y < size_; ++y)
+            for (int x = 0; x < size_; ++x) {
+                const float v = maps.S.at<float>(k * size_ + y, x);
+                if (cell_holding(maps.windows, size_, k, {x, y}, k - 1) == cell && (!finer || v > finer_hi)) finer = cv::Point(x, y), finer_hi = v;
+            }
+        if (!finer) break;
+        cell = *finer;
+        hi = finer_hi;
+        best.level = k;
+    }
     best.salience = static_cast<float>(hi);
     best.position = cell_centre(maps.windows, size_, best.level, cell);
-    best.region = region_of(maps.windows, size_, best.level, cell);
 
     ++fixations_;
     const int regions = size_ * size_;

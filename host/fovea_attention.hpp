@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Attention shifts with the goncalves model (Gonçalves, Sec. 4 and 6): the region of interest is
-// the maximum of the salience S over every level of the fovea; each visit resets the visited map
+// the maximum of the salience S on level 0, refined level by level inside it; each visit resets the visited map
 // T and the interest E of its region, so that the region loses to the ones not visited since,
 // and the fovea moves to the region of interest.
 #include <array>
@@ -31,7 +31,8 @@ public:
     // last fixation (none before the first: the image centre), H as set_haptic() left it, and
     // `weights`.
     FoveaInputs inputs(const TaskWeights& weights) const;
-    // The region of interest of maps.S, visited now: T = 0 there (T starts again at 1 for every
+    // The region of interest of maps.S (the maximum on level 0; on each finer level that covers
+    // it, the maximum inside the cell chosen above; the fixation is the finest cell's centre), visited now: T = 0 there (T starts again at 1 for every
     // other region once all have been visited) and E = 0 there; E of a region grows back
     // linearly over as many fixations as there are regions, to 1 for a region never visited.
     // Throws saccade::Error for maps of another fovea size or without S.

@@ -3,11 +3,14 @@
 // Pop-out with the stimuli of the literature (Treisman's search arrays, as Itti & Koch 2000 use
 // them): a red bar among green ones, a green bar among red ones, an odd orientation and an odd
 // intensity, on black and on grey, the singleton at a random place of the array. The first
-// attended location falls on the singleton, on both backends.
+// attended location falls on the singleton, on both backends. The goncalves model, which has no
+// colour or orientation features, fixates the odd intensity within its first 5 shifts.
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "fovea_attention.hpp"
+#include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 #include "search_arrays.hpp"
 #include "vulkan_test_support.hpp"
@@ -47,11 +50,40 @@ void expect_pop_out(Backend backend) {
     EXPECT_GE(hits, arrays * 95 / 100) << hits << " of " << arrays << " arrays" << misses;
 }
 
+// The goncalves model with its default profile, from a fovea at the image centre: the bright bar
+// among dim ones fixated within 5 shifts of attention in at least 95 % of the arrays. (When the
+// fixation was the maximum of S over every level, the finest levels around the fovea's centre
+// won, and this held in 4 of the 20.)
+void expect_goncalves_pop_out(Backend backend) {
+    const Config config = goncalves_config();
+    const TaskWeights weights = config.goncalves.profiles[config.goncalves.profile];
+    unsigned hits = 0, arrays = 0;
+    std::string misses;
+    for (const Stimulus& stimulus : stimuli) {
+        if (stimulus.singleton.colour != white || stimulus.singleton.angle != stimulus.distractor.angle) continue;
+        for (unsigned seed = 1; seed <= arrays_per_stimulus; ++seed, ++arrays) {
+            const SearchArray array = make_array(stimulus, seed);
+            Pipeline pipeline(config, backend);
+            FoveaAttention attention(config.goncalves);
+            bool hit = false;
+            for (int shift = 0; shift < 5 && !hit; ++shift)
+                hit = cv::norm(attention.attend(pipeline.process(array.image, attention.inputs(weights)).fovea).position -
+                               array.singleton) < 40.0;
+            hits += hit;
+            if (!hit) misses += "\n" + stimulus.name + ", seed " + std::to_string(seed);
+        }
+    }
+    ASSERT_EQ(arrays, 2 * arrays_per_stimulus) << "bright among dim, on black and on grey";
+    EXPECT_GE(hits, arrays * 95 / 100) << hits << " of " << arrays << " arrays" << misses;
+}
+
 TEST(PopOut, CanonicalSingletonsOnTheCpu) { expect_pop_out(Backend::cpu); }
+TEST(PopOut, GoncalvesFixatesTheBrightBarOnTheCpu) { expect_goncalves_pop_out(Backend::cpu); }
 
 class VulkanPopOut : public test::VulkanTest {};
 
 TEST_F(VulkanPopOut, CanonicalSingletonsOnVulkan) { expect_pop_out(Backend::vulkan); }
+TEST_F(VulkanPopOut, GoncalvesFixatesTheBrightBarOnVulkan) { expect_goncalves_pop_out(Backend::vulkan); }
 
 }  // namespace
 }  // namespace saccade

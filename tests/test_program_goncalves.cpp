@@ -46,7 +46,7 @@ protected:
         saccade::FoveaInputs inputs;
         inputs.right = right;
         const saccade::FoveaMaps& f = pipeline.process(left_, inputs).fovea;
-        return {.D = f.D.clone(), .S = f.S.clone()};
+        return {.windows = f.windows, .D = f.D.clone(), .S = f.S.clone(), .size = f.size};
     }
 
     cv::Mat left_, right_;
@@ -90,10 +90,12 @@ TEST_F(ProgramGoncalves, AStereoImageWritesSalienceDisparityHeatmapAndTheRegions
     EXPECT_EQ(r["levels"], 4);
     ASSERT_EQ(r["fixations"].size(), 3u);
     expect_fixations_inside(r, left_.size());
-    // The first is the maximum of S (the fovea at the centre); a region is never attended twice in a row.
-    double peak = 0;
-    cv::minMaxLoc(expected.S, nullptr, &peak);
-    EXPECT_FLOAT_EQ(r["fixations"][0]["value"].get<float>(), static_cast<float>(peak));
+    // The first lies in the level-0 cell of the largest S (the fovea at the centre); a region is
+    // never attended twice in a row.
+    cv::Point region;
+    cv::minMaxLoc(expected.S.rowRange(0, expected.size), nullptr, nullptr, nullptr, &region);
+    const cv::Point2f first(r["fixations"][0]["x"].get<float>(), r["fixations"][0]["y"].get<float>());
+    EXPECT_TRUE(cv::Rect2f(saccade::cell_rect(expected.windows[0], expected.size, region)).contains(first)) << first;
     for (int k = 1; k < 3; ++k)
         EXPECT_FALSE(r["fixations"][k]["x"] == r["fixations"][k - 1]["x"] && r["fixations"][k]["y"] == r["fixations"][k - 1]["y"]) << k;
 }
