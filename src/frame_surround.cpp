@@ -3,16 +3,13 @@
 #include "frame_surround.hpp"
 
 #include <cmath>
+#include <cstring>
+
+#include <opencv2/core/utility.hpp>
 
 namespace saccade {
 
 namespace {
-
-int reflect101(int i, int n) {
-    if (n == 1) return 0;
-    while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
-    return i;
-}
 
 // small(i, j) = the mean of the frame's pixels in the block [i·step, (i + 1)·step) × [j·step,
 // (j + 1)·step) (cut at the frame's edge), for the blocks in `blocks` (of small's grid): each
@@ -45,7 +42,7 @@ void block_means(const cv::Mat& bgr, int step, cv::Rect blocks, cv::Mat& small, 
 // image's resolution: pixel i of it covers frame pixels i·step … (i + 1)·step − 1, so frame
 // pixel x lies at (x + ½)/step − ½ of it, the nearest small pixel where that is outside.
 FrameSurround::Tap FrameSurround::tap(int padded, int P, int frame_side, int small_side, int step) {
-    const int x = reflect101(padded - P, frame_side);
+    const int x = cv::borderInterpolate(padded - P, frame_side, cv::BORDER_REFLECT_101);
     const float u = std::clamp((static_cast<float>(x) + 0.5f) / static_cast<float>(step) - 0.5f, 0.0f,
                                static_cast<float>(small_side - 1));
     const int i0 = static_cast<int>(u);
@@ -69,7 +66,6 @@ const cv::Mat& FrameSurround::make(const cv::Mat& bgr, int level) {
     CV_Assert(bgr.type() == CV_8UC3);
     if (bgr.size() != frame_ || level != level_) prepare(bgr.size(), level);
     const int P = surround_width(level), step = 1 << level;
-    bgr.copyTo(padded_(cv::Rect(P, P, bgr.cols, bgr.rows)));
     // The surround mirrors the frame's pixels up to P from its borders: it reads the small image's
     // blocks up to P / step + 1 from each border, and only those are made.
     const int depth = std::min({P / step + 2, small_.cols, small_.rows});
@@ -106,14 +102,18 @@ const cv::Mat& FrameSurround::make(const cv::Mat& bgr, int level) {
             out[X] = cv::Vec3b(cv::saturate_cast<uchar>(v[0]), cv::saturate_cast<uchar>(v[1]), cv::saturate_cast<uchar>(v[2]));
         }
     };
-    for (int Y = 0; Y < padded_.rows; ++Y) {
-        if (Y < P || Y >= P + bgr.rows) {
-            fill(Y, 0, padded_.cols);
-        } else {
+    // Row by row in parallel, the frame's own pixels copied in between.
+    cv::parallel_for_(cv::Range(0, padded_.rows), [&](const cv::Range& rows) {
+        for (int Y = rows.start; Y < rows.end; ++Y) {
+            if (Y < P || Y >= P + bgr.rows) {
+                fill(Y, 0, padded_.cols);
+                continue;
+            }
+            std::memcpy(padded_.ptr<uchar>(Y) + 3 * P, bgr.ptr<uchar>(Y - P), 3 * static_cast<std::size_t>(bgr.cols));
             fill(Y, 0, P);
             fill(Y, P + bgr.cols, padded_.cols);
         }
-    }
+    });
     return padded_;
 }
 

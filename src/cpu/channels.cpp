@@ -3,6 +3,7 @@
 #include "cpu/passes.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include <opencv2/core/hal/intrin.hpp>
@@ -88,13 +89,13 @@ void channels_row(const uchar* in, float* out, int cols, float threshold) {
     }
 }
 
-// max over the frame of b + g + r.
-int max_sum(const cv::Mat& bgr) {
+// max of b + g + r over rows [rows.start, rows.end) of the frame.
+int max_sum(const cv::Mat& bgr, cv::Range rows) {
     int best = 0;
 #if CV_SIMD128
     cv::v_uint16x8 vbest = cv::v_setzero_u16();
 #endif
-    for (int y = 0; y < bgr.rows; ++y) {
+    for (int y = rows.start; y < rows.end; ++y) {
         const uchar* row = bgr.ptr<uchar>(y);
         int x = 0;
 #if CV_SIMD128
@@ -116,13 +117,28 @@ int max_sum(const cv::Mat& bgr) {
     return best;
 }
 
+// max over the frame of b + g + r, stripes in parallel.
+int max_sum(const cv::Mat& bgr) {
+    std::atomic<int> best = 0;
+    cv::parallel_for_(cv::Range(0, bgr.rows), [&](const cv::Range& rows) {
+        const int stripe = max_sum(bgr, rows);
+        for (int seen = best.load(); stripe > seen && !best.compare_exchange_weak(seen, stripe);) {
+        }
+    });
+    return best.load();
+}
+
+// The hue threshold: relative to the brightest pixel of the frame, max(I).
+float hue_threshold(const cv::Mat& bgr, const ChannelsConfig& config) {
+    return config.intensity_threshold * static_cast<float>(max_sum(bgr)) / (3.0f * 255.0f);
+}
+
 }  // namespace
 
 void channels(const cv::Mat& bgr, const ChannelsConfig& config, cv::Mat& irgby) {
     CV_Assert(bgr.type() == CV_8UC3);
     irgby.create(bgr.size(), CV_32FC3);
-    // max(I) first: the hue threshold is relative to the brightest pixel of the frame.
-    const float threshold = config.intensity_threshold * static_cast<float>(max_sum(bgr)) / (3.0f * 255.0f);
+    const float threshold = hue_threshold(bgr, config);
     // A few stripes per thread rather than one per row: the rows are short work.
     cv::parallel_for_(
         cv::Range(0, bgr.rows),

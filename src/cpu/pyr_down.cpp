@@ -8,13 +8,6 @@ namespace saccade::cpu {
 
 namespace {
 
-// BORDER_REFLECT_101 of i into 0 … n − 1, repeated for kernels wider than the line.
-int reflect101(int i, int n) {
-    if (n == 1) return 0;
-    while (i < 0 || i >= n) i = i < 0 ? -i : 2 * n - 2 - i;
-    return i;
-}
-
 float taps_1_4_6_4_1(float v0, float v1, float v2, float v3, float v4) { return v2 * 6.0f + (v1 + v3) * 4.0f + v0 + v4; }
 
 // Output pixels (x, y) for x in xs, y in ys of the [1 4 6 4 1]/16 blur and decimation, from
@@ -25,10 +18,10 @@ void pyr_down_pixels(const cv::Mat& src, cv::Range xs, cv::Range ys, cv::Mat& ds
     const int cn = src.channels();
     for (int y = ys.start; y < ys.end; ++y) {
         const float* rows[5];
-        for (int k = 0; k < 5; ++k) rows[k] = src.ptr<float>(reflect101(2 * y - 2 + k, src.rows));
+        for (int k = 0; k < 5; ++k) rows[k] = src.ptr<float>(cv::borderInterpolate(2 * y - 2 + k, src.rows, cv::BORDER_REFLECT_101));
         for (int x = xs.start; x < xs.end; ++x) {
             int columns[5];
-            for (int k = 0; k < 5; ++k) columns[k] = reflect101(2 * x - 2 + k, src.cols) * cn;
+            for (int k = 0; k < 5; ++k) columns[k] = cv::borderInterpolate(2 * x - 2 + k, src.cols, cv::BORDER_REFLECT_101) * cn;
             for (int c = 0; c < cn; ++c) {
                 float sums[5];
                 for (int k = 0; k < 5; ++k) {
