@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The detectors on real data: the frontal-face cascade on Megamind.avi, ArUco on a rendered marker.
 #include <algorithm>
+#include <iterator>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -79,6 +80,34 @@ TEST(CascadeDetector, FindsInTheTopDownFoaWhatTheWholeImageSearchFound) {
     EXPECT_GE(same_place, 0.95 * whole) << same_place << " of " << whole;
 }
 
+// With min_neighbors 0 the detector gives the raw windows: in a region they are the whole image's
+// windows that lie inside it, on frames of vtest.avi and regions of several sizes, some at the
+// image's border. (OpenCV's skip after a window its first stage rejects starts afresh at the
+// crop's left edge and could make them differ there; on these regions it does not.)
+TEST(CascadeDetector, SearchesTheWholeImagesWindowsInARegion) {
+    CascadeDetector detector({.cascade = "/usr/share/opencv4/haarcascades/haarcascade_fullbody.xml", .min_neighbors = 0});
+    cv::VideoCapture video(test::data_file("vtest.avi").string());
+    std::size_t inside = 0, found = 0, extra = 0;
+    cv::Mat frame;
+    for (int i = 0; i < 10 && video.read(frame); ++i) {
+        cv::resize(frame, frame, {640, 480}, 0, 0, cv::INTER_AREA);
+        std::vector<cv::Rect> whole;
+        for (const Detection& d : detector.detect(frame)) whole.push_back(d.box);
+        for (const cv::Rect region : {cv::Rect(101 + 7 * i, 33, 250, 300), cv::Rect(0, 150 + 5 * i, 640, 200), cv::Rect(455, 259, 185, 221)}) {
+            std::vector<cv::Rect> expected;
+            std::ranges::copy_if(whole, std::back_inserter(expected), [&](const cv::Rect& w) { return (w & region) == w; });
+            std::vector<cv::Rect> got;
+            for (const Detection& d : detector.detect(frame, region)) got.push_back(d.box);
+            inside += expected.size();
+            found += std::ranges::count_if(expected, [&](const cv::Rect& w) { return std::ranges::count(got, w) > 0; });
+            extra += std::ranges::count_if(got, [&](const cv::Rect& g) { return std::ranges::count(expected, g) == 0; });
+        }
+    }
+    ASSERT_GE(inside, 80u) << "windows inside the regions";
+    EXPECT_EQ(found, inside);
+    EXPECT_EQ(extra, 0u) << "windows the whole image's search does not have";
+}
+
 TEST(CascadeDetector, SearchesOnlyTheRegion) {
     CascadeDetector detector({.cascade = frontal_face});
     const cv::Mat frame = megamind_frames(2, 30)[1];
@@ -93,6 +122,7 @@ TEST(CascadeDetector, SearchesOnlyTheRegion) {
 
 TEST(CascadeDetector, RefusesAMissingOrInvalidCascadeFile) {
     EXPECT_THROW(CascadeDetector({.cascade = "/nonexistent/cascade.xml"}), Error);
+    EXPECT_THROW(CascadeDetector({.cascade = frontal_face, .scale_factor = 1.0}), Error) << "its scales would never end";
     const auto bogus = std::filesystem::temp_directory_path() / "saccade_not_a_cascade.xml";
     std::ofstream(bogus) << "<opencv_storage><nothing/></opencv_storage>\n";
     try {

@@ -18,9 +18,10 @@ struct CascadeDetectorConfig {
 };
 
 // The paper's detector: an OpenCV cascade, run on the region only. A region smaller than the
-// image is searched with exactly the windows of the whole image's search that lie inside it (the
-// same scales, pixel grid and resampled pixels), so that an FOA around a target the whole image
-// shows finds it as the whole-image search does, at the cost of the windows in the FOA only.
+// image is searched with the windows of the whole image's search that lie inside it (the same
+// scales, pixel grid and resampled pixels; see windows_in for what can differ), so that an FOA
+// around a target the whole image shows finds it as the whole-image search does. It costs the
+// whole frame's grey conversion and resizing at every scale, and the windows inside the region.
 class CascadeDetector final : public Detector {
 public:
     explicit CascadeDetector(const CascadeDetectorConfig& config);  // throws Error for a missing or bad file
