@@ -71,14 +71,14 @@ private:
     }
 
     // The camera's pose from the world marker, held while the marker is out of view (the camera is
-    // then taken to be still), and whether the view moved: since the last frame that counted as
-    // moved, so that a slow drift counts too.
+    // then taken to be still), and whether the view moved: the marker's box against its box where
+    // the view last counted as moved, so that a slow drift counts too.
     void locate_camera(const cv::Mat& frame, FrameContext& context) {
         if (!world_marker_) return;
-        if (const auto pose = world_marker_->camera_pose(frame)) {
-            context.view_moved = still_pose_ && view_moved(*still_pose_, *pose, *task_.world_marker);
-            if (!still_pose_ || context.view_moved) still_pose_ = pose;
-            pose_ = pose;
+        if (const auto seen = world_marker_->locate(frame)) {
+            context.view_moved = still_box_ && view_moved(*still_box_, seen->box, task_.world_marker->still_pixels);
+            if (!still_box_ || context.view_moved) still_box_ = seen->box;
+            pose_ = seen->camera_pose;
         }
         context.camera_pose = pose_;
     }
@@ -96,8 +96,8 @@ private:
     RunOutputs outputs_;
     NoticeLine notice_;
     std::optional<WorldMarker> world_marker_;
-    std::optional<Eigen::Isometry3d> pose_;        // the camera's, from the world marker's last sighting
-    std::optional<Eigen::Isometry3d> still_pose_;  // the camera's where the view last counted as moved
+    std::optional<Eigen::Isometry3d> pose_;  // the camera's, from the world marker's last sighting
+    std::optional<cv::Rect> still_box_;      // the world marker's box where the view last counted as moved
     std::vector<std::string> reached_;
     int frames_operating_ = 0;
     bool stopped_early_ = false;

@@ -70,8 +70,7 @@ Field<TaskFile> world_marker_field() {
         field<WorldMarkerConfig>("id", [](auto& w) -> auto& { return w.id; }),
         field<WorldMarkerConfig>("dictionary", [](auto& w) -> auto& { return w.dictionary; }),
         field<WorldMarkerConfig>("marker_length", [](auto& w) -> auto& { return w.marker_length; }),
-        field<WorldMarkerConfig>("still_translation", [](auto& w) -> auto& { return w.still_translation; }),
-        field<WorldMarkerConfig>("still_rotation", [](auto& w) -> auto& { return w.still_rotation; })};
+        field<WorldMarkerConfig>("still_pixels", [](auto& w) -> auto& { return w.still_pixels; })};
     return {"world_marker", [keys](const yaml::Value& value, TaskFile& task) {
                 yaml::read_mapping(value.node, "world_marker.", keys, value.where, *value.seen, task.world_marker.emplace());
             }};
@@ -112,6 +111,20 @@ const std::vector<Field<TaskFile>>& task_fields() {
 const std::set<std::string> cascade_keys{"cascade", "scale_factor", "min_neighbors", "min_size"};
 const std::set<std::string> aruco_keys{"dictionary", "marker_length", "corner_sigma"};
 
+// The dictionary exists and holds marker `id`.
+void check_marker(const std::string& dictionary, int id, const std::string& prefix, const std::string& id_key,
+                  const std::string& where) {
+    int count = 0;
+    try {
+        count = aruco_dictionary(dictionary)->bytesList.rows;
+    } catch (const Error& e) {
+        throw Error(where + ": " + prefix + "dictionary: " + e.what());
+    }
+    if (id >= count)
+        throw Error(where + ": " + prefix + id_key + " = " + std::to_string(id) + " is out of range: " + dictionary +
+                    " has the markers 0 … " + std::to_string(count - 1));
+}
+
 void validate_target(const TargetSpec& t, const std::string& prefix, const std::set<std::string>& seen,
                      const std::string& where) {
     if (t.name.empty()) throw Error(where + ": " + prefix + "name is missing: every target needs a name");
@@ -130,6 +143,7 @@ void validate_target(const TargetSpec& t, const std::string& prefix, const std::
     } else {
         check(prefix + "marker_length", t.marker_length, t.marker_length > 0, "> 0 metres");
         check(prefix + "corner_sigma", t.corner_sigma, t.corner_sigma > 0, "> 0 pixels");
+        check_marker(t.dictionary, t.identity, prefix, "identity", where);
     }
 }
 
@@ -139,18 +153,15 @@ void validate_world_marker(const TaskFile& task, const std::string& where) {
     const yaml::RangeCheck check{where};
     check("world_marker.id", w.id, w.id >= 0, ">= 0");
     check("world_marker.marker_length", w.marker_length, w.marker_length > 0, "> 0 metres");
-    check("world_marker.still_translation", w.still_translation, w.still_translation > 0, "> 0 metres");
-    check("world_marker.still_rotation", w.still_rotation, w.still_rotation > 0, "> 0 radians");
-    try {
-        aruco_dictionary(w.dictionary);
-    } catch (const Error& e) {
-        throw Error(where + ": world_marker.dictionary: " + e.what());
-    }
+    check("world_marker.still_pixels", w.still_pixels, w.still_pixels > 0, "> 0 pixels");
+    check_marker(w.dictionary, w.id, "world_marker.", "id", where);
     for (std::size_t i = 0; i < task.targets.size(); ++i) {
         const TargetSpec& t = task.targets[i];
-        if (t.detector == "aruco" && t.dictionary == w.dictionary && t.identity == w.id)
-            throw Error(where + ": targets[" + std::to_string(i) + "] is marker " + std::to_string(t.identity) +
-                        " of " + t.dictionary + ", the world marker: give the world marker another id");
+        // One dictionary can begin another (DICT_4X4_50 is DICT_4X4_100's first 50): the bits decide.
+        if (t.detector == "aruco" && same_marker(t.dictionary, t.identity, w.dictionary, w.id))
+            throw Error(where + ": targets[" + std::to_string(i) + "] is marker " + std::to_string(t.identity) + " of " +
+                        t.dictionary + ", the world marker (" + std::to_string(w.id) + " of " + w.dictionary +
+                        "): give the world marker another id");
     }
 }
 

@@ -68,14 +68,13 @@ TEST(TaskFile, ReadsAndChecksTheWorldMarker) {
     const std::string target = "targets:\n  - {name: s, detector: aruco, identity: 3}\n";
     const TaskFile task = parse_task(target + camera +
                                          "world_marker: {id: 7, dictionary: DICT_5X5_50, marker_length: 0.4, "
-                                         "still_translation: 0.1, still_rotation: 0.05}\n",
+                                         "still_pixels: 3}\n",
                                      "t.yaml", "/tasks");
     ASSERT_TRUE(task.world_marker.has_value());
     EXPECT_EQ(task.world_marker->id, 7);
     EXPECT_EQ(task.world_marker->dictionary, "DICT_5X5_50");
     EXPECT_DOUBLE_EQ(task.world_marker->marker_length, 0.4);
-    EXPECT_DOUBLE_EQ(task.world_marker->still_translation, 0.1);
-    EXPECT_DOUBLE_EQ(task.world_marker->still_rotation, 0.05);
+    EXPECT_DOUBLE_EQ(task.world_marker->still_pixels, 3);
     EXPECT_FALSE(parse_task(target, "t.yaml", "/tasks").world_marker.has_value());
 
     const auto error = [&](const std::string& text) {
@@ -89,10 +88,16 @@ TEST(TaskFile, ReadsAndChecksTheWorldMarker) {
     EXPECT_NE(error(target + "world_marker: {id: 0}\n").find("world_marker needs camera"), std::string::npos);
     EXPECT_NE(error(target + camera + "world_marker: {id: 3}\n").find("targets[0] is marker 3 of DICT_4X4_50, the world marker"),
               std::string::npos);
-    EXPECT_EQ(error(target + camera + "world_marker: {id: 3, dictionary: DICT_5X5_50}\n"), "no error") << "another dictionary's 3";
     EXPECT_NE(error(target + camera + "world_marker: {dictionary: DICT_9X9}\n").find("world_marker.dictionary: unknown ArUco dictionary"),
               std::string::npos);
-    EXPECT_NE(error(target + camera + "world_marker: {still_rotation: 0}\n").find("world_marker.still_rotation = 0 is out of range"),
+    EXPECT_NE(error(target + camera + "world_marker: {still_pixels: 0}\n").find("world_marker.still_pixels = 0 is out of range"),
+              std::string::npos);
+    EXPECT_NE(error(target + camera + "world_marker: {id: 3, dictionary: DICT_4X4_100}\n").find("the world marker (3 of DICT_4X4_100)"),
+              std::string::npos) << "DICT_4X4_50 is DICT_4X4_100's beginning";
+    EXPECT_EQ(error(target + camera + "world_marker: {id: 3, dictionary: DICT_5X5_50}\n"), "no error") << "another pattern";
+    EXPECT_NE(error(target + camera + "world_marker: {id: 50}\n").find("world_marker.id = 50 is out of range: DICT_4X4_50 has the markers 0 … 49"),
+              std::string::npos);
+    EXPECT_NE(error("targets:\n  - {name: s, detector: aruco, identity: 60}\n").find("targets[0].identity = 60 is out of range"),
               std::string::npos);
     EXPECT_NE(error(target + camera + "world_marker: {size: 2}\n").find("unknown key world_marker.size"), std::string::npos);
 }

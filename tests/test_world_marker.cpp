@@ -52,43 +52,66 @@ struct MarkerScene {
 TEST(WorldMarker, GivesTheCameraPoseInTheMarkersFrame) {
     const MarkerScene world;
     WorldMarker marker({.id = 0, .marker_length = MarkerScene::world_marker_length}, PinholeCamera{});
-    const auto left = marker.camera_pose(world.view(world.robot(0.3)));
-    const auto right = marker.camera_pose(world.view(world.robot(-0.3)));
-    ASSERT_TRUE(left && right);
+    const auto left_seen = marker.locate(world.view(world.robot(0.3)));
+    const auto right_seen = marker.locate(world.view(world.robot(-0.3)));
+    ASSERT_TRUE(left_seen && right_seen);
+    const Eigen::Isometry3d* left = &left_seen->camera_pose;
+    const Eigen::Isometry3d* right = &right_seen->camera_pose;
     // The camera's centre is at the camera's distance from the marker, and 0.6 m to its right
     // (the marker's x) when it is 0.6 m further along world −Y.
     const glm::dvec3 centre = world.robot(0.3).camera().centre;
     EXPECT_NEAR(left->translation().norm(), glm::length(centre - world.world_marker), 0.03);
     EXPECT_NEAR(right->translation().x() - left->translation().x(), 0.6, 0.03);
     EXPECT_NEAR(right->translation().y() - left->translation().y(), 0.0, 0.03);
-    EXPECT_FALSE(marker.camera_pose(world.view(world.robot(0.0, std::numbers::pi)))) << "looking away from the marker";
+    EXPECT_FALSE(marker.locate(world.view(world.robot(0.0, std::numbers::pi)))) << "looking away from the marker";
     WorldMarker other({.id = 5, .marker_length = MarkerScene::world_marker_length}, PinholeCamera{});
-    EXPECT_FALSE(other.camera_pose(world.view(world.robot(0.3)))) << "marker 5 is not in the scene";
+    EXPECT_FALSE(other.locate(world.view(world.robot(0.3)))) << "marker 5 is not in the scene";
 }
 
-TEST(WorldMarker, ViewMovedBeyondEitherThreshold) {
-    const WorldMarkerConfig config{.still_translation = 0.05, .still_rotation = 0.03};
-    const Eigen::Isometry3d still = Eigen::Isometry3d::Identity();
-    Eigen::Isometry3d shifted = still, turned = still;
-    shifted.translation() = Eigen::Vector3d(0.03, 0.0, 0.0);
-    turned.linear() = Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    EXPECT_FALSE(view_moved(still, shifted, config));
-    EXPECT_FALSE(view_moved(still, turned, config));
-    shifted.translation() = Eigen::Vector3d(0.0, 0.06, 0.0);
-    turned.linear() = Eigen::AngleAxisd(0.04, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    EXPECT_TRUE(view_moved(still, shifted, config));
-    EXPECT_TRUE(view_moved(still, turned, config));
-    EXPECT_TRUE(view_moved(shifted, still, config)) << "back again is a move too";
+TEST(WorldMarker, ViewMovedWhereASideOfTheBoxMovedBeyondStillPixels) {
+    const cv::Rect still(100, 80, 40, 40);
+    EXPECT_FALSE(view_moved(still, still + cv::Point(2, -2), 2.0));
+    EXPECT_FALSE(view_moved(still, cv::Rect(99, 81, 42, 39), 2.0));
+    EXPECT_TRUE(view_moved(still, still + cv::Point(3, 0), 2.0));
+    EXPECT_TRUE(view_moved(still, still + cv::Point(0, -3), 2.0));
+    EXPECT_TRUE(view_moved(still, cv::Rect(100, 80, 43, 40), 2.0)) << "nearer: the box grows";
+}
+
+// On noisy renders of one view the marker's box stays within still_pixels; 5 cm to the side it
+// does not (at 2 m, 13 pixels).
+TEST(WorldMarker, ImageNoiseIsNoMoveAndASmallMoveIs) {
+    const MarkerScene world;
+    WorldMarker marker({.id = 0, .marker_length = MarkerScene::world_marker_length}, PinholeCamera{});
+    const auto noisy = [&](double y, int seed) {
+        const cv::Mat image = world.view(world.robot(y));
+        cv::Mat noise(image.size(), CV_16SC3), noisy;
+        cv::RNG(seed).fill(noise, cv::RNG::NORMAL, 0, 4);
+        cv::add(image, noise, noisy, cv::noArray(), CV_8UC3);
+        return marker.locate(noisy);
+    };
+    const auto first = noisy(0.0, 1);
+    ASSERT_TRUE(first);
+    for (int seed = 2; seed < 8; ++seed) {
+        const auto again = noisy(0.0, seed);
+        ASSERT_TRUE(again);
+        EXPECT_FALSE(view_moved(first->box, again->box, WorldMarkerConfig{}.still_pixels)) << first->box << " " << again->box;
+    }
+    const auto moved = noisy(-0.05, 9);
+    ASSERT_TRUE(moved);
+    EXPECT_TRUE(view_moved(first->box, moved->box, WorldMarkerConfig{}.still_pixels)) << first->box << " " << moved->box;
 }
 
 class WorldMarkerRun : public ProgramFixture {
 protected:
-    // 40 frames while the camera slides 0.8 m along world −Y.
+    // 10 frames of a still camera, in which the bottom-up search finds the target (while the view
+    // moves, each frame's FOA is the most salient region again: the inhibition of return holds
+    // only while the view is still), then 40 while the camera slides 0.8 m along world −Y.
     void render_frames() const {
         const MarkerScene world;
         fs::create_directories(temp("frames"));
-        for (int i = 0; i < 40; ++i)
-            cv::imwrite((temp("frames") / cv::format("%03d.png", i)).string(), world.view(world.robot(0.4 - 0.02 * i)));
+        for (int i = 0; i < 50; ++i)
+            cv::imwrite((temp("frames") / cv::format("%03d.png", i)).string(),
+                        world.view(world.robot(0.4 - 0.02 * std::max(0, i - 10))));
     }
     // `saccade run` over the frames with the target task, with or without the world marker: the
     // target's estimates in the timeline.
@@ -113,12 +136,12 @@ protected:
 TEST_F(WorldMarkerRun, TracksTheTargetInTheMarkersFrameWhileTheCameraMoves) {
     render_frames();
     const auto in_marker_frame = estimates(true);
-    ASSERT_GE(in_marker_frame.size(), 20u) << "frames with a track";
+    ASSERT_GE(in_marker_frame.size(), 40u) << "frames with a track";
     const Eigen::Vector3d truth = MarkerScene().target_in_marker_frame();
     for (const Eigen::Vector3d& e : in_marker_frame) EXPECT_LT((e - truth).norm(), 0.05) << e.transpose();
 
     const auto in_camera_frame = estimates(false);
-    ASSERT_GE(in_camera_frame.size(), 20u);
+    ASSERT_GE(in_camera_frame.size(), 40u);
     const auto [lowest, highest] = std::ranges::minmax(in_camera_frame, {}, [](const Eigen::Vector3d& e) { return e.x(); });
     EXPECT_GT(highest.x() - lowest.x(), 0.4) << "the camera's frame moves with the camera";
 }

@@ -30,6 +30,11 @@ cv::Ptr<cv::aruco::Dictionary> aruco_dictionary(const std::string& name) {
     throw Error("unknown ArUco dictionary '" + name + "': one of " + allowed + " expected");
 }
 
+bool same_marker(const std::string& dictionary_a, int a, const std::string& dictionary_b, int b) {
+    const cv::Ptr<cv::aruco::Dictionary> da = aruco_dictionary(dictionary_a), db = aruco_dictionary(dictionary_b);
+    return da->markerSize == db->markerSize && cv::norm(da->bytesList.row(a), db->bytesList.row(b), cv::NORM_INF) == 0;
+}
+
 cv::Matx33d marker_position_covariance(const cv::Vec3d& p, double corner_sigma, const PinholeCamera& camera,
                                        double marker_length) {
     const double z = p[2], f = 0.5 * (camera.fx + camera.fy);

@@ -45,4 +45,8 @@ private:
 // The OpenCV dictionary of that name ("DICT_4X4_50", "DICT_6X6_250", …); throws Error if unknown.
 cv::Ptr<cv::aruco::Dictionary> aruco_dictionary(const std::string& name);
 
+// Whether marker a of one dictionary and marker b of another are one pattern: a dictionary can
+// begin another (DICT_4X4_50 is DICT_4X4_100's first 50). Both ids must be in their dictionaries.
+bool same_marker(const std::string& dictionary_a, int a, const std::string& dictionary_b, int b);
+
 }  // namespace saccade

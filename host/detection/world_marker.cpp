@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "detection/world_marker.hpp"
 
+#include <cstdlib>
+
 #include <opencv2/calib3d.hpp>
 
 namespace saccade {
@@ -9,7 +11,7 @@ namespace saccade {
 WorldMarker::WorldMarker(const WorldMarkerConfig& config, const PinholeCamera& camera)
     : config_(config), detector_({config.dictionary, config.marker_length, camera}) {}
 
-std::optional<Eigen::Isometry3d> WorldMarker::camera_pose(const cv::Mat& frame) {
+std::optional<WorldMarkerSighting> WorldMarker::locate(const cv::Mat& frame) {
     for (const Detection& d : detector_.detect(frame)) {
         if (d.identity != config_.id || !d.position || !d.rotation) continue;
         cv::Matx33d R;
@@ -20,15 +22,14 @@ std::optional<Eigen::Isometry3d> WorldMarker::camera_pose(const cv::Mat& frame) 
             for (int c = 0; c < 3; ++c) marker_to_camera.linear()(r, c) = R(r, c);
             marker_to_camera.translation()(r) = (*d.position)[r];
         }
-        return marker_to_camera.inverse();
+        return WorldMarkerSighting{marker_to_camera.inverse(), d.box};
     }
     return std::nullopt;
 }
 
-bool view_moved(const Eigen::Isometry3d& before, const Eigen::Isometry3d& after, const WorldMarkerConfig& config) {
-    const Eigen::Isometry3d change = before.inverse() * after;
-    return change.translation().norm() > config.still_translation ||
-           Eigen::AngleAxisd(change.linear()).angle() > config.still_rotation;
+bool view_moved(const cv::Rect& before, const cv::Rect& after, double still_pixels) {
+    return std::abs(after.x - before.x) > still_pixels || std::abs(after.y - before.y) > still_pixels ||
+           std::abs(after.br().x - before.br().x) > still_pixels || std::abs(after.br().y - before.br().y) > still_pixels;
 }
 
 }  // namespace saccade

@@ -17,26 +17,33 @@ struct WorldMarkerConfig {
     int id = 0;                              // the marker's id in the dictionary
     std::string dictionary = "DICT_4X4_50";
     double marker_length = 0.2;              // side of the black square, metres
-    // The camera counts as moved (FrameContext::view_moved) when its pose changes between two
-    // sightings by more than this many metres or radians. The defaults lie above the pose noise of
-    // a 0.2 m marker at 2 m with corners of 0.5 px σ (about 2 cm in depth, 0.01 rad).
-    double still_translation = 0.05;
-    double still_rotation = 0.03;
+    // The camera counts as moved (FrameContext::view_moved) where a side of the marker's box in
+    // the image moved by more than this many pixels since the view last counted as moved. The
+    // image, not the pose: the corners are found to a fraction of a pixel, while a single
+    // square's pose is weak in its orientation (the planar pose ambiguity), which the distance
+    // to the camera turns into a jitter of its position far larger than a small move.
+    double still_pixels = 2.0;
+};
+
+// Where the world marker is seen: the camera's pose in its frame (camera to task coordinates),
+// and its box in the image.
+struct WorldMarkerSighting {
+    Eigen::Isometry3d camera_pose;
+    cv::Rect box;
 };
 
 class WorldMarker {
 public:
     WorldMarker(const WorldMarkerConfig& config, const PinholeCamera& camera);  // throws Error for an unknown dictionary
-    // The camera's pose in the marker's frame (camera to task coordinates) in `frame`; none where
-    // the marker is not seen. The marker is searched in the whole frame.
-    std::optional<Eigen::Isometry3d> camera_pose(const cv::Mat& frame);
+    // The marker in `frame`, searched in the whole frame; none where it is not seen.
+    std::optional<WorldMarkerSighting> locate(const cv::Mat& frame);
 
 private:
     WorldMarkerConfig config_;
     ArucoDetector detector_;
 };
 
-// Whether the camera moved from `before` to `after` by more than the config's thresholds.
-bool view_moved(const Eigen::Isometry3d& before, const Eigen::Isometry3d& after, const WorldMarkerConfig& config);
+// Whether a side of the marker's box moved by more than still_pixels from `before` to `after`.
+bool view_moved(const cv::Rect& before, const cv::Rect& after, double still_pixels);
 
 }  // namespace saccade

@@ -3,4 +3,4 @@
 targets:
   - {name: sign, detector: aruco, identity: 1, marker_length: 0.2}
 camera: {fx: 525, fy: 525, cx: 319.5, cy: 239.5}
-world_marker: {id: 0, dictionary: DICT_4X4_50, marker_length: 0.4, still_translation: 0.05, still_rotation: 0.03}
+world_marker: {id: 0, dictionary: DICT_4X4_50, marker_length: 0.4, still_pixels: 2}
