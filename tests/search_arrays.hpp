@@ -3,6 +3,7 @@
 #pragma once
 // The search arrays of the literature (Treisman's, as Itti & Koch 2000 draw them): a 7 × 5 grid
 // of bars, one of which differs in colour, orientation or intensity, on black or on grey.
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -41,6 +42,15 @@ inline const std::vector<Stimulus> stimuli{
 struct SearchArray {
     cv::Mat image;
     cv::Point2f singleton;
+    std::vector<cv::Point2f> bars;  // every bar's centre, the singleton's too
+
+    // A fixation on the singleton: within 40 pixels of it (half the grid's spacing) and nearer to
+    // it than to any other bar (the jitter brings bars as close as 64 pixels).
+    bool on_singleton(cv::Point2f fixation) const {
+        const double to_singleton = cv::norm(fixation - singleton);
+        return to_singleton < 40.0 &&
+               std::ranges::all_of(bars, [&](cv::Point2f bar) { return bar == singleton || cv::norm(fixation - bar) > to_singleton; });
+    }
 };
 
 inline void draw_bar(cv::Mat& image, cv::Point2f centre, const Bar& bar) {
@@ -63,6 +73,7 @@ inline SearchArray make_array(const Stimulus& stimulus, unsigned seed) {
             const cv::Point2f centre(80 + 80 * gx + jitter(random), 80 + 80 * gy + jitter(random));
             const bool is_target = cv::Point(gx, gy) == target;
             draw_bar(array.image, centre, is_target ? stimulus.singleton : stimulus.distractor);
+            array.bars.push_back(centre);
             if (is_target) array.singleton = centre;
         }
     return array;

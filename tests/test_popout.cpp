@@ -22,8 +22,8 @@ using namespace test;
 
 constexpr unsigned arrays_per_stimulus = 10;
 
-// Every stimulus's arrays: the first fixation within 40 pixels (half the grid's spacing) of the
-// singleton in at least 95 % of them in all, and in most of each stimulus's.
+// Every stimulus's arrays: the first fixation on the singleton (SearchArray::on_singleton) in at
+// least 95 % of them in all, and in most of each stimulus's.
 void expect_pop_out(Backend backend) {
     Pipeline pipeline(Config{}, backend);
     unsigned hits = 0, arrays = 0;
@@ -36,7 +36,7 @@ void expect_pop_out(Backend backend) {
             const Maps& maps = pipeline.process(array.image);
             const auto fixations = attend(maps, maps.saliency, 1);
             ASSERT_EQ(fixations.size(), 1u);
-            const bool hit = cv::norm(fixations[0].position - array.singleton) < 40.0;
+            const bool hit = array.on_singleton(fixations[0].position);
             stimulus_hits += hit;
             if (!hit)
                 misses += "\n" + stimulus.name + ", seed " + std::to_string(seed) + ": attended (" +
@@ -67,8 +67,7 @@ void expect_goncalves_pop_out(Backend backend) {
             FoveaAttention attention(config.goncalves);
             bool hit = false;
             for (int shift = 0; shift < 5 && !hit; ++shift)
-                hit = cv::norm(attention.attend(pipeline.process(array.image, attention.inputs(weights)).fovea).position -
-                               array.singleton) < 40.0;
+                hit = array.on_singleton(attention.attend(pipeline.process(array.image, attention.inputs(weights)).fovea).position);
             hits += hit;
             if (!hit) misses += "\n" + stimulus.name + ", seed " + std::to_string(seed);
         }
