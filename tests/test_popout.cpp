@@ -5,6 +5,7 @@
 // intensity, on black and on grey, the singleton at a random place of the array. The first
 // attended location falls on the singleton, on both backends. The goncalves model, which has no
 // colour or orientation features, fixates the odd intensity within its first 5 shifts.
+#include <iostream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,7 @@ void expect_goncalves_pop_out(Backend backend) {
     }
     ASSERT_EQ(arrays, 2 * arrays_per_stimulus) << "bright among dim, on black and on grey";
     EXPECT_GE(hits, arrays * 95 / 100) << hits << " of " << arrays << " arrays" << misses;
+    std::cout << "the bright bar fixated within 5 shifts in " << hits << " of " << arrays << " arrays\n";
 }
 
 TEST(PopOut, CanonicalSingletonsOnTheCpu) { expect_pop_out(Backend::cpu); }
