@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 
 namespace saccade {
 
@@ -17,11 +18,13 @@ std::optional<WorldMarkerSighting> WorldMarker::locate(const cv::Mat& frame) {
         cv::Matx33d R;
         cv::Rodrigues(*d.rotation, R);
         // The marker's pose in the camera (marker to camera coordinates), inverted.
+        Eigen::Matrix3d rotation;
+        Eigen::Vector3d translation;
+        cv::cv2eigen(R, rotation);
+        cv::cv2eigen(cv::Matx31d(*d.position), translation);
         Eigen::Isometry3d marker_to_camera = Eigen::Isometry3d::Identity();
-        for (int r = 0; r < 3; ++r) {
-            for (int c = 0; c < 3; ++c) marker_to_camera.linear()(r, c) = R(r, c);
-            marker_to_camera.translation()(r) = (*d.position)[r];
-        }
+        marker_to_camera.linear() = rotation;
+        marker_to_camera.translation() = translation;
         return WorldMarkerSighting{marker_to_camera.inverse(), d.box};
     }
     return std::nullopt;
