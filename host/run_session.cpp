@@ -60,7 +60,7 @@ private:
             locate_camera(frame, context);
             const Decision decision = controller_.step(frame, context);
             notice_.show(controller_.pipeline_notice());
-            FrameRecord record = to_record(decision, i, controller_);
+            FrameRecord record = to_record(decision, context, i, controller_);
             record.ms = decision.ms;
             record.ms["decode"] = decode_ms;
             note_progress(decision, context);

@@ -18,13 +18,14 @@ TEST(FrameRecord, JsonHasEveryKeyInOrderWithNullsForWhatIsMissing) {
     record.detections.push_back({3, {12, 22, 8, 9}});
     record.uncertainty_bits = std::numeric_limits<double>::infinity();
     record.estimate = {1.5, -2.0, 0.25};
+    record.view_moved = true;
     record.transitions = {{"bt", "face"}};
     record.ms = {{"maps", 4.5}};
     const auto json = to_json(record);
     std::vector<std::string> keys;
     for (const auto& [key, value] : json.items()) keys.push_back(key);
     EXPECT_EQ(keys, (std::vector<std::string>{"frame", "mode", "state", "foa", "target", "detections", "uncertainty_bits",
-                                              "estimate", "transitions", "ms"}));
+                                              "estimate", "view_moved", "transitions", "ms"}));
     EXPECT_EQ(json["mode"], "searching");
     EXPECT_EQ(json["state"], "TD_s");
     EXPECT_EQ(json["foa"]["w"], 30);
@@ -32,9 +33,11 @@ TEST(FrameRecord, JsonHasEveryKeyInOrderWithNullsForWhatIsMissing) {
     EXPECT_TRUE(json["uncertainty_bits"].is_null()) << "JSON has no infinity";
     EXPECT_EQ(json["ms"]["maps"], 4.5);
     EXPECT_EQ(json["estimate"], nlohmann::ordered_json({1.5, -2.0, 0.25}));
+    EXPECT_EQ(json["view_moved"], true);
     const auto bare = to_json(FrameRecord{});
     EXPECT_TRUE(bare["foa"].is_null());
     EXPECT_TRUE(bare["estimate"].is_null()) << "no track";
+    EXPECT_EQ(bare["view_moved"], false);
     EXPECT_TRUE(bare["target"].is_null());
     EXPECT_EQ(bare["mode"], "exploring");
 }

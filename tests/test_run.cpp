@@ -41,7 +41,7 @@ TEST_F(RunTest, FindsTheFaceInMegamindAndEveryStateChangeHasItsTransition) {
     std::string state = "BU_s";  // a task starts in the searching mode
     bool found = false;
     for (const json& line : lines) {
-        for (const char* key : {"frame", "mode", "state", "foa", "target", "detections", "uncertainty_bits", "estimate", "transitions", "ms"})
+        for (const char* key : {"frame", "mode", "state", "foa", "target", "detections", "uncertainty_bits", "estimate", "view_moved", "transitions", "ms"})
             ASSERT_TRUE(line.contains(key)) << key;
         for (const auto& name : line["transitions"]) {
             const auto& [from, to] = transition_states.at(name.get<std::string>());

@@ -114,8 +114,8 @@ protected:
                         world.view(world.robot(0.4 - 0.02 * std::max(0, i - 10))));
     }
     // `saccade run` over the frames with the target task, with or without the world marker: the
-    // target's estimates in the timeline.
-    std::vector<Eigen::Vector3d> estimates(bool with_world_marker) const {
+    // timeline.
+    std::vector<json> timeline(bool with_world_marker) const {
         const fs::path task = temp("task.yaml"), folder = temp(with_world_marker ? "with" : "without");
         std::ofstream(task) << "targets:\n  - {name: target, detector: aruco, identity: 1, marker_length: 0.2}\n"
                                "camera: {fx: 525, fy: 525, cx: 319.5, cy: 239.5}\n"
@@ -124,26 +124,43 @@ protected:
         const ProgramResult result =
             run("run --quiet --input " + quoted(temp("frames")) + " --task " + quoted(task) + " --out " + quoted(folder));
         EXPECT_EQ(result.status, 0) << result.err;
+        return json_lines(read_text(folder / "timeline.jsonl"));
+    }
+    // The target's estimates.
+    static std::vector<Eigen::Vector3d> estimates(const std::vector<json>& lines) {
         std::vector<Eigen::Vector3d> found;
-        for (const json& line : json_lines(read_text(folder / "timeline.jsonl")))
+        for (const json& line : lines)
             if (!line["estimate"].is_null()) found.emplace_back(line["estimate"][0], line["estimate"][1], line["estimate"][2]);
         return found;
+    }
+    // The frames in [first, end) that the timeline says the view moved in.
+    static long moved_frames(const std::vector<json>& lines, std::size_t first, std::size_t end) {
+        return std::count_if(lines.begin() + static_cast<long>(first), lines.begin() + static_cast<long>(end),
+                             [](const json& line) { return line["view_moved"].get<bool>(); });
     }
 };
 
 // The target stands still; the camera moves. In the world marker's frame its estimate stays where
-// it is (within 5 cm while the camera slides 0.8 m); in the camera's it slides with the camera.
+// it is (within 5 cm while the camera slides 0.8 m), and the view counts as moved while it slides;
+// in the camera's frame the estimate slides with the camera, and the view never counts as moved.
 TEST_F(WorldMarkerRun, TracksTheTargetInTheMarkersFrameWhileTheCameraMoves) {
     render_frames();
-    const auto in_marker_frame = estimates(true);
+    const std::vector<json> with = timeline(true);
+    ASSERT_EQ(with.size(), 50u);
+    const auto in_marker_frame = estimates(with);
     ASSERT_GE(in_marker_frame.size(), 40u) << "frames with a track";
     const Eigen::Vector3d truth = MarkerScene().target_in_marker_frame();
     for (const Eigen::Vector3d& e : in_marker_frame) EXPECT_LT((e - truth).norm(), 0.05) << e.transpose();
+    // The marker's box moves about 5 pixels a frame while the camera slides.
+    EXPECT_EQ(moved_frames(with, 0, 11), 0) << "the still frames";
+    EXPECT_GE(moved_frames(with, 11, 50), 35) << "of the 39 frames while the camera slides";
 
-    const auto in_camera_frame = estimates(false);
+    const std::vector<json> without = timeline(false);
+    const auto in_camera_frame = estimates(without);
     ASSERT_GE(in_camera_frame.size(), 40u);
     const auto [lowest, highest] = std::ranges::minmax(in_camera_frame, {}, [](const Eigen::Vector3d& e) { return e.x(); });
     EXPECT_GT(highest.x() - lowest.x(), 0.4) << "the camera's frame moves with the camera";
+    EXPECT_EQ(moved_frames(without, 0, without.size()), 0) << "without a pose the camera counts as still";
 }
 
 }  // namespace

@@ -31,12 +31,14 @@ nlohmann::ordered_json to_json(const FrameRecord& record) {
             {"detections", detections},
             {"uncertainty_bits", bits},
             {"estimate", record.estimate.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(record.estimate)},
+            {"view_moved", record.view_moved},
             {"transitions", names},
             {"ms", record.ms}};
 }
 
-FrameRecord to_record(const Decision& d, long frame, const AttentionController& controller) {
+FrameRecord to_record(const Decision& d, const FrameContext& context, long frame, const AttentionController& controller) {
     FrameRecord r{.frame = frame, .state = d.state, .foa = d.foa};
+    r.view_moved = context.view_moved;
     if (const auto target = controller.machine().target()) r.target = controller.task()[*target].name;
     if (d.detection) r.detections.push_back({d.detection->identity, d.detection->box});
     if (!std::isnan(d.uncertainty_bits)) r.uncertainty_bits = d.uncertainty_bits;

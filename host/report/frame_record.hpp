@@ -27,6 +27,7 @@ struct FrameRecord {
     std::vector<DetectionRecord> detections;
     std::optional<double> uncertainty_bits;     // none without a detection of the target
     std::vector<double> estimate;               // Decision::estimate; empty without a track
+    bool view_moved = false;                    // FrameContext::view_moved: LS reset, the FOA from S
     struct Fired {
         std::string name;                   // bt, tt, …
         std::optional<std::string> target;  // the target it concerns
@@ -36,13 +37,14 @@ struct FrameRecord {
 };
 
 // {"frame", "mode", "state", "foa": {"x","y","w","h"} or null, "target", "detections",
-//  "uncertainty_bits", "estimate": [...] or null, "transitions", "ms": {stage: ms}}; an uncertainty that is not finite is
+//  "uncertainty_bits", "estimate": [...] or null, "view_moved", "transitions", "ms": {stage: ms}}; an uncertainty that is not finite is
 // written as null, as JSON has no infinity.
 nlohmann::ordered_json to_json(const FrameRecord& record);
 
 class AttentionController;
 struct Decision;
-// The record of what the controller decided at `frame`, with the targets' names.
-FrameRecord to_record(const Decision& decision, long frame, const AttentionController& controller);
+// The record of what the controller decided at `frame` with `context`, with the targets' names.
+struct FrameContext;
+FrameRecord to_record(const Decision& decision, const FrameContext& context, long frame, const AttentionController& controller);
 
 }  // namespace saccade

@@ -127,9 +127,9 @@ bool Experiment::step() {
     std::normal_distribution<double> localisation(0.0, config_.localisation_noise);
     Eigen::Isometry3d told_pose = camera_to_world(robot_.camera());
     told_pose.translation() += Eigen::Vector3d(localisation(noise_random_), localisation(noise_random_), 0.0);
-    const Decision decision =
-        controller_.step(frame_, maps, {.view_moved = moved_, .operation_done = operation_done, .camera_pose = told_pose});
-    record_ = to_record(decision, frame_index_, controller_);
+    const FrameContext context{.view_moved = moved_, .operation_done = operation_done, .camera_pose = told_pose};
+    const Decision decision = controller_.step(frame_, maps, context);
+    record_ = to_record(decision, context, frame_index_, controller_);
     record_.ms = decision.ms;  // "host", as the controller measured it
     record_.ms["render"] = milliseconds(started, rendered);
     record_.ms["maps"] = milliseconds(rendered, maps_done);
