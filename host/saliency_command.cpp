@@ -126,9 +126,10 @@ auto read_right(const std::string& right, const Read& read) {
 // A video's or a camera's frames, with those of its right video in step where it has one.
 class StereoVideo {
 public:
-    StereoVideo(const std::string& input, const std::string& right) : camera_(camera_index(input).has_value()) {
-        if (camera_) {
-            left_ = open_camera(*camera_index(input));
+    StereoVideo(const std::string& input, const std::string& right) {
+        if (const auto index = camera_index(input)) {
+            camera_ = true;
+            left_ = open_camera(*index);
         } else {
             left_ = open_video(input);
             if (!left_.isOpened()) throw Error("neither an image (by its extension) nor a video that OpenCV can open");
@@ -150,7 +151,7 @@ public:
     }
 
 private:
-    bool camera_;
+    bool camera_ = false;
     cv::VideoCapture left_, right_;
 };
 

@@ -128,17 +128,13 @@ int max_sum(const cv::Mat& bgr) {
     return best.load();
 }
 
-// The hue threshold: relative to the brightest pixel of the frame, max(I).
-float hue_threshold(const cv::Mat& bgr, const ChannelsConfig& config) {
-    return config.intensity_threshold * static_cast<float>(max_sum(bgr)) / (3.0f * 255.0f);
-}
-
 }  // namespace
 
 void channels(const cv::Mat& bgr, const ChannelsConfig& config, cv::Mat& irgby) {
     CV_Assert(bgr.type() == CV_8UC3);
     irgby.create(bgr.size(), CV_32FC3);
-    const float threshold = hue_threshold(bgr, config);
+    // max(I) first: the hue threshold is relative to the brightest pixel of the frame.
+    const float threshold = config.intensity_threshold * static_cast<float>(max_sum(bgr)) / (3.0f * 255.0f);
     // A few stripes per thread rather than one per row: the rows are short work.
     cv::parallel_for_(
         cv::Range(0, bgr.rows),
