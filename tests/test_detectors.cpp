@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iterator>
 #include <fstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +107,26 @@ TEST(CascadeDetector, SearchesTheWholeImagesWindowsInARegion) {
     ASSERT_GE(inside, 80u) << "windows inside the regions";
     EXPECT_EQ(found, inside);
     EXPECT_EQ(extra, 0u) << "windows the whole image's search does not have";
+}
+
+// OpenCV's cascade collects windows from parallel stripes, so their order varies from run to run;
+// the detector's does not: surest first, then top to bottom and left to right.
+TEST(CascadeDetector, GivesItsDetectionsSurestFirstInTheSameOrderEveryTime) {
+    for (int min_neighbors : {0, 2}) {
+        CascadeDetector detector({.cascade = "/usr/share/opencv4/haarcascades/haarcascade_fullbody.xml", .min_neighbors = min_neighbors});
+        cv::VideoCapture video(test::data_file("vtest.avi").string());
+        cv::Mat frame;
+        ASSERT_TRUE(video.read(frame));
+        const std::vector<Detection> first = detector.detect(frame);
+        ASSERT_GE(first.size(), 2u) << "min_neighbors " << min_neighbors;
+        const auto key = [](const Detection& d) { return std::make_tuple(-d.score, d.box.y, d.box.x, d.box.height, d.box.width); };
+        EXPECT_TRUE(std::ranges::is_sorted(first, {}, key)) << "min_neighbors " << min_neighbors;
+        for (int run = 0; run < 5; ++run) {
+            const std::vector<Detection> again = detector.detect(frame);
+            ASSERT_EQ(again.size(), first.size());
+            for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(again[i].box, first[i].box) << "run " << run << ", detection " << i;
+        }
+    }
 }
 
 TEST(CascadeDetector, SearchesOnlyTheRegion) {

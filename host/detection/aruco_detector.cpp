@@ -76,6 +76,7 @@ std::vector<Detection> ArucoDetector::detect(const cv::Mat& image, cv::Rect regi
         detections.back().position_covariance =
             marker_position_covariance(translations[i], config_.corner_sigma, *config_.camera, config_.marker_length);
     }
+    sort_surest_first(detections);
     return detections;
 }
 

@@ -86,6 +86,7 @@ std::vector<Detection> CascadeDetector::detect(const cv::Mat& image, cv::Rect re
     std::vector<Detection> detections;
     for (std::size_t i = 0; i < boxes.size(); ++i)
         detections.push_back({config_.identity, boxes[i], static_cast<double>(neighbours[i]), std::nullopt});
+    sort_surest_first(detections);
     return detections;
 }
 

@@ -2,9 +2,17 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "detection/detector.hpp"
 
+#include <algorithm>
+#include <tuple>
+
 #include <opencv2/imgproc.hpp>
 
 namespace saccade {
+
+void sort_surest_first(std::vector<Detection>& detections) {
+    const auto key = [](const Detection& d) { return std::make_tuple(-d.score, d.box.y, d.box.x, d.box.height, d.box.width); };
+    std::sort(detections.begin(), detections.end(), [&](const Detection& a, const Detection& b) { return key(a) < key(b); });
+}
 
 cv::Rect clip_to_image(const cv::Mat& image, cv::Rect region) { return region & cv::Rect(0, 0, image.cols, image.rows); }
 

@@ -26,10 +26,15 @@ class Detector {
 public:
     virtual ~Detector() = default;
     // Searches `region` (clipped to the image) of a BGR or grey image; boxes come back in image
-    // coordinates. An empty region gives no detections.
+    // coordinates, surest first (sort_surest_first). An empty region gives no detections.
     virtual std::vector<Detection> detect(const cv::Mat& image, cv::Rect region) = 0;
     std::vector<Detection> detect(const cv::Mat& image) { return detect(image, {0, 0, image.cols, image.rows}); }
 };
+
+// Orders detections by score, largest first, and equal scores by their boxes (top to bottom, left
+// to right, then size): the order does not depend on the order in which a detector's threads
+// found them (OpenCV's cascade collects its windows from parallel stripes).
+void sort_surest_first(std::vector<Detection>& detections);
 
 // The region as a grey crop for the detectors, and the region actually used (clipped).
 cv::Rect clip_to_image(const cv::Mat& image, cv::Rect region);
