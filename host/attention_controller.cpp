@@ -130,7 +130,6 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
 
     Decision decision;
     decision.frame = machine_.frame();
-    std::optional<Detection> next_target;  // the task's next target, in the current one's window
     const State state = machine_.state();
     if (state == State::BU_e || state == State::BU_s) {
         if (const auto region = selector_.next(attention_map(maps, config_.foa, context.view_moved), frame.size()))
@@ -140,9 +139,11 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     } else {
         const std::size_t target = *machine_.target();
         decision.foa = top_down_foa(*last_box_, frame.size(), config_.foa);
-        decision.detection = detect(target, frame, *decision.foa);
-        if (state == State::TD_o && context.operation_done && target + 1 < task_.size())
-            next_target = detect(target + 1, frame, *decision.foa);
+        if (!context.looking_beside) decision.detection = detect(target, frame, *decision.foa);
+        // The next target may be in the window at the operation's end, or come into it while the
+        // robot looks beside the target (as the paper's robot turned its head after its first sign).
+        if (state == State::TD_o && (context.operation_done || context.looking_beside) && target + 1 < task_.size())
+            decision.next_detection = detect(target + 1, frame, *decision.foa);
     }
 
     if (decision.detection) {
@@ -152,7 +153,7 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
     } else {
         tracker_.coast();
     }
-    input.next_target_visible = next_target.has_value();
+    input.next_target_visible = decision.next_detection.has_value();
 
     decision.transitions = machine_.step(input);
     for (const TransitionEvent& event : decision.transitions) {
@@ -162,8 +163,12 @@ Decision AttentionController::step(const cv::Mat& frame, const Maps& maps, const
             tracker_.reset();
             last_box_.reset();
         }
-        // The hand-over (t2 then bt in one frame): the next target's track starts from this view.
-        if (event.name == Transition::bt && next_target) track(*next_target, context.camera_pose);
+        // The hand-over (t2 then bt in one frame): the next target, now the current one, starts
+        // its track from this view.
+        if (event.name == Transition::bt && decision.next_detection) {
+            decision.detection = decision.next_detection;
+            decision.uncertainty_bits = track(*decision.detection, context.camera_pose);
+        }
     }
     selector_.decay();
     decision.state = machine_.state();

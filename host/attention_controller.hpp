@@ -39,6 +39,10 @@ struct FrameContext {
     // a caller that brings its own maps resets its pipeline likewise.
     bool view_moved = false;
     bool operation_done = false;  // TD_o: the operation on the current target is finished
+    // TD_o, before operation_done: the robot has turned the camera away from the target on
+    // purpose, to look beside it for the task's next target. The window stays where the target
+    // was, the current target is not looked for, and the next one is (Decision::next_detection).
+    bool looking_beside = false;
     std::optional<std::vector<TaskTarget>> new_task;  // a task arrives (accepted in BU_e)
     // The camera's pose in the robot's task frame (camera to task coordinates) when this frame
     // was taken. With it a 3-D detection is tracked in the task frame, so that the robot's own
@@ -54,6 +58,9 @@ struct Decision {
     Mode mode() const { return mode_of(state); }
     std::optional<cv::Rect> foa;             // the region attended, input pixels
     std::optional<Detection> detection;      // the current target found in the FOA
+    // TD_o: the task's next target found in the current one's window, looked for while the robot
+    // looks beside the target and at the operation's end.
+    std::optional<Detection> next_detection;
     // The observation uncertainty of that detection, bits (the first of a track: the KL from the
     // tracker's stated prior); NaN without a detection.
     double uncertainty_bits = std::numeric_limits<double>::quiet_NaN();

@@ -3,6 +3,7 @@
 // The main paper's experiments in the simulated world: experiment 2's transitions, every target
 // reached in order, t1 only under the threshold, the loss in operation, the
 // uncertainty's rise and fall, mostly top-down frames, and the same timeline for the same seed.
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -84,26 +85,42 @@ void expect_the_uncertainty_curve_of_fig_8(const ExperimentRun& run) {
 // The paper's experiment 2 (its Figs. 7 and 8): each sign found (bt), certain (t1), operated on
 // and done (t2), one after another; the second is lost while the robot approaches it (the
 // person stands in front of it) for more than L frames, so t2 fires in TD_o, the search resumes
-// bottom-up where the sign was, and it is found again. The run ends with the task (b1). The
-// paper's sequence also hands over from the first sign's operation to the second's observation
-// (t2 bt in one frame); this world's signs are too far apart for that, so a search comes between.
-TEST(Experiment, TwoVisitsTheThreeSignsInOrderLosingTheSecondInOperation) {
+// bottom-up where the sign was, and it is found again. The run ends with the task (b1). As in
+// the paper's frame 45, the first sign's operation hands over to the second's observation: the
+// robot looks beside the first sign and the second comes into its window (t2 bt in one frame,
+// no bottom-up frame between).
+TEST(Experiment, TwoVisitsTheThreeSignsInOrderHandingOverAndLosingTheSecondInOperation) {
     const ExperimentRun run = run_experiment(2);
     EXPECT_EQ(run.reached, (std::vector<std::string>{"sign 1", "sign 2", "sign 3"}));
     const std::vector<std::string> expected{"bt sign 1", "t1 sign 1", "t2 sign 1", "bt sign 2", "t1 sign 2", "t2 sign 2",
                                             "bt sign 2", "t1 sign 2", "t2 sign 2", "bt sign 3", "t1 sign 3", "t2 sign 3",
                                             "b1 sign 3"};
     EXPECT_EQ(state_changes(run), expected);
+    const auto hand_over = std::find_if(run.records.begin(), run.records.end(), [](const FrameRecord& r) {
+        return r.transitions.size() == 2 && r.transitions[0].name == "t2" && r.transitions[1].name == "bt";
+    });
+    ASSERT_NE(hand_over, run.records.end()) << "no hand-over";
+    EXPECT_EQ(hand_over->transitions[0].target, "sign 1");
+    EXPECT_EQ(hand_over->transitions[1].target, "sign 2");
+    EXPECT_EQ(hand_over->state, State::TD_s);
+    EXPECT_EQ(hand_over[-1].state, State::TD_o) << "straight from the first sign's operation";
     // The loss: L frames in TD_o without a detection of sign 2, then t2 from TD_o.
     const int L = HostConfig{}.switching.L;
     int top_down = 0, tt = 0;
     bool lost_in_operation = false;
+    // A t2 is a loss where its target is found again (bt) later; else it was done.
+    const auto found_later = [&](std::size_t after, const std::optional<std::string>& target) {
+        return std::any_of(run.records.begin() + after + 1, run.records.end(), [&](const FrameRecord& later) {
+            return std::any_of(later.transitions.begin(), later.transitions.end(),
+                               [&](const auto& t) { return t.name == "bt" && t.target == target; });
+        });
+    };
     for (std::size_t i = 0; i < run.records.size(); ++i) {
         const FrameRecord& r = run.records[i];
         top_down += r.state == State::TD_s || r.state == State::TD_o;
         for (const auto& t : r.transitions) {
             tt += t.name == "tt";
-            if (t.name != "t2" || r.uncertainty_bits.has_value()) continue;  // a t2 when done has its detection
+            if (t.name != "t2" || !found_later(i, t.target)) continue;
             ASSERT_EQ(t.target, "sign 2");
             ASSERT_GT(i, static_cast<std::size_t>(L));
             lost_in_operation = true;

@@ -192,6 +192,36 @@ TEST(HostController, HandsOverToTheNextTargetSeenInTheWindow) {
     EXPECT_TRUE(std::isfinite(d.uncertainty_bits));
 }
 
+// The paper's frame 45: after the operation the robot looks beside its target. The window stays
+// where the target was, the current target is not looked for, and the next one that comes into
+// the window is handed over to at the operation's end.
+TEST(HostController, KeepsTheWindowWhileLookingBesideAndHandsOverToWhatComesIntoIt) {
+    AttentionController controller(HostConfig{}, {marker(7), marker(3)});
+    const cv::Mat frame = scene({{7, at_7}}), beside = scene({{7, at_7 - cv::Point(200, 0)}, {3, at_7}});
+    const Maps maps = maps_with_peaks({{centre_7, 1.0f}});
+    EXPECT_EQ(names(controller.step(frame, maps).transitions), "bt");
+    Decision d;
+    for (int i = 0; i < 60 && controller.machine().state() == State::TD_s; ++i) d = controller.step(frame, maps);
+    ASSERT_EQ(controller.machine().state(), State::TD_o);
+    const cv::Rect window = *d.foa;
+    // The head starts to turn: marker 7 is still in its window, but not looked for.
+    d = controller.step(frame, maps, {.view_moved = true, .looking_beside = true});
+    EXPECT_EQ(*d.foa, window);
+    EXPECT_FALSE(d.detection) << "the target is not looked for while the robot looks beside it";
+    EXPECT_FALSE(d.next_detection);
+    EXPECT_TRUE(d.transitions.empty());
+    // Marker 7 has moved on; marker 3 comes to where it was. The window has not followed.
+    d = controller.step(beside, maps, {.view_moved = true, .looking_beside = true});
+    EXPECT_EQ(*d.foa, window);
+    ASSERT_TRUE(d.next_detection) << "marker 3 came into the window";
+    EXPECT_EQ(d.next_detection->identity, 3);
+    EXPECT_EQ(d.state, State::TD_o) << "the operation is not done yet";
+    d = controller.step(beside, maps, {.operation_done = true});
+    ASSERT_EQ(names(d.transitions), "t2 bt");
+    EXPECT_EQ(d.transitions[1].target, 1u);
+    EXPECT_TRUE(d.estimate) << "marker 3's track has begun";
+}
+
 TEST(HostController, TracksIn3dWhereTheDetectorGivesDepth) {
     AttentionController controller(HostConfig{}, {marker(7, PinholeCamera{500, 500, 320, 240})});
     const cv::Mat frame = scene({{7, at_7}});

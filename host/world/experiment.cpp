@@ -123,11 +123,14 @@ bool Experiment::step() {
     maps.surprise = inhibit_inspected(maps.surprise);
     maps.saliency = inhibit_inspected(maps.saliency);
     const auto maps_done = std::chrono::steady_clock::now();
-    const bool operation_done = operating_ && !base_.busy();
+    const bool operation_done = operation_ == Operation::done;
     std::normal_distribution<double> localisation(0.0, config_.localisation_noise);
     Eigen::Isometry3d told_pose = camera_to_world(robot_.camera());
     told_pose.translation() += Eigen::Vector3d(localisation(noise_random_), localisation(noise_random_), 0.0);
-    const FrameContext context{.view_moved = moved_, .operation_done = operation_done, .camera_pose = told_pose};
+    const FrameContext context{.view_moved = moved_,
+                               .operation_done = operation_done,
+                               .looking_beside = operation_ == Operation::looking,
+                               .camera_pose = told_pose};
     const Decision decision = controller_.step(frame_, maps, context);
     record_ = to_record(decision, context, frame_index_, controller_);
     record_.ms = decision.ms;  // "host", as the controller measured it
@@ -135,7 +138,7 @@ bool Experiment::step() {
     record_.ms["maps"] = milliseconds(rendered, maps_done);
 
     if (decision.estimate) last_estimate_ = glm::dvec3((*decision.estimate)[0], (*decision.estimate)[1], (*decision.estimate)[2]);
-    react(decision, operation_done);
+    react(decision, operation_done, maps.saliency);
     const bool head_moved = head_.step(robot_, 1 / config_.fps, config_.limits);
     const bool base_moved = base_.step(robot_, 1 / config_.fps, config_.limits);
     moved_ = head_moved || base_moved;
@@ -147,14 +150,14 @@ bool Experiment::step() {
     return frame_index_ < config_.max_frames && !over;
 }
 
-void Experiment::react(const Decision& decision, bool operation_done) {
+void Experiment::react(const Decision& decision, bool operation_done, const cv::Mat& saliency) {
     for (const TransitionEvent& e : decision.transitions) {
         // A target lost (t2 in operation, tb in observation): the search looks first where it was.
         if ((e.name == Transition::t2 && !operation_done) || e.name == Transition::tb) lost_ = Lost{last_estimate_, frame_index_};
         if (e.name == Transition::bt) lost_.reset();
         if (e.name == Transition::t2) {
             if (operation_done) reached_.push_back(controller_.task()[e.target].name);
-            operating_ = false;
+            operation_ = Operation::none;
             base_.stop();  // an approach whose target was lost ends here
             inspected_.clear();
             fruitless_ = 0;  // experiment 2: the search for the next sign starts from this view
@@ -169,8 +172,17 @@ void Experiment::react(const Decision& decision, bool operation_done) {
         case State::BU_s: search(decision); break;
         case State::TD_s: break;
         case State::TD_o:
-            if (!decision.detection) break;
-            if (!operating_) approach(*decision.detection);
+            // The look ends where the head has stopped, after L frames at most (so that the target
+            // is not taken for lost), or holds still where the next target came into the window:
+            // the operation is done, and the next frame hands over.
+            if (operation_ == Operation::looking &&
+                (decision.next_detection || !moved_ || ++looked_ >= config_.host.switching.L)) {
+                head_.stop();
+                operation_ = Operation::done;
+            }
+            if (operation_ == Operation::approaching && !base_.busy()) look_beside(*decision.foa, saliency);
+            if (!decision.detection || operation_ == Operation::looking || operation_ == Operation::done) break;
+            if (operation_ == Operation::none) approach(*decision.detection);
             if (config_.experiment == 2 && !occlusion_scripted_ && record_.target == "sign 2") occlude(*decision.detection);
             // The head follows the sign, slowly enough that it stays in the top-down window.
             head_.follow(head_angles_towards((decision.detection->box.tl() + decision.detection->box.br()) * 0.5).first,
@@ -196,16 +208,17 @@ void Experiment::occlude(const Detection& detection) {
 
 // BU_s: the detector looked in the FOA and found nothing: remember the direction, and after a
 // few such FOAs (or with nothing salient left) turn the head towards the FOA. For a while after
-// a loss the head keeps looking where the target was (its track's last estimate in the world):
-// the target is most likely still there, behind whatever hid it.
+// a loss the head keeps looking where the target was (its track's last estimate in the world),
+// and remembers none of the FOAs there: the target is most likely still there, behind whatever
+// hid it, and the FOAs come back to it once it is seen again.
 void Experiment::search(const Decision& decision) {
     if (decision.detection || moved_) return;
-    if (decision.foa) inspected_here(*decision.foa);
     if (lost_ && frame_index_ - lost_->frame <= look_back_frames) {
         const auto [pan, tilt] = head_angles_along(lost_->where - robot_.camera().centre);
         head_.look_at(std::remainder(pan, 2 * pi), tilt);
         return;
     }
+    if (decision.foa) inspected_here(*decision.foa);
     if (++fruitless_ < fruitless_limit && decision.foa) return;
     fruitless_ = 0;
     turn_towards(decision.foa);
@@ -231,7 +244,29 @@ void Experiment::approach(const Detection& detection) {
     const double turn = std::remainder(bearing - robot_.heading, 2 * pi);
     base_.turn(turn);
     base_.drive(std::max(0.0, std::hypot(sign.x - robot_.x, sign.y - robot_.y) - config_.approach_distance));
-    operating_ = true;
+    operation_ = Operation::approaching;
+}
+
+// TD_o, at the target: where the task has a next target, the head turns so that the most salient
+// direction in view outside the target's window comes into that window, as the paper's robot
+// "turned its head ... to the right side" after reaching its first sign and found the second in
+// the first one's window. The window stays where the target was in the image (looking_beside),
+// and the next target's detector runs in it.
+void Experiment::look_beside(const cv::Rect& window, const cv::Mat& saliency) {
+    if (*controller_.machine().target() + 1 == controller_.task().size()) {
+        operation_ = Operation::done;
+        return;
+    }
+    cv::Mat outside = saliency.clone();
+    const double scale = static_cast<double>(saliency.cols) / camera_.size.width;
+    outside(cv::Rect(cv::Point(window.tl() * scale), cv::Point(window.br() * scale)) & cv::Rect({}, saliency.size())).setTo(0);
+    cv::Point peak;
+    cv::minMaxLoc(outside, nullptr, nullptr, nullptr, &peak);
+    const double turn = head_angles_towards((cv::Point2d(peak) + cv::Point2d(0.5, 0.5)) / scale).first -
+                        head_angles_towards((window.tl() + window.br()) * 0.5).first;
+    head_.look_at(std::clamp(robot_.pan + turn, -pan_limit, pan_limit), robot_.tilt);
+    operation_ = Operation::looking;
+    looked_ = 0;
 }
 
 // BU_e: the robot only looks: the head follows the FOA, inspected directions are not revisited.

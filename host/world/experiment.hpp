@@ -5,7 +5,8 @@
 // move the robot's head and base, and the world tells the controller whether the view moved and
 // whether an operation is done.
 //   1: find a sign, approach it to 1 m, then explore (BU_e): turn 180° and drive back.
-//   2: three signs one after another; after each the head searches towards the FOAs; a person
+//   2: three signs one after another; at each the head looks beside it, where the next may come
+//      into its top-down window (the hand-over), and else searches towards the FOAs; a person
 //      stands in front of the second sign while the robot approaches it (lost in TD_o, t2, and
 //      found again where it was).
 #include <optional>
@@ -59,10 +60,11 @@ public:
     const std::string& pipeline_notice() const { return pipeline_.notice(); }
 
 private:
-    void react(const Decision& decision, bool operation_done);
+    void react(const Decision& decision, bool operation_done, const cv::Mat& saliency);
     void search(const Decision& decision);
     void turn_towards(const std::optional<cv::Rect>& foa);
     void approach(const Detection& detection);
+    void look_beside(const cv::Rect& window, const cv::Mat& saliency);
     void occlude(const Detection& detection);
     void explore(const Decision& decision);
     // The world direction from the camera through an image point (not normalised).
@@ -90,7 +92,11 @@ private:
     FrameRecord record_;
     long frame_index_ = 0;
     bool moved_ = false;             // the view moved during the last step
-    bool operating_ = false;         // an approach is planned and running
+    // An operation: the approach to the target, then (where the task has a next target) a look
+    // beside it, and done; none between operations.
+    enum class Operation { none, approaching, looking, done };
+    Operation operation_ = Operation::none;
+    int looked_ = 0;  // frames of the look beside the target
     bool occlusion_scripted_ = false;
     int fruitless_ = 0;              // FOAs in a row without the target while searching
     double scan_side_ = 1.0;         // the side the head last turned to while searching: +1 left, −1 right

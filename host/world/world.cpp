@@ -21,9 +21,11 @@ constexpr double walk_x = 7.5, walk_half_span = 3.5;  // the person walks along 
 }  // namespace
 
 SimulatedWorld::SimulatedWorld(const WorldConfig& config) : config_(config) {
-    // Each sign faces the robot's start (1, 0): at a different distance and bearing.
+    // Each sign faces the robot's start (1, 0): at a different distance and bearing. The second
+    // stands to the first one's left, in view beside it from where the robot stops in front of the
+    // first, as the paper's second sign was when its robot turned its head there (its frame 45).
     const glm::dvec3 start(1.0, 0.0, 0.0);
-    const std::vector<glm::dvec3> places{{5.0, 2.2, 1.3}, {8.5, -3.0, 1.3}, {10.5, 1.5, 1.3}};
+    const std::vector<glm::dvec3> places{{5.0, 2.2, 1.3}, {5.5, 4.2, 1.3}, {10.5, 1.5, 1.3}};
     for (std::size_t i = 0; i < places.size(); ++i) {
         const glm::dvec3& p = places[i];
         const Sign sign{static_cast<int>(i + 1), p, std::atan2(start.y - p.y, start.x - p.x)};
