@@ -6,7 +6,7 @@ target_link_libraries(saccade_bench_passes PRIVATE saccade benchmark::benchmark 
 target_compile_definitions(saccade_bench_passes PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 
 add_executable(saccade_bench_detection bench_detection.cpp)
-target_link_libraries(saccade_bench_detection PRIVATE saccade_host benchmark::benchmark opencv_videoio)
+target_link_libraries(saccade_bench_detection PRIVATE saccade_attention benchmark::benchmark opencv_videoio)
 target_compile_definitions(saccade_bench_detection PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 
 add_executable(saccade_bench_each_pass bench_each_pass.cpp)

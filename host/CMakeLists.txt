@@ -6,87 +6,94 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 
-# The host library: detectors, tracking and observation uncertainty, the attention state machine
-# (the main paper's Fig. 2), FOA selection and the simulated world. Pure C++ on top of the library; the program links it.
-add_library(saccade_host STATIC
-  host_config.cpp
-  observation_uncertainty.cpp
-  kalman_filter.cpp
-  tracker.cpp
-  state_machine.cpp
-  foa.cpp
-  fovea_attention.cpp
-  learning/sign_views.cpp
-  learning/weight_policy.cpp
-  detection/detector.cpp
-  detection/cascade_detector.cpp
-  detection/aruco_detector.cpp
-  detection/world_marker.cpp
-  world/trapezoid.cpp
-  world/robot.cpp
-  world/scene.cpp
-  world/props.cpp
-  world/world.cpp
-  world/motion.cpp
-  world/experiment.cpp
-  report/frame_record.cpp
-  report/plot_axes.cpp
-  report/annotate.cpp
-  attention_controller.cpp
-  task_file.cpp
+# host/ holds three layers, each depending only on those above it (docs/host.md):
+#   attention/  the controller on top of the maps: detectors, tracking and observation uncertainty,
+#               the attention state machine (the main paper's Fig. 2), FOA selection, task files;
+#   sim/        the simulated world, its experiments and the learning of weights;
+#   app/        the `saccade` program: its commands, their outputs and report pictures.
+add_library(saccade_attention STATIC
+  attention/host_config.cpp
+  attention/observation_uncertainty.cpp
+  attention/kalman_filter.cpp
+  attention/tracker.cpp
+  attention/state_machine.cpp
+  attention/foa.cpp
+  attention/fovea_attention.cpp
+  attention/detection/detector.cpp
+  attention/detection/cascade_detector.cpp
+  attention/detection/aruco_detector.cpp
+  attention/detection/world_marker.cpp
+  attention/attention_controller.cpp
+  attention/frame_record.cpp
+  attention/task_file.cpp
 )
-target_include_directories(saccade_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(saccade_host PUBLIC saccade Eigen3::Eigen glm::glm nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
+target_include_directories(saccade_attention PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(saccade_attention PUBLIC saccade Eigen3::Eigen nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
 # Designated initializers that leave members at their defaults are the point of the plain structs:
 # GCC 12 would warn about each.
-target_compile_options(saccade_host PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+set(host_warnings -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+target_compile_options(saccade_attention PRIVATE ${host_warnings})
+
+add_library(saccade_sim STATIC
+  sim/trapezoid.cpp
+  sim/robot.cpp
+  sim/scene.cpp
+  sim/props.cpp
+  sim/world.cpp
+  sim/motion.cpp
+  sim/experiment.cpp
+  sim/learning/sign_views.cpp
+  sim/learning/weight_policy.cpp
+)
+target_link_libraries(saccade_sim PUBLIC saccade_attention glm::glm)
+target_compile_options(saccade_sim PRIVATE ${host_warnings})
 
 # What `saccade run` does, without its command line: the frame sources, the run of the controller
 # over one and its outputs, and what the subcommands share. A library of its own so that the
 # tests can drive a run in the process, with a capture of their own (a camera that stops).
 add_library(saccade_run STATIC
-  build_info.cpp
-  cli_support.cpp
-  input_file.cpp
-  map_files.cpp
-  map_writer.cpp
-  fixation_data.cpp
-  frame_source.cpp
-  run_outputs.cpp
-  run_session.cpp
-  selftest_results.cpp
+  app/build_info.cpp
+  app/cli_support.cpp
+  app/input_file.cpp
+  app/map_files.cpp
+  app/map_writer.cpp
+  app/fixation_data.cpp
+  app/frame_source.cpp
+  app/run_outputs.cpp
+  app/run_session.cpp
+  app/selftest_results.cpp
+  app/report/plot_axes.cpp
+  app/report/annotate.cpp
 )
-target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_run PUBLIC saccade saccade_host saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
-target_compile_options(saccade_run PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+target_link_libraries(saccade_run PUBLIC saccade saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
+target_compile_options(saccade_run PRIVATE ${host_warnings})
 
 # The `saccade` program.
 add_executable(saccade_cli
-  main.cpp
-  run_command.cpp
-  demo_command.cpp
-  saliency_command.cpp
-  eval_command.cpp
-  devices_command.cpp
-  heatmap.cpp
-  fovea_outputs.cpp
-  bench_command.cpp
-  selftest_command.cpp
-  bench/bench_frames.cpp
-  bench/timing_row.cpp
-  bench/machine_info.cpp
-  bench/bench_report.cpp
-  bench/pipeline_rows.cpp
-  bench/detection_rows.cpp
-  bench/peer_rows.cpp
-  bench/scaling_rows.cpp
-  bench/scaling_plot.cpp
-  bench/memory_rows.cpp
+  app/main.cpp
+  app/run_command.cpp
+  app/demo_command.cpp
+  app/saliency_command.cpp
+  app/eval_command.cpp
+  app/devices_command.cpp
+  app/heatmap.cpp
+  app/fovea_outputs.cpp
+  app/bench_command.cpp
+  app/selftest_command.cpp
+  app/bench/bench_frames.cpp
+  app/bench/timing_row.cpp
+  app/bench/machine_info.cpp
+  app/bench/bench_report.cpp
+  app/bench/pipeline_rows.cpp
+  app/bench/detection_rows.cpp
+  app/bench/peer_rows.cpp
+  app/bench/scaling_rows.cpp
+  app/bench/scaling_plot.cpp
+  app/bench/memory_rows.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
-target_include_directories(saccade_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_cli PRIVATE saccade saccade_host saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade saccade_attention saccade_sim saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 # `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
 target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
-target_compile_options(saccade_cli PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+target_compile_options(saccade_cli PRIVATE ${host_warnings})
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

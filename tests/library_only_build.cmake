@@ -20,7 +20,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build "${build}" --target help OUTPUT
 if(NOT status EQUAL 0 OR NOT targets MATCHES "\\.\\.\\. saccade\n")
   message(FATAL_ERROR "no saccade library target in the library-only build:\n${targets}")
 endif()
-foreach(program_target saccade_cli saccade_host saccade_run saccade_tests saccade_pass_runner saccade_bench_passes)
+foreach(program_target saccade_cli saccade_attention saccade_sim saccade_run saccade_tests saccade_pass_runner saccade_bench_passes)
   if(targets MATCHES "\\.\\.\\. ${program_target}\n")
     message(FATAL_ERROR "the library-only build has the target ${program_target}")
   endif()

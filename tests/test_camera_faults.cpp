@@ -11,10 +11,10 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
-#include "frame_source.hpp"
+#include "app/frame_source.hpp"
 #include "program_fixture.hpp"
 #include "run_output_checks.hpp"
-#include "run_session.hpp"
+#include "app/run_session.hpp"
 #include "saccade/error.hpp"
 #include "test_data.hpp"
 

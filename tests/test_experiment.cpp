@@ -12,7 +12,7 @@
 
 #include "program_fixture.hpp"
 #include "saccade/error.hpp"
-#include "world/experiment.hpp"
+#include "sim/experiment.hpp"
 
 namespace saccade {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "host_config.hpp"
+#include "attention/host_config.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade {

@@ -11,10 +11,10 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include "host_config.hpp"
-#include "observation_uncertainty.hpp"
+#include "attention/host_config.hpp"
+#include "attention/observation_uncertainty.hpp"
 #include "saccade/error.hpp"
-#include "tracker.hpp"
+#include "attention/tracker.hpp"
 
 namespace saccade {
 namespace {

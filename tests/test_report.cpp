@@ -8,7 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "report/annotate.hpp"
+#include "app/report/annotate.hpp"
 
 namespace saccade {
 namespace {

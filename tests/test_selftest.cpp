@@ -12,7 +12,7 @@
 #include "program_fixture.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/version.hpp"
-#include "selftest_results.hpp"
+#include "app/selftest_results.hpp"
 
 namespace saccade {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "saccade/error.hpp"
-#include "task_file.hpp"
+#include "attention/task_file.hpp"
 
 namespace saccade {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "learning/weight_policy.hpp"
+#include "sim/learning/weight_policy.hpp"
 #include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 

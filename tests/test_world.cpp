@@ -8,9 +8,9 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "detection/aruco_detector.hpp"
-#include "world/trapezoid.hpp"
-#include "world/world.hpp"
+#include "attention/detection/aruco_detector.hpp"
+#include "sim/trapezoid.hpp"
+#include "sim/world.hpp"
 
 namespace saccade {
 namespace {

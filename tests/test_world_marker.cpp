@@ -12,10 +12,10 @@
 #include <glm/geometric.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "detection/world_marker.hpp"
+#include "attention/detection/world_marker.hpp"
 #include "program_fixture.hpp"
-#include "world/props.hpp"
-#include "world/scene.hpp"
+#include "sim/props.hpp"
+#include "sim/scene.hpp"
 
 namespace saccade {
 namespace {

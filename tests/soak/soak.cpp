@@ -13,11 +13,11 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "attention_controller.hpp"
-#include "detection/aruco_detector.hpp"
+#include "attention/attention_controller.hpp"
+#include "attention/detection/aruco_detector.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/error.hpp"
-#include "world/experiment.hpp"
+#include "sim/experiment.hpp"
 
 namespace saccade::soak {
 

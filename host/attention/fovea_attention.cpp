@@ -1,0 +1,110 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
+#include "attention/fovea_attention.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "saccade/error.hpp"
+
+namespace saccade {
+
+FoveaAttention::FoveaAttention(const GoncalvesConfig& config) : size_(config.size) { reset(); }
+
+void FoveaAttention::reset() {
+    T_ = cv::Mat::ones(size_, size_, CV_32F);
+    E_ = cv::Mat::ones(size_, size_, CV_32F);
+    H_ = cv::Mat::zeros(size_, size_, CV_32F);
+    last_visit_.assign(static_cast<std::size_t>(size_) * size_, -1);
+    fixations_ = 0;
+    centre_.reset();
+}
+
+FoveaInputs FoveaAttention::inputs(const TaskWeights& weights) const {
+    FoveaInputs in;
+    in.centre = centre_;
+    in.T = T_;
+    in.E = E_;
+    in.H = H_;
+    in.weights = weights;
+    return in;
+}
+
+FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
+    if (maps.empty() || maps.size != size_)
+        throw Error("FoveaAttention: fovea maps of size " + std::to_string(size_) + " expected, got " +
+                    (maps.empty() ? std::string("none") : std::to_string(maps.size)));
+    // Coarse to fine (Sec. 4: "starting at the coarsest resolution level"): the winning region on
+    // level 0, which covers the image, then on each finer level that covers it the winning cell
+    // inside the cell chosen on the level above.
+    FoveaFixation best;
+    double hi = 0;
+    cv::Point cell;
+    cv::minMaxLoc(maps.S.rowRange(0, size_), nullptr, &hi, nullptr, &cell);
+    best.region = cell;
+    const int levels = maps.S.rows / size_;
+    for (int k = 1; k < levels; ++k) {
+        std::optional<cv::Point> finer;
+        double finer_hi = 0;
+        for (int y = 0; y < size_; ++y)
+            for (int x = 0; x < size_; ++x) {
+                const float v = maps.S.at<float>(k * size_ + y, x);
+                if (cell_holding(maps.windows, size_, k, {x, y}, k - 1) == cell && (!finer || v > finer_hi)) finer = cv::Point(x, y), finer_hi = v;
+            }
+        if (!finer) break;
+        cell = *finer;
+        hi = finer_hi;
+        best.level = k;
+    }
+    best.salience = static_cast<float>(hi);
+    best.position = cell_centre(maps.windows, size_, best.level, cell);
+
+    ++fixations_;
+    const int regions = size_ * size_;
+    last_visit_[best.region.y * size_ + best.region.x] = fixations_;
+    T_.at<float>(best.region) = 0;
+    if (cv::countNonZero(T_) == 0) {  // every region visited: a new round, but not here again at once
+        T_.setTo(1);
+        T_.at<float>(best.region) = 0;
+    }
+    for (int r = 0; r < regions; ++r) {
+        const long since = last_visit_[r] < 0 ? regions : fixations_ - last_visit_[r];
+        E_.at<float>(r / size_, r % size_) = std::min(1.0f, static_cast<float>(since) / static_cast<float>(regions));
+    }
+    centre_ = best.position;
+    return best;
+}
+
+FeatureModel feature_model(const FoveaMaps& maps, const cv::Rect& target) {
+    const std::array<const cv::Mat*, 4> features{&maps.I0, &maps.I1, &maps.I2, &maps.M};
+    FeatureModel model;
+    bool found = false;
+    for (std::size_t f = 0; f < features.size(); ++f) {
+        double hi = 0;
+        cv::minMaxLoc(*features[f], nullptr, &hi);
+        if (hi <= 0) continue;
+        const cv::Mat level0 = maps.level(*features[f], 0);
+        model.scene[f] = static_cast<float>(cv::mean(level0)[0] / hi);
+        for (int y = 0; y < maps.size; ++y)
+            for (int x = 0; x < maps.size; ++x) {
+                const cv::Point2f c = cell_centre(maps.windows, maps.size, 0, {x, y});
+                if (!target.contains(cv::Point(cvRound(c.x), cvRound(c.y)))) continue;
+                found = true;
+                model.target[f] = std::max(model.target[f], level0.at<float>(y, x) / static_cast<float>(hi));
+            }
+    }
+    if (!found) throw Error("feature_model: no level-0 cell centre lies in the target box");
+    return model;
+}
+
+TaskWeights search_weights(const TaskWeights& search, const FeatureModel& model) {
+    const auto stands_out = [&model](std::size_t f) { return std::max(0.0f, model.target[f] - model.scene[f]); };
+    TaskWeights w = search;
+    w.I0 *= stands_out(0);
+    w.I1 *= stands_out(1);
+    w.I2 *= stands_out(2);
+    w.M *= stands_out(3);
+    return w;
+}
+
+}  // namespace saccade
