@@ -34,14 +34,15 @@ include(GNUInstallDirs)
 if(SACCADE_BUILD_FUZZ AND NOT SACCADE_BUILD_PROGRAM)
   message(FATAL_ERROR "SACCADE_BUILD_FUZZ needs SACCADE_BUILD_PROGRAM (the task-file target fuzzes the host's reader)")
 endif()
-set(opencv_components core imgproc)  # the library's
+set(opencv_components core imgproc objdetect calib3d aruco)  # the library's and the controller's
 if(SACCADE_BUILD_PROGRAM)
-  list(APPEND opencv_components imgcodecs videoio objdetect calib3d aruco saliency)
+  list(APPEND opencv_components imgcodecs videoio saliency)
 endif()
 find_package(OpenCV REQUIRED COMPONENTS ${opencv_components})
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(host/attention)
 if(SACCADE_BUILD_PROGRAM)
   add_subdirectory(host)
   if(SACCADE_BUILD_TESTS OR SACCADE_BUILD_FUZZ)
@@ -57,8 +58,8 @@ if(SACCADE_BUILD_PROGRAM)
 endif()
 
 # find_package(saccade) after `cmake --install`, and from this build folder as it is
-# (-Dsaccade_DIR=BUILD or CMAKE_PREFIX_PATH=BUILD): the target saccade::saccade. pkg-config saccade
-# after `cmake --install`.
+# (-Dsaccade_DIR=BUILD or CMAKE_PREFIX_PATH=BUILD): the targets saccade::saccade (the maps) and
+# saccade::attention (the controller). pkg-config saccade (the maps) after `cmake --install`.
 include(CMakePackageConfigHelpers)
 install(EXPORT saccadeTargets NAMESPACE saccade:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/saccade)
 export(EXPORT saccadeTargets NAMESPACE saccade:: FILE ${PROJECT_BINARY_DIR}/saccadeTargets.cmake)

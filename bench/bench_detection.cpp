@@ -13,9 +13,9 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "attention/detection/cascade_detector.hpp"
-#include "attention/foa.hpp"
-#include "attention/host_config.hpp"
+#include "saccade/attention/cascade_detector.hpp"
+#include "saccade/attention/foa.hpp"
+#include "saccade/attention/host_config.hpp"
 #include "sample_data.hpp"
 
 namespace {

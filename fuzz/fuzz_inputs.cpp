@@ -9,7 +9,7 @@
 
 #include "saccade/config.hpp"
 #include "saccade/pipeline.hpp"
-#include "attention/task_file.hpp"
+#include "saccade/attention/task_file.hpp"
 
 namespace saccade::fuzz {
 

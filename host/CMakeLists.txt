@@ -1,38 +1,18 @@
 # SPDX-FileCopyrightText: 2026 The saccade authors
 # SPDX-License-Identifier: Apache-2.0
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 
-# host/ holds three layers, each depending only on those above it (docs/host.md):
-#   attention/  the controller on top of the maps: detectors, tracking and observation uncertainty,
-#               the attention state machine (the main paper's Fig. 2), FOA selection, task files;
-#   sim/        the simulated world, its experiments and the learning of weights;
-#   app/        the `saccade` program: its commands, their outputs and report pictures.
-add_library(saccade_attention STATIC
-  attention/host_config.cpp
-  attention/observation_uncertainty.cpp
-  attention/kalman_filter.cpp
-  attention/tracker.cpp
-  attention/state_machine.cpp
-  attention/foa.cpp
-  attention/fovea_attention.cpp
-  attention/detection/detector.cpp
-  attention/detection/cascade_detector.cpp
-  attention/detection/aruco_detector.cpp
-  attention/detection/world_marker.cpp
-  attention/attention_controller.cpp
-  attention/frame_record.cpp
-  attention/task_file.cpp
-)
-target_include_directories(saccade_attention PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(saccade_attention PUBLIC saccade Eigen3::Eigen nlohmann_json::nlohmann_json opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
+# host/ holds the layers on top of the library, each depending only on those before it
+# (docs/host.md): attention/ (saccade::attention, built and installed with the library, in
+# attention/CMakeLists.txt), then here
+#   sim/  the simulated world, its experiments and the learning of weights;
+#   app/  the `saccade` program: its commands, their outputs and report pictures.
 # Designated initializers that leave members at their defaults are the point of the plain structs:
 # GCC 12 would warn about each.
 set(host_warnings -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
-target_compile_options(saccade_attention PRIVATE ${host_warnings})
 
 add_library(saccade_sim STATIC
   sim/trapezoid.cpp
@@ -45,6 +25,7 @@ add_library(saccade_sim STATIC
   sim/learning/sign_views.cpp
   sim/learning/weight_policy.cpp
 )
+target_include_directories(saccade_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_sim PUBLIC saccade_attention glm::glm)
 target_compile_options(saccade_sim PRIVATE ${host_warnings})
 
@@ -64,7 +45,9 @@ add_library(saccade_run STATIC
   app/selftest_results.cpp
   app/report/plot_axes.cpp
   app/report/annotate.cpp
+  app/report/frame_json.cpp
 )
+target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_run PUBLIC saccade saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_run PRIVATE ${host_warnings})
 

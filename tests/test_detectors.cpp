@@ -12,10 +12,10 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "attention/detection/aruco_detector.hpp"
-#include "attention/detection/cascade_detector.hpp"
-#include "attention/foa.hpp"
-#include "attention/host_config.hpp"
+#include "saccade/attention/aruco_detector.hpp"
+#include "saccade/attention/cascade_detector.hpp"
+#include "saccade/attention/foa.hpp"
+#include "saccade/attention/host_config.hpp"
 #include "saccade/error.hpp"
 #include "test_data.hpp"
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "app/report/frame_json.hpp"
 #include "program_fixture.hpp"
 #include "saccade/error.hpp"
 #include "sim/experiment.hpp"

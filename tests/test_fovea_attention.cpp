@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "attention/fovea_attention.hpp"
+#include "saccade/attention/fovea_attention.hpp"
 #include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "attention/host_config.hpp"
+#include "saccade/attention/host_config.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade {

@@ -10,11 +10,11 @@
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "attention/detection/aruco_detector.hpp"
-#include "attention/detection/cascade_detector.hpp"
+#include "saccade/attention/aruco_detector.hpp"
+#include "saccade/attention/cascade_detector.hpp"
 #include "test_data.hpp"
 #include <opencv2/videoio.hpp>
-#include "attention/attention_controller.hpp"
+#include "saccade/attention/attention_controller.hpp"
 #include "saccade/error.hpp"
 #include "saccade/pipeline.hpp"
 

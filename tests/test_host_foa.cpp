@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "attention/foa.hpp"
+#include "saccade/attention/foa.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade {

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "saccade/error.hpp"
-#include "attention/state_machine.hpp"
+#include "saccade/attention/state_machine.hpp"
 
 namespace saccade {
 namespace {

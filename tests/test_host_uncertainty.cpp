@@ -11,10 +11,10 @@
 #include <Eigen/LU>
 #include <gtest/gtest.h>
 
-#include "attention/host_config.hpp"
-#include "attention/observation_uncertainty.hpp"
+#include "saccade/attention/host_config.hpp"
+#include "saccade/attention/observation_uncertainty.hpp"
 #include "saccade/error.hpp"
-#include "attention/tracker.hpp"
+#include "saccade/attention/tracker.hpp"
 
 namespace saccade {
 namespace {

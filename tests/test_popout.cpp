@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "attention/fovea_attention.hpp"
+#include "saccade/attention/fovea_attention.hpp"
 #include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
 #include "search_arrays.hpp"

@@ -8,6 +8,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "app/report/frame_json.hpp"
 #include "app/report/annotate.hpp"
 
 namespace saccade {

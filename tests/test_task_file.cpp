@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "saccade/error.hpp"
-#include "attention/task_file.hpp"
+#include "saccade/attention/task_file.hpp"
 
 namespace saccade {
 namespace {

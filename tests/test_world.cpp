@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
-#include "attention/detection/aruco_detector.hpp"
+#include "saccade/attention/aruco_detector.hpp"
 #include "sim/trapezoid.hpp"
 #include "sim/world.hpp"
 

@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "attention/detection/world_marker.hpp"
+#include "saccade/attention/world_marker.hpp"
 #include "program_fixture.hpp"
 #include "sim/props.hpp"
 #include "sim/scene.hpp"

@@ -7,3 +7,7 @@ find_package(OpenCV REQUIRED COMPONENTS videoio)
 add_executable(embed main.cpp)
 target_compile_features(embed PRIVATE cxx_std_20)
 target_link_libraries(embed PRIVATE saccade::saccade opencv_videoio)
+# The attention controller (saccade::attention) on the same video.
+add_executable(embed_controller controller.cpp)
+target_compile_features(embed_controller PRIVATE cxx_std_20)
+target_link_libraries(embed_controller PRIVATE saccade::attention opencv_videoio)

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "attention/fovea_attention.hpp"
+#include "saccade/attention/fovea_attention.hpp"
 #include "saccade/attend.hpp"
 #include "saccade/fovea.hpp"
 

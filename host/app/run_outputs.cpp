@@ -11,6 +11,7 @@
 #include "app/build_info.hpp"
 #include "app/cli_support.hpp"
 #include "app/report/annotate.hpp"
+#include "app/report/frame_json.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade::cli {

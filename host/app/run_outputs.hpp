@@ -12,7 +12,7 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "attention/frame_record.hpp"
+#include "saccade/attention/frame_record.hpp"
 
 namespace saccade::cli {
 

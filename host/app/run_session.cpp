@@ -6,11 +6,11 @@
 
 #include <fmt/format.h>
 
-#include "attention/attention_controller.hpp"
-#include "attention/detection/world_marker.hpp"
+#include "saccade/attention/attention_controller.hpp"
+#include "saccade/attention/world_marker.hpp"
 #include "app/run_outputs.hpp"
 #include "saccade/saccade.hpp"
-#include "attention/task_file.hpp"
+#include "saccade/attention/task_file.hpp"
 
 namespace saccade::cli {
 

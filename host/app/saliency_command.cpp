@@ -20,7 +20,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/frame_source.hpp"
-#include "attention/fovea_attention.hpp"
+#include "saccade/attention/fovea_attention.hpp"
 #include "app/fovea_outputs.hpp"
 #include "app/heatmap.hpp"
 #include "app/input_file.hpp"

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/attention_controller.hpp"
+#include "saccade/attention/attention_controller.hpp"
 
 #include <chrono>
 #include <cmath>

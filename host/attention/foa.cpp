@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/foa.hpp"
+#include "saccade/attention/foa.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/fovea_attention.hpp"
+#include "saccade/attention/fovea_attention.hpp"
 
 #include <algorithm>
 #include <string>

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The range check of the host configuration, with the message shape of the library's
 // configuration: `where: key = value is out of range: allowed …`.
-#include "attention/host_config.hpp"
+#include "saccade/attention/host_config.hpp"
 
 #include <utility>
 

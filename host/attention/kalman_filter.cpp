@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/kalman_filter.hpp"
+#include "saccade/attention/kalman_filter.hpp"
 
 #include <string>
 

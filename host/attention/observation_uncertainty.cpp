@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/observation_uncertainty.hpp"
+#include "saccade/attention/observation_uncertainty.hpp"
 
 #include <algorithm>
 #include <cmath>

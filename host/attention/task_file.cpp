@@ -1,11 +1,11 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/task_file.hpp"
+#include "saccade/attention/task_file.hpp"
 
 #include <set>
 
-#include "attention/detection/aruco_detector.hpp"
-#include "attention/detection/cascade_detector.hpp"
+#include "saccade/attention/aruco_detector.hpp"
+#include "saccade/attention/cascade_detector.hpp"
 #include "saccade/error.hpp"
 #include "yaml_fields.hpp"
 

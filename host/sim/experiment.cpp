@@ -11,7 +11,7 @@
 #include <glm/geometric.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "attention/detection/aruco_detector.hpp"
+#include "saccade/attention/aruco_detector.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade {

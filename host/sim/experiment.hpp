@@ -17,8 +17,8 @@
 #include <glm/vec3.hpp>
 #include <opencv2/core.hpp>
 
-#include "attention/attention_controller.hpp"
-#include "attention/frame_record.hpp"
+#include "saccade/attention/attention_controller.hpp"
+#include "saccade/attention/frame_record.hpp"
 #include "saccade/pipeline.hpp"
 #include "sim/motion.hpp"
 #include "sim/world.hpp"

@@ -6,7 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "attention/detection/aruco_detector.hpp"
+#include "saccade/attention/aruco_detector.hpp"
 
 namespace saccade {
 

@@ -6,7 +6,7 @@
 #include <glm/vec3.hpp>
 #include <opencv2/core.hpp>
 
-#include "attention/pinhole_camera.hpp"
+#include "saccade/attention/pinhole_camera.hpp"
 #include "sim/robot.hpp"
 
 namespace saccade {

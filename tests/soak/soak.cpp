@@ -13,8 +13,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "attention/attention_controller.hpp"
-#include "attention/detection/aruco_detector.hpp"
+#include "saccade/attention/attention_controller.hpp"
+#include "saccade/attention/aruco_detector.hpp"
 #include "saccade/devices.hpp"
 #include "saccade/error.hpp"
 #include "sim/experiment.hpp"

@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "attention/attention_controller.hpp"
-#include "attention/detection/cascade_detector.hpp"
+#include "saccade/attention/attention_controller.hpp"
+#include "saccade/attention/cascade_detector.hpp"
 
 namespace saccade::cli {
 

@@ -7,9 +7,9 @@
 
 #include "app/bench/cascades.hpp"
 #include "app/bench/stopwatch.hpp"
-#include "attention/detection/cascade_detector.hpp"
-#include "attention/foa.hpp"
-#include "attention/host_config.hpp"
+#include "saccade/attention/cascade_detector.hpp"
+#include "saccade/attention/foa.hpp"
+#include "saccade/attention/host_config.hpp"
 
 namespace saccade::cli {
 

@@ -11,11 +11,11 @@
 
 #include <fmt/format.h>
 
-#include "attention/attention_controller.hpp"
+#include "saccade/attention/attention_controller.hpp"
 #include "app/bench/bench_frames.hpp"
 #include "app/bench/cascades.hpp"
 #include "app/bench/timing_row.hpp"
-#include "attention/host_config.hpp"
+#include "saccade/attention/host_config.hpp"
 #include "saccade/config.hpp"
 #include "saccade/error.hpp"
 

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 
-#include "attention/attention_controller.hpp"
+#include "saccade/attention/attention_controller.hpp"
 #include "app/bench/cascades.hpp"
 #include "app/bench/stopwatch.hpp"
-#include "attention/host_config.hpp"
+#include "saccade/attention/host_config.hpp"
 #include "saccade/config.hpp"
 
 namespace saccade::cli {

@@ -8,7 +8,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "attention/frame_record.hpp"
+#include "saccade/attention/frame_record.hpp"
 
 namespace saccade {
 

@@ -9,7 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "attention/pinhole_camera.hpp"
+#include "saccade/attention/pinhole_camera.hpp"
 #include "sim/world.hpp"
 
 namespace saccade {

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "attention/fovea_attention.hpp"
+#include "saccade/attention/fovea_attention.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade {

@@ -13,7 +13,7 @@
 #include "sim/learning/sign_views.hpp"
 #include "saccade/config.hpp"
 #include "saccade/pipeline.hpp"
-#include "attention/state_machine.hpp"
+#include "saccade/attention/state_machine.hpp"
 
 namespace saccade {
 

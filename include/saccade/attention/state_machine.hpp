@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "attention/host_config.hpp"
+#include "saccade/attention/host_config.hpp"
 
 namespace saccade {
 

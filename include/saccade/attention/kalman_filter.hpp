@@ -3,8 +3,8 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "attention/host_config.hpp"
-#include "attention/observation_uncertainty.hpp"
+#include "saccade/attention/host_config.hpp"
+#include "saccade/attention/observation_uncertainty.hpp"
 
 namespace saccade {
 

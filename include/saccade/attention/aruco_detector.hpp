@@ -6,8 +6,8 @@
 
 #include <opencv2/aruco.hpp>
 
-#include "attention/detection/detector.hpp"
-#include "attention/pinhole_camera.hpp"
+#include "saccade/attention/detector.hpp"
+#include "saccade/attention/pinhole_camera.hpp"
 
 namespace saccade {
 

@@ -13,13 +13,13 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
-#include "attention/detection/detector.hpp"
-#include "attention/foa.hpp"
-#include "attention/host_config.hpp"
+#include "saccade/attention/detector.hpp"
+#include "saccade/attention/foa.hpp"
+#include "saccade/attention/host_config.hpp"
 #include "saccade/maps.hpp"
 #include "saccade/pipeline.hpp"
-#include "attention/state_machine.hpp"
-#include "attention/tracker.hpp"
+#include "saccade/attention/state_machine.hpp"
+#include "saccade/attention/tracker.hpp"
 
 namespace saccade {
 

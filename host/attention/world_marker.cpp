@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "attention/detection/world_marker.hpp"
+#include "saccade/attention/world_marker.hpp"
 
 #include <cstdlib>
 

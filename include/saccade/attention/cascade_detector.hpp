@@ -5,7 +5,7 @@
 
 #include <opencv2/objdetect.hpp>
 
-#include "attention/detection/detector.hpp"
+#include "saccade/attention/detector.hpp"
 
 namespace saccade {
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "attention/detection/aruco_detector.hpp"
+#include "saccade/attention/aruco_detector.hpp"
 
 namespace saccade {
 

@@ -1,16 +1,16 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// One line of timeline.jsonl: what the host decided at a frame, in the form the reports read.
+// What the controller decided at a frame, in the form the reports read: one line of
+// timeline.jsonl, which the program writes.
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "attention/state_machine.hpp"
+#include "saccade/attention/state_machine.hpp"
 
 namespace saccade {
 
@@ -35,11 +35,6 @@ struct FrameRecord {
     std::vector<Fired> transitions;             // the transitions fired at this frame, in order
     std::map<std::string, double> ms;           // stage → milliseconds
 };
-
-// {"frame", "mode", "state", "foa": {"x","y","w","h"} or null, "target", "detections",
-//  "uncertainty_bits", "estimate": [...] or null, "view_moved", "transitions", "ms": {stage: ms}}; an uncertainty that is not finite is
-// written as null, as JSON has no infinity.
-nlohmann::ordered_json to_json(const FrameRecord& record);
 
 class AttentionController;
 struct Decision;

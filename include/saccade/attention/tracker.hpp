@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "attention/host_config.hpp"
-#include "attention/kalman_filter.hpp"
+#include "saccade/attention/host_config.hpp"
+#include "saccade/attention/kalman_filter.hpp"
 
 namespace saccade {
 

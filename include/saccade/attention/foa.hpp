@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "attention/host_config.hpp"
+#include "saccade/attention/host_config.hpp"
 
 namespace saccade {
 

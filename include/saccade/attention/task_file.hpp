@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "attention/attention_controller.hpp"
-#include "attention/detection/world_marker.hpp"
-#include "attention/host_config.hpp"
-#include "attention/pinhole_camera.hpp"
+#include "saccade/attention/attention_controller.hpp"
+#include "saccade/attention/world_marker.hpp"
+#include "saccade/attention/host_config.hpp"
+#include "saccade/attention/pinhole_camera.hpp"
 
 namespace saccade {
 
