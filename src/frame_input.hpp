@@ -18,4 +18,10 @@ const cv::Mat& as_bgr8(const cv::Mat& frame, const Config& config, cv::Mat& conv
 
 std::uint64_t physical_memory_bytes();
 
+// The buffers of a frame (the float pyramid of I, RG and BY, the Gabor energy, the feature maps
+// and their N(·)) take at most this many bytes per input pixel with the default configuration:
+// for 1920×1080, 19.5 on the Vulkan device and 46.4 from malloc on the CPU
+// (Faults.TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel). max_frame_pixels() rests on it.
+inline constexpr double working_bytes_per_pixel = 48;
+
 }  // namespace saccade

@@ -13,9 +13,11 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "frame_input.hpp"
 #include "saccade/attention/attention_controller.hpp"
 #include "saccade/attention/aruco_detector.hpp"
 #include "saccade/devices.hpp"
+#include "vulkan/memory_in_use.hpp"
 #include "saccade/error.hpp"
 #include "saccade/pipeline.hpp"
 #include "soak/soak.hpp"
@@ -174,7 +176,7 @@ TEST_F(Faults, DeviceMemoryRunningOutIsAnErrorThatLeavesNothingAllocated) {
     setenv("SACCADE_VK_STAGING", "1", 1);
     const cv::Mat frame = video_frame(0);
     Pipeline pipeline(Config{}, Backend::vulkan);
-    const std::uint64_t before = vulkan_memory_in_use();
+    const std::uint64_t before = vulkan::memory_in_use();
     for (long nth : {1, 2}) {
         inject_fault(FaultSite::allocate, nth);
         try {
@@ -183,11 +185,11 @@ TEST_F(Faults, DeviceMemoryRunningOutIsAnErrorThatLeavesNothingAllocated) {
         } catch (const Error& error) {
             EXPECT_TRUE(mentions(error, "VK_ERROR_OUT_OF_DEVICE_MEMORY")) << error.what();
         }
-        EXPECT_EQ(vulkan_memory_in_use(), before) << "allocation " << nth << " failed: nothing may stay allocated";
+        EXPECT_EQ(vulkan::memory_in_use(), before) << "allocation " << nth << " failed: nothing may stay allocated";
     }
     const Maps& maps = pipeline.process(frame);
     EXPECT_EQ(maps.input_size, frame.size()) << "the same pipeline goes on once memory is there";
-    EXPECT_GT(vulkan_memory_in_use(), before);
+    EXPECT_GT(vulkan::memory_in_use(), before);
     unsetenv("SACCADE_VK_STAGING");
 }
 
@@ -219,9 +221,9 @@ TEST_F(Faults, TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel) {
     cv::resize(video_frame(0), frame, {1920, 1080});
     const double pixels = static_cast<double>(frame.total());
     Pipeline vulkan(Config{}, Backend::vulkan);
-    const auto device_before = static_cast<double>(vulkan_memory_in_use());
+    const auto device_before = static_cast<double>(vulkan::memory_in_use());
     vulkan.process(frame);
-    const double device_per_pixel = (static_cast<double>(vulkan_memory_in_use()) - device_before) / pixels;
+    const double device_per_pixel = (static_cast<double>(vulkan::memory_in_use()) - device_before) / pixels;
     EXPECT_LE(device_per_pixel, working_bytes_per_pixel);
     EXPECT_GE(device_per_pixel, 4 + 16.0 / 4) << "the frame's word per pixel and level 1's vec4s at least";
 #if defined(__SANITIZE_ADDRESS__)

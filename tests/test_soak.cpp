@@ -8,6 +8,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "saccade/devices.hpp"
+#include "vulkan/memory_in_use.hpp"
 #include "soak/soak.hpp"
 #include "test_data.hpp"
 #include "vulkan_test_support.hpp"
@@ -45,17 +46,17 @@ TEST_F(SizeChanges, GiveBackTheDeviceMemoryOfTheOldSize) {
     video.read(large);
     cv::resize(large, small, {320, 256});
     Pipeline pipeline(Config{}, Backend::vulkan);
-    const std::uint64_t none = vulkan_memory_in_use();
+    const std::uint64_t none = vulkan::memory_in_use();
     pipeline.process(large);
-    const std::uint64_t large_bytes = vulkan_memory_in_use() - none;
+    const std::uint64_t large_bytes = vulkan::memory_in_use() - none;
     pipeline.process(small);
-    const std::uint64_t small_bytes = vulkan_memory_in_use() - none;
+    const std::uint64_t small_bytes = vulkan::memory_in_use() - none;
     EXPECT_GT(large_bytes, 4 * small_bytes) << "768×576 has 5.4 times the pixels of 320×256";
     for (int i = 0; i < 10; ++i) {
         pipeline.process(large);
-        EXPECT_EQ(vulkan_memory_in_use() - none, large_bytes);
+        EXPECT_EQ(vulkan::memory_in_use() - none, large_bytes);
         pipeline.process(small);
-        EXPECT_EQ(vulkan_memory_in_use() - none, small_bytes);
+        EXPECT_EQ(vulkan::memory_in_use() - none, small_bytes);
     }
 }
 

@@ -30,9 +30,4 @@ std::vector<DeviceInfo> list_vulkan_devices();
 // out of range or a device without a compute queue (a pipeline also refuses one below Vulkan 1.1).
 DeviceInfo vulkan_device(int requested = -1);
 
-// Bytes of device memory that saccade's Vulkan pipelines hold now, all devices together (the
-// frame buffers; 0 on the CPU backend). Constant while the frame size stays: a long run that
-// grows it leaks.
-std::uint64_t vulkan_memory_in_use();
-
 }  // namespace saccade

@@ -63,17 +63,11 @@ public:
     const std::string& notice() const;
     const Config& config() const;
 
-    class Implementation;
-
 private:
+    class Implementation;
     std::unique_ptr<Implementation> impl_;
 };
 
-// The buffers of a frame (the float pyramid of I, RG and BY, the Gabor energy, the feature maps
-// and their N(·)) take at most this many bytes per input pixel with the default configuration:
-// for 1920×1080, 19.5 on the Vulkan device and 46.4 from malloc on the CPU
-// (Faults.TheMapsOfAFrameTakeAtMostWorkingBytesPerPixel).
-inline constexpr double working_bytes_per_pixel = 48;
 // The most pixels a frame may have here: its maps must fit in the machine's physical memory.
 // Pipeline::process refuses larger frames with saccade::Error; a reader can refuse them before
 // it decodes them.
@@ -99,9 +93,8 @@ public:
     // again on the CPU and every stream goes on there; Backend::vulkan throws saccade::DeviceLost.
     const std::string& notice() const;
 
-    class Implementation;
-
 private:
+    class Implementation;
     std::unique_ptr<Implementation> impl_;
 };
 

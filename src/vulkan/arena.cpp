@@ -193,8 +193,8 @@ void Arena::record_download(VkCommandBuffer commands, uint32_t begin, uint32_t e
 
 }  // namespace saccade::vulkan
 
-namespace saccade {
+namespace saccade::vulkan {
 
-std::uint64_t vulkan_memory_in_use() { return vulkan::bytes_in_use.load(); }
+std::uint64_t memory_in_use() { return bytes_in_use.load(); }
 
-}  // namespace saccade
+}  // namespace saccade::vulkan

@@ -16,6 +16,7 @@
 #include "saccade/attention/attention_controller.hpp"
 #include "saccade/attention/aruco_detector.hpp"
 #include "saccade/devices.hpp"
+#include "vulkan/memory_in_use.hpp"
 #include "saccade/error.hpp"
 #include "sim/experiment.hpp"
 
@@ -27,7 +28,7 @@ double growth(std::uint64_t start, std::uint64_t end) {
     return start == 0 ? 0.0 : (static_cast<double>(end) - static_cast<double>(start)) / static_cast<double>(start);
 }
 
-MemorySample sample(long frame) { return {frame, resident_bytes(), vulkan_memory_in_use(), heap_bytes()}; }
+MemorySample sample(long frame) { return {frame, resident_bytes(), vulkan::memory_in_use(), heap_bytes()}; }
 
 // Steps `frame_step(i)` for every frame, sampling after the warm-up and at the end.
 SoakResult measure(const SoakOptions& options, const std::function<void(long)>& frame_step) {
