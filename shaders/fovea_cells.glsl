@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-// The cells of a fovea window (src/fovea.cpp, saccade/fovea.hpp), in integers as on the CPU:
+// The cells of a fovea window (src/fovea_inputs.cpp, saccade/fovea.hpp), in integers as on the CPU:
 // cell i of a window of `side` pixels from `start` covers start + ⌊i·side/size⌋ … start + ⌊(i+1)·side/size⌋ − 1.
 int cell_start(int start, int side, int size, int i) { return start + i * side / size; }
 // The middle pixel of cell i.

@@ -57,7 +57,7 @@ add_library(saccade SHARED
   cpu/surprise.cpp
   cpu/pass_clock.cpp
   cpu/cpu_engine.cpp
-  fovea.cpp
+  fovea_inputs.cpp
   cpu/fovea.cpp
   cpu/gaussian_derivatives.cpp
   cpu/disparity.cpp
