@@ -44,3 +44,8 @@ target_link_libraries(saccade_soak_run PUBLIC saccade saccade_sim PRIVATE opencv
 add_executable(saccade_soak soak/main.cpp)
 target_link_libraries(saccade_soak PRIVATE saccade_soak_run CLI11::CLI11)
 target_link_libraries(saccade_tests PRIVATE saccade_soak_run saccade_fuzz_inputs)
+
+# saccade.pc for relative and absolute install directories.
+add_test(NAME PkgConfigPaths COMMAND ${CMAKE_COMMAND}
+  -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/pkg_config_paths.cmake)
