@@ -9,36 +9,24 @@
 #include <span>
 #include <string_view>
 
+#include "shaders/kernel_list.h"  // generated: SACCADE_VULKAN_KERNELS(X), one X(name) per shaders/*.comp
 #include "vulkan/context.hpp"
 
 namespace saccade::vulkan {
 
+// One kernel per shader in shaders/, named as its file: the list is generated at build time.
 enum class Kernel {
-    channels_max,
-    channels,
-    channels_pyr_down,
-    pyr_down,
-    gabor_rows,
-    gabor_columns,
-    center_surround,
-    reduce_maps,
-    normalize,
-    across_scale_sum,
-    across_scale_sum_orientation,
-    saliency,
-    surprise,
-    special_functions_probe,
-    fovea,
-    gaussian_derivatives,
-    disparity,
-    salience,
+#define SACCADE_KERNEL_ENUMERATOR(name) name,
+    SACCADE_VULKAN_KERNELS(SACCADE_KERNEL_ENUMERATOR)
+#undef SACCADE_KERNEL_ENUMERATOR
 };
-inline constexpr std::size_t kernel_count = 18;
+#define SACCADE_KERNEL_COUNTED(name) +1
+inline constexpr std::size_t kernel_count = 0 SACCADE_VULKAN_KERNELS(SACCADE_KERNEL_COUNTED);
+#undef SACCADE_KERNEL_COUNTED
 // The shaders/ file of each kernel, without .comp.
-inline constexpr std::array<std::string_view, kernel_count> kernel_names{
-    "channels_max", "channels", "channels_pyr_down", "pyr_down", "gabor_rows", "gabor_columns", "center_surround",
-    "reduce_maps", "normalize", "across_scale_sum", "across_scale_sum_orientation", "saliency", "surprise", "special_functions_probe",
-    "fovea", "gaussian_derivatives", "disparity", "salience"};
+#define SACCADE_KERNEL_NAME(name) #name,
+inline constexpr std::array<std::string_view, kernel_count> kernel_names{SACCADE_VULKAN_KERNELS(SACCADE_KERNEL_NAME)};
+#undef SACCADE_KERNEL_NAME
 
 std::span<const uint32_t> spirv(Kernel kernel);
 
