@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -247,6 +248,28 @@ TEST(ShaderBlobs, EveryEmbeddedShaderPassesTheCheck) {
     for (std::size_t k = 0; k < vulkan::kernel_count; ++k)
         EXPECT_NO_THROW(vulkan::check_spirv(vulkan::spirv(static_cast<vulkan::Kernel>(k)), vulkan::kernel_names[k]))
             << vulkan::kernel_names[k];
+}
+
+// The dispatches divide by the workgroup sizes the shaders declare, read from their SPIR-V.
+TEST(ShaderBlobs, GiveTheWorkgroupSizeTheShaderDeclares) {
+    const auto size_of = [](vulkan::Kernel kernel) { return vulkan::local_size(vulkan::spirv(kernel), "kernel"); };
+    const vulkan::LocalSize tile = size_of(vulkan::Kernel::center_surround);  // local_size_x = 16, local_size_y = 16
+    EXPECT_EQ(std::tuple(tile.x, tile.y, tile.z), std::tuple(16u, 16u, 1u));
+    const vulkan::LocalSize row = size_of(vulkan::Kernel::channels);  // local_size_x = 256
+    EXPECT_EQ(std::tuple(row.x, row.y, row.z), std::tuple(256u, 1u, 1u));
+    const vulkan::LocalSize block = size_of(vulkan::Kernel::pyr_down);  // local_size_x = 8, local_size_y = 8
+    EXPECT_EQ(std::tuple(block.x, block.y, block.z), std::tuple(8u, 8u, 1u));
+    // Without its OpExecutionMode LocalSize (here turned into another mode) a module is refused.
+    const auto original = vulkan::spirv(vulkan::Kernel::pyr_down);
+    std::vector<uint32_t> code(original.begin(), original.end());
+    for (std::size_t at = 5; at < code.size(); at += code[at] >> 16)
+        if ((code[at] & 0xffff) == 16 && code[at + 2] == 17) code[at + 2] = 18;  // LocalSizeHint
+    try {
+        vulkan::local_size(code, "pyr_down");
+        ADD_FAILURE() << "accepted without a workgroup size";
+    } catch (const Error& error) {
+        EXPECT_TRUE(mentions(error, "pyr_down declares no literal workgroup size")) << error.what();
+    }
 }
 
 TEST(ShaderBlobs, AMissingTruncatedOrCorruptBlobIsAnErrorNamingTheShader) {

@@ -149,16 +149,16 @@ private:
         timer_.record_start(r.commands());
         const auto width = static_cast<uint32_t>(input.width);
         r.dispatch(Kernel::fovea, FoveaParams{l.frame, width, l.windows, size, levels, l.F, l.difference, l.previous, l.primed},
-                   groups(l.cells, 64));
+                   groups(l.cells, r.local_size(Kernel::fovea).x));
         if (stereo_)
             r.dispatch(Kernel::fovea,
                        FoveaParams{l.right, width, l.windows, size, levels, l.F_right, l.difference_right, l.previous_right, l.unprimed},
-                       groups(l.cells, 64));
+                       groups(l.cells, r.local_size(Kernel::fovea).x));
         r.pass_barrier();
         timer_.record_end_of(r.commands(), Pass::fovea);
         const auto derivatives = [&](uint32_t F, uint32_t difference, uint32_t features) {
             r.dispatch(Kernel::gaussian_derivatives, GaussianDerivativesParams{F, difference, features, l.taps, kernels_.radius, size, levels},
-                       groups(size, 16), groups(size * levels, 16));
+                       groups(size, r.local_size(Kernel::gaussian_derivatives).x), groups(size * levels, r.local_size(Kernel::gaussian_derivatives).y));
         };
         derivatives(l.F, l.difference, l.features);
         if (stereo_) derivatives(l.F_right, l.difference_right, l.features_right);

@@ -4,7 +4,6 @@
 
 #include <array>
 
-#include "vulkan/spirv_check.hpp"
 
 // Generated at build time (src/CMakeLists.txt): glslangValidator's uint32_t array spirv_<name>
 // for every shader.
@@ -43,6 +42,7 @@ Kernels::Kernels(const Context& context) : device_(context.device()) {
     for (std::size_t k = 0; k < kernel_count; ++k) {
         const auto code = spirv(static_cast<Kernel>(k));
         check_spirv(code, kernel_names[k]);
+        local_sizes_[k] = vulkan::local_size(code, kernel_names[k]);
         VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         module_info.codeSize = code.size_bytes();
         module_info.pCode = code.data();

@@ -11,6 +11,7 @@
 
 #include "shaders/kernel_list.h"  // generated: SACCADE_VULKAN_KERNELS(X), one X(name) per shaders/*.comp
 #include "vulkan/context.hpp"
+#include "vulkan/spirv_check.hpp"
 
 namespace saccade::vulkan {
 
@@ -46,6 +47,8 @@ public:
     Kernels& operator=(const Kernels&) = delete;
 
     VkPipeline pipeline(Kernel kernel) const { return pipelines_[static_cast<std::size_t>(kernel)]; }
+    // The kernel's workgroup size, as its SPIR-V declares it.
+    const LocalSize& local_size(Kernel kernel) const { return local_sizes_[static_cast<std::size_t>(kernel)]; }
     VkPipelineLayout layout() const { return layout_; }
     VkDescriptorSetLayout set_layout() const { return set_layout_; }
 
@@ -54,6 +57,7 @@ private:
     VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     std::array<VkPipeline, kernel_count> pipelines_{};
+    std::array<LocalSize, kernel_count> local_sizes_{};
 };
 
 }  // namespace saccade::vulkan

@@ -25,6 +25,8 @@ public:
         static_assert(sizeof(Params) <= 128, "push constants are limited to 128 bytes");
         dispatch_bytes(kernel, &params, sizeof(Params), x, y, z);
     }
+    // The kernel's workgroup size (from its SPIR-V): what its group counts divide by.
+    const LocalSize& local_size(Kernel kernel) const { return gpu_.kernels.local_size(kernel); }
     // Everything the dispatches so far wrote is visible to the ones that follow.
     void pass_barrier();
     void end();

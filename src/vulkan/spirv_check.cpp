@@ -16,6 +16,8 @@ constexpr uint32_t magic = 0x07230203;
 constexpr uint32_t max_version = 0x00010300;  // 1.3
 constexpr std::size_t header_words = 5;
 constexpr uint32_t op_entry_point = 15;
+constexpr uint32_t op_execution_mode = 16;
+constexpr uint32_t execution_mode_local_size = 17;
 constexpr uint32_t execution_model_gl_compute = 5;
 
 // OpEntryPoint: word count and opcode, execution model, function id, then the name as a
@@ -46,6 +48,16 @@ void check_spirv(std::span<const uint32_t> code, std::string_view name) {
         at += words;
     }
     if (!entry_point) fail("no compute entry point \"main\"");
+}
+
+LocalSize local_size(std::span<const uint32_t> code, std::string_view name) {
+    // OpExecutionMode: word count and opcode, the entry point, the mode, then x, y, z for LocalSize.
+    for (std::size_t at = header_words; at < code.size(); at += code[at] >> 16) {
+        const uint32_t words = code[at] >> 16, opcode = code[at] & 0xffff;
+        if (opcode == op_execution_mode && words == 6 && code[at + 2] == execution_mode_local_size)
+            return {code[at + 3], code[at + 4], code[at + 5]};
+    }
+    throw Error("the embedded shader " + std::string(name) + " declares no literal workgroup size (LocalSize)");
 }
 
 }  // namespace saccade::vulkan

@@ -15,4 +15,12 @@ namespace saccade::vulkan {
 // point "main".
 void check_spirv(std::span<const uint32_t> code, std::string_view name);
 
+// The workgroup size the shader declares (`layout(local_size_x = …) in`, OpExecutionMode
+// LocalSize), which the dispatches' group counts divide by: read from the SPIR-V, so that the C++
+// side keeps no copy of it. Throws saccade::Error naming `name` where the checked module has none.
+struct LocalSize {
+    uint32_t x = 1, y = 1, z = 1;
+};
+LocalSize local_size(std::span<const uint32_t> code, std::string_view name);
+
 }  // namespace saccade::vulkan

@@ -12,22 +12,23 @@ namespace saccade::vulkan {
 
 namespace {
 
-constexpr uint32_t tile = 16;              // 2-D passes: 16 × 16 workgroups
-constexpr uint32_t channels_group = 256;   // channels: a quad of pixels per invocation
-// channels_max: `group_size` of shaders/channels_max.comp, and at most this many workgroups, as
-// lavapipe pays for each one's reduction: its barriers switch between the group's SIMD batches.
-constexpr uint32_t channels_max_group = 64, max_channels_max_groups = 16;
+// Each dispatch's workgroups divide by the kernel's workgroup size, read from its SPIR-V
+// (Recorder::local_size).
+// channels_max: at most this many workgroups, as lavapipe pays for each one's reduction: its
+// barriers switch between the group's SIMD batches.
+constexpr uint32_t max_channels_max_groups = 16;
 constexpr uint32_t gabor_run = 4;         // gabor_rows and gabor_columns: `run` of shaders/gabor.glsl
-// pyr_down and channels_pyr_down: an invocation's block of outputs (shaders/pyr_down.glsl), and
-// workgroups of 8 × 8, so that level 1 of 640 × 480 is 10 workgroups for two threads, not 5.
-constexpr uint32_t pyr_down_block_width = 4, pyr_down_block_height = 32, pyr_down_tile = 8;
+// pyr_down and channels_pyr_down: an invocation's block of outputs (shaders/pyr_down.glsl); their
+// workgroups are of 8 × 8, so that level 1 of 640 × 480 is 10 workgroups for two threads, not 5.
+constexpr uint32_t pyr_down_block_width = 4, pyr_down_block_height = 32;
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
-// The workgroups of pyr_down and channels_pyr_down for a level of this size.
-glm::uvec2 pyr_down_grid(cv::Size size) {
-    return {groups(groups(static_cast<uint32_t>(size.width), pyr_down_block_width), pyr_down_tile),
-            groups(groups(static_cast<uint32_t>(size.height), pyr_down_block_height), pyr_down_tile)};
+// The workgroups of pyr_down, channels_pyr_down and reduce_maps, of this local size, for a level
+// of this size.
+glm::uvec2 pyr_down_grid(cv::Size size, const LocalSize& group) {
+    return {groups(groups(static_cast<uint32_t>(size.width), pyr_down_block_width), group.x),
+            groups(groups(static_cast<uint32_t>(size.height), pyr_down_block_height), group.y)};
 }
 
 NormalizeParams normalize_params(const NormalizeConfig& config, const FrameLayout& l) {
@@ -177,15 +178,15 @@ void VulkanEngine::record() {
     // centre is at level 0 (its time then includes that of pyr_down to level 1).
     const auto pixels = static_cast<uint32_t>(input.area());
     r.dispatch(Kernel::channels_max, ChannelsMaxParams{l.frame, pixels},
-               std::min(groups(pixels, channels_max_group), max_channels_max_groups));
+               std::min(groups(pixels, r.local_size(Kernel::channels_max).x), max_channels_max_groups));
     r.pass_barrier();
     const float threshold = config_.channels.intensity_threshold;
     if (l.level0_on_device) {
         r.dispatch(Kernel::channels, ChannelsParams{l.frame, l.pyramid[0], pixels, threshold},
-                   groups(groups(pixels, 4), channels_group));
+                   groups(groups(pixels, 4), r.local_size(Kernel::channels).x));  // a quad of pixels per invocation
     } else {
         const cv::Size size = l.sizes[1];
-        const glm::uvec2 grid = pyr_down_grid(size);
+        const glm::uvec2 grid = pyr_down_grid(size, r.local_size(Kernel::channels_pyr_down));
         r.dispatch(Kernel::channels_pyr_down, ChannelsPyrDownParams{l.frame, l.pyramid[1], extent(input), extent(size), threshold},
                    grid.x, grid.y);
     }
@@ -196,7 +197,7 @@ void VulkanEngine::record() {
     // 2. pyr_down, level by level from the first that channels did not make.
     for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
-        const glm::uvec2 grid = pyr_down_grid(size);
+        const glm::uvec2 grid = pyr_down_grid(size, r.local_size(Kernel::pyr_down));
         r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
                    grid.x, grid.y);
         r.pass_barrier();
@@ -208,7 +209,10 @@ void VulkanEngine::record() {
     const auto orientations = static_cast<uint32_t>(l.orientations);
     const auto theta_groups = static_cast<uint32_t>(l.orientation_groups);
     const int radius = config_.gabor.size / 2;
-    const auto gabor = [&](Kernel kernel, const std::vector<uint32_t>& src, const std::vector<uint32_t>& dst, cv::Size span) {
+    // A workgroup's span of outputs: `gabor_run` along the direction of the filter per invocation.
+    const auto gabor = [&](Kernel kernel, const std::vector<uint32_t>& src, const std::vector<uint32_t>& dst, glm::uvec2 run) {
+        const LocalSize& group = r.local_size(kernel);
+        const glm::uvec2 span(run.x * group.x, run.y * group.y);
         for (int first = l.first_gabor_level; first < levels; first += static_cast<int>(gabor_levels_per_dispatch)) {
             GaborParams params{l.gabor_taps, radius, theta_groups, 0, {}, {}, {}, {}};
             uint32_t tiles = 0;
@@ -219,14 +223,14 @@ void VulkanEngine::record() {
                 params.dst[k] = dst[level];
                 params.width[k] = static_cast<uint32_t>(size.width);
                 params.height[k] = static_cast<uint32_t>(size.height);
-                tiles += groups(params.width[k], span.width) * groups(params.height[k], span.height);
+                tiles += groups(params.width[k], span.x) * groups(params.height[k], span.y);
             }
             r.dispatch(kernel, params, tiles, 1, theta_groups);
         }
         r.pass_barrier();
     };
-    gabor(Kernel::gabor_rows, l.pyramid, l.gabor_rows, {static_cast<int>(gabor_run * tile), static_cast<int>(tile)});
-    gabor(Kernel::gabor_columns, l.gabor_rows, l.gabor, {static_cast<int>(tile), static_cast<int>(gabor_run * tile)});
+    gabor(Kernel::gabor_rows, l.pyramid, l.gabor_rows, {gabor_run, 1});
+    gabor(Kernel::gabor_columns, l.gabor_rows, l.gabor, {1, gabor_run});
 
     timer_.record_end_of(r.commands(), Pass::gabor);
 
@@ -237,7 +241,8 @@ void VulkanEngine::record() {
         const CenterSurroundParams params{l.pyramid[c], l.pyramid[s], l.gabor[c], l.gabor[s], extent(l.sizes[c]),
                                           extent(l.sizes[s]), extent(l.map_sizes[c]), std::ldexp(1.0f, c - s), l.features[p],
                                           l.feature_stride, orientations};
-        r.dispatch(Kernel::center_surround, params, groups(l.map_sizes[c].width, tile), groups(l.map_sizes[c].height, tile),
+        const LocalSize& group = r.local_size(Kernel::center_surround);
+        r.dispatch(Kernel::center_surround, params, groups(l.map_sizes[c].width, group.x), groups(l.map_sizes[c].height, group.y),
                    1 + theta_groups);
     }
     r.pass_barrier();
@@ -248,7 +253,7 @@ void VulkanEngine::record() {
     const auto channels = static_cast<uint32_t>(feature_channels(l.orientations));
     for (int step = l.first_gabor_level; step < l.map_level; ++step) {
         const auto at_step = static_cast<uint32_t>(std::ranges::count_if(l.pairs, [&](const auto& p) { return p.center <= step; }));
-        const glm::uvec2 grid = pyr_down_grid(l.map_sizes[step + 1]);
+        const glm::uvec2 grid = pyr_down_grid(l.map_sizes[step + 1], r.local_size(Kernel::reduce_maps));
         r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, step, l.map_level, pairs, frame, at_step, channels},
                    grid.x, grid.y, groups(channels * at_step, 4));
         r.pass_barrier();
@@ -273,7 +278,8 @@ void VulkanEngine::record() {
     const cv::Size map = l.map_size();
     r.dispatch(Kernel::across_scale_sum,
                AcrossScaleSumParams{l.feature_table, pairs, l.map_level, extent(map), l.conspicuity, l.orientation_sums, frame},
-               groups(map.width, tile), groups(map.height, tile), 2 + orientations);
+               groups(map.width, r.local_size(Kernel::across_scale_sum).x), groups(map.height, r.local_size(Kernel::across_scale_sum).y),
+               2 + orientations);
     r.pass_barrier();
     const auto map_words = static_cast<uint32_t>(l.map_words(l.map_level));
     r.dispatch(Kernel::across_scale_sum_orientation,
