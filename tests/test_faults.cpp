@@ -27,6 +27,7 @@
 #include "vulkan/frame_layout.hpp"
 #include "vulkan/gpu.hpp"
 #include "vulkan/kernels.hpp"
+#include "vulkan/push_constants.hpp"
 #include "vulkan/spirv_check.hpp"
 #include "vulkan_test_support.hpp"
 
@@ -250,8 +251,9 @@ TEST(ShaderBlobs, EveryEmbeddedShaderPassesTheCheck) {
             << vulkan::kernel_names[k];
 }
 
-// The dispatches divide by the workgroup sizes the shaders declare, read from their SPIR-V.
-TEST(ShaderBlobs, GiveTheWorkgroupSizeTheShaderDeclares) {
+// The dispatches divide by the workgroup sizes the shaders declare, and push structs as large as
+// their push-constant blocks: both read from their SPIR-V.
+TEST(ShaderBlobs, GiveTheWorkgroupSizeAndPushConstantBlockTheShaderDeclares) {
     const auto size_of = [](vulkan::Kernel kernel) { return vulkan::local_size(vulkan::spirv(kernel), "kernel"); };
     const vulkan::LocalSize tile = size_of(vulkan::Kernel::center_surround);  // local_size_x = 16, local_size_y = 16
     EXPECT_EQ(std::tuple(tile.x, tile.y, tile.z), std::tuple(16u, 16u, 1u));
@@ -259,6 +261,11 @@ TEST(ShaderBlobs, GiveTheWorkgroupSizeTheShaderDeclares) {
     EXPECT_EQ(std::tuple(row.x, row.y, row.z), std::tuple(256u, 1u, 1u));
     const vulkan::LocalSize block = size_of(vulkan::Kernel::pyr_down);  // local_size_x = 8, local_size_y = 8
     EXPECT_EQ(std::tuple(block.x, block.y, block.z), std::tuple(8u, 8u, 1u));
+    // The push-constant blocks as the C++ structs lay them out (src/vulkan/push_constants.hpp).
+    EXPECT_EQ(vulkan::push_constant_bytes(vulkan::spirv(vulkan::Kernel::across_scale_sum), "across_scale_sum"),
+              sizeof(vulkan::AcrossScaleSumParams));
+    EXPECT_EQ(vulkan::push_constant_bytes(vulkan::spirv(vulkan::Kernel::center_surround), "center_surround"),
+              sizeof(vulkan::CenterSurroundParams));
     // Without its OpExecutionMode LocalSize (here turned into another mode) a module is refused.
     const auto original = vulkan::spirv(vulkan::Kernel::pyr_down);
     std::vector<uint32_t> code(original.begin(), original.end());

@@ -7,7 +7,9 @@
 // absolute below, since both functions have roots (lnΓ at 1 and 2, ψ at 1.4616) where no
 // float evaluation has a small relative error.
 #include <cmath>
+#include <functional>
 
+#include "saccade/error.hpp"
 #include "special_functions.hpp"
 #include "vulkan/arena.hpp"
 #include "vulkan/gpu.hpp"
@@ -32,7 +34,7 @@ TEST_F(VulkanSpecialFunctions, LnGammaAndDigammaAgreeWithDoublePrecision) {
     recorder.begin();
     arena.record_upload(recorder.commands(), 0, count);
     recorder.dispatch(vulkan::Kernel::special_functions_probe, vulkan::SpecialFunctionsProbeParams{0, count, count},
-                      vulkan::groups(count, 64));
+                      vulkan::groups(count, recorder.local_size(vulkan::Kernel::special_functions_probe).x));
     arena.record_download(recorder.commands(), count, 3 * count);
     recorder.end();
     recorder.submit_and_wait();
@@ -49,6 +51,34 @@ TEST_F(VulkanSpecialFunctions, LnGammaAndDigammaAgreeWithDoublePrecision) {
     RecordProperty("worst_lgamma", std::to_string(worst_lgamma));
     RecordProperty("worst_digamma", std::to_string(worst_digamma));
     std::printf("worst lgamma %.3g digamma %.3g\n", worst_lgamma, worst_digamma);
+}
+
+// A struct that does not match the shader's push-constant block (a member left out on one side)
+// is refused when the dispatch is recorded, naming the kernel, before the device sees it.
+TEST_F(VulkanSpecialFunctions, APushConstantStructThatDiffersFromTheShadersIsRefused) {
+    const auto gpu = vulkan::shared_gpu(-1);
+    EXPECT_EQ(gpu->kernels.push_constant_bytes(vulkan::Kernel::special_functions_probe), sizeof(vulkan::SpecialFunctionsProbeParams));
+    const vulkan::Arena arena(gpu->context, 64);
+    vulkan::Recorder recorder(*gpu, arena);
+    recorder.begin();
+    struct Short {
+        uint32_t points, results;
+    };
+    struct Long {
+        uint32_t points, results, count, extra;
+    };
+    for (const auto& dispatch : std::vector<std::function<void()>>{
+             [&] { recorder.dispatch(vulkan::Kernel::special_functions_probe, Short{0, 0}, 1); },
+             [&] { recorder.dispatch(vulkan::Kernel::special_functions_probe, Long{0, 0, 0, 0}, 1); }}) {
+        try {
+            dispatch();
+            ADD_FAILURE() << "a struct of another size was pushed";
+        } catch (const Error& error) {
+            EXPECT_NE(std::string(error.what()).find("push constants of special_functions_probe"), std::string::npos) << error.what();
+        }
+    }
+    recorder.dispatch(vulkan::Kernel::special_functions_probe, vulkan::SpecialFunctionsProbeParams{0, 0, 0}, 1);  // the right one
+    recorder.end();
 }
 
 }  // namespace

@@ -23,8 +23,7 @@ void warm_up(const Gpu& gpu) {
     Recorder recorder(gpu, arena);
     recorder.begin();
     arena.record_upload(recorder.commands(), 0, arena.words());
-    const std::array<uint32_t, 32> zeros{};
-    for (std::size_t k = 0; k < kernel_count; ++k) recorder.dispatch(static_cast<Kernel>(k), zeros, 1);
+    for (std::size_t k = 0; k < kernel_count; ++k) recorder.dispatch_zeroed(static_cast<Kernel>(k), 1);
     arena.record_download(recorder.commands(), 0, 0);
     recorder.end();
     recorder.submit_and_wait();

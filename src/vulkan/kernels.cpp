@@ -12,7 +12,7 @@
 namespace saccade::vulkan {
 
 namespace {
-constexpr uint32_t push_constant_bytes = 128;  // the minimum every device guarantees
+constexpr uint32_t push_constant_range_bytes = 128;  // the minimum every device guarantees
 }
 
 std::span<const uint32_t> spirv(Kernel kernel) {
@@ -32,7 +32,7 @@ Kernels::Kernels(const Context& context) : device_(context.device()) {
     set_info.bindingCount = static_cast<uint32_t>(arena.size());
     set_info.pBindings = arena.data();
     check(vk.vkCreateDescriptorSetLayout(device_, &set_info, nullptr, &set_layout_), "creating the descriptor set layout");
-    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_bytes};
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_range_bytes};
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout_info.setLayoutCount = 1;
     layout_info.pSetLayouts = &set_layout_;
@@ -43,6 +43,7 @@ Kernels::Kernels(const Context& context) : device_(context.device()) {
         const auto code = spirv(static_cast<Kernel>(k));
         check_spirv(code, kernel_names[k]);
         local_sizes_[k] = vulkan::local_size(code, kernel_names[k]);
+        push_bytes_[k] = vulkan::push_constant_bytes(code, kernel_names[k]);
         VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         module_info.codeSize = code.size_bytes();
         module_info.pCode = code.data();

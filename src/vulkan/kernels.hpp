@@ -49,6 +49,8 @@ public:
     VkPipeline pipeline(Kernel kernel) const { return pipelines_[static_cast<std::size_t>(kernel)]; }
     // The kernel's workgroup size, as its SPIR-V declares it.
     const LocalSize& local_size(Kernel kernel) const { return local_sizes_[static_cast<std::size_t>(kernel)]; }
+    // The bytes of the kernel's push-constant block, as its SPIR-V declares it.
+    uint32_t push_constant_bytes(Kernel kernel) const { return push_bytes_[static_cast<std::size_t>(kernel)]; }
     VkPipelineLayout layout() const { return layout_; }
     VkDescriptorSetLayout set_layout() const { return set_layout_; }
 
@@ -58,6 +60,7 @@ private:
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     std::array<VkPipeline, kernel_count> pipelines_{};
     std::array<LocalSize, kernel_count> local_sizes_{};
+    std::array<uint32_t, kernel_count> push_bytes_{};
 };
 
 }  // namespace saccade::vulkan

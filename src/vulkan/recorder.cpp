@@ -2,7 +2,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "vulkan/recorder.hpp"
 
+#include <algorithm>
 #include <array>
+#include <string>
+
+#include "saccade/error.hpp"
 
 namespace saccade::vulkan {
 
@@ -62,10 +66,21 @@ void Recorder::begin() {
                        VK_ACCESS_TRANSFER_WRITE_BIT);
 }
 
-void Recorder::dispatch_bytes(Kernel kernel, const void* params, uint32_t bytes, uint32_t x, uint32_t y, uint32_t z) {
+void Recorder::dispatch_bytes(Kernel kernel, const void* params, uint32_t bytes, uint32_t alignment, uint32_t x, uint32_t y,
+                              uint32_t z) {
+    const uint32_t block = gpu_.kernels.push_constant_bytes(kernel);
+    if (bytes < block || bytes - block >= std::max(alignment, 4u))
+        throw Error("the push constants of " + std::string(kernel_names[static_cast<std::size_t>(kernel)]) + " are " +
+                    std::to_string(bytes) + " bytes in C++ (src/vulkan/push_constants.hpp) and " + std::to_string(block) +
+                    " in the shader: the two declarations differ");
     vk.vkCmdBindPipeline(commands_, VK_PIPELINE_BIND_POINT_COMPUTE, gpu_.kernels.pipeline(kernel));
-    vk.vkCmdPushConstants(commands_, gpu_.kernels.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, params);
+    if (block > 0) vk.vkCmdPushConstants(commands_, gpu_.kernels.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, params);
     vk.vkCmdDispatch(commands_, x, y, z);
+}
+
+void Recorder::dispatch_zeroed(Kernel kernel, uint32_t x) {
+    const std::array<uint32_t, 32> zeros{};  // 128 bytes: the most a block may have
+    dispatch_bytes(kernel, zeros.data(), gpu_.kernels.push_constant_bytes(kernel), 4, x, 1, 1);
 }
 
 void Recorder::pass_barrier() {

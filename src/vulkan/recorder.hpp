@@ -23,8 +23,10 @@ public:
     template <class Params>
     void dispatch(Kernel kernel, const Params& params, uint32_t x, uint32_t y = 1, uint32_t z = 1) {
         static_assert(sizeof(Params) <= 128, "push constants are limited to 128 bytes");
-        dispatch_bytes(kernel, &params, sizeof(Params), x, y, z);
+        dispatch_bytes(kernel, &params, sizeof(Params), alignof(Params), x, y, z);
     }
+    // A dispatch whose push constants are all zero, as many bytes as the kernel's block has.
+    void dispatch_zeroed(Kernel kernel, uint32_t x);
     // The kernel's workgroup size (from its SPIR-V): what its group counts divide by.
     const LocalSize& local_size(Kernel kernel) const { return gpu_.kernels.local_size(kernel); }
     // Everything the dispatches so far wrote is visible to the ones that follow.
@@ -35,7 +37,9 @@ public:
     VkCommandBuffer commands() const { return commands_; }
 
 private:
-    void dispatch_bytes(Kernel kernel, const void* params, uint32_t bytes, uint32_t x, uint32_t y, uint32_t z);
+    // Throws saccade::Error where the struct does not match the shader's push-constant block: it
+    // must fill the block and end within its own alignment (C++'s trailing padding) after it.
+    void dispatch_bytes(Kernel kernel, const void* params, uint32_t bytes, uint32_t alignment, uint32_t x, uint32_t y, uint32_t z);
 
     const Gpu& gpu_;
     VkDevice device_;

@@ -23,4 +23,9 @@ struct LocalSize {
 };
 LocalSize local_size(std::span<const uint32_t> code, std::string_view name);
 
+// The size in bytes of the shader's push-constant block (the end of its last member), 0 without
+// one: what the C++ struct pushed with each dispatch must fill (Recorder::dispatch checks it).
+// Throws saccade::Error naming `name` for a block of a type it cannot size.
+uint32_t push_constant_bytes(std::span<const uint32_t> code, std::string_view name);
+
 }  // namespace saccade::vulkan
