@@ -14,15 +14,17 @@ layout(set = 0, binding = 1) uniform usamplerBuffer arena_words;
 layout(std430, set = 0, binding = 2) buffer ArenaQuads { uvec4 quads[]; };
 layout(set = 0, binding = 3) uniform usamplerBuffer arena_quads;
 
-// The header at the start of the arena (mirrored by src/vulkan/frame_layout.hpp).
-const uint max_sum_word = 0u;  // max(r + g + b) over the frame, 8-bit units (atomicMax)
-const uint primed_word = 1u;   // 1 when a previous frame's beliefs exist
+#include "saccade_layout.h"  // the constants shared with the C++ side
 
-// The feature table: 8 words per feature map (mirrored by src/vulkan/frame_layout.hpp); the
-// normalize pass writes the map's N(·) into the last three.
-const uint entry_words = 8u;
-const uint entry_raw = 0u, entry_width = 1u, entry_height = 2u, entry_level = 3u, entry_lo = 4u, entry_scale = 5u,
-           entry_factor = 6u, entry_chain = 7u;
+// The header at the start of the arena.
+const uint max_sum_word = SACCADE_MAX_SUM_WORD;
+const uint primed_word = SACCADE_PRIMED_WORD;
+
+// The feature table: entry_words per feature map.
+const uint entry_words = SACCADE_ENTRY_WORDS;
+const uint entry_raw = SACCADE_ENTRY_RAW, entry_width = SACCADE_ENTRY_WIDTH, entry_height = SACCADE_ENTRY_HEIGHT,
+           entry_level = SACCADE_ENTRY_LEVEL, entry_lo = SACCADE_ENTRY_LO, entry_scale = SACCADE_ENTRY_SCALE,
+           entry_factor = SACCADE_ENTRY_FACTOR, entry_chain = SACCADE_ENTRY_CHAIN;
 
 // The maps' size at `level` of a frame of `frame` pixels: the pixels of the level inside the
 // frame, ⌈frame / 2^level⌉ (src/feature_maps.hpp).

@@ -7,7 +7,7 @@
 // Both stages make every level from first_gabor_level in one dispatch (up to
 // gabor_levels_per_dispatch; GaborParams in src/vulkan/push_constants.hpp mirrors this block):
 // the small levels' dispatches cost lavapipe more than their work.
-const uint gabor_levels_per_dispatch = 7u;
+const uint gabor_levels_per_dispatch = SACCADE_GABOR_LEVELS_PER_DISPATCH;
 layout(push_constant) uniform Params {
     uint taps;
     int radius;
@@ -40,13 +40,12 @@ Tile locate_tile(uvec2 span) {
     return Tile(0u, ivec2(pc.width[0], pc.height[0]));  // not reached: outside level 0, so nothing is written
 }
 
-const uint taps_per_offset = 24u;  // words
+const uint taps_per_offset = SACCADE_GABOR_TAP_WORDS;  // words
 
-// The outputs that one invocation makes along the filter's axis (gabor_run in
-// src/vulkan/vulkan_engine.cpp), so that they share the taps, which lavapipe fetches per
+// The outputs that one invocation makes along the filter's axis, so that they share the taps, which lavapipe fetches per
 // invocation. Their sums are four named variables, t0 … t3, not an array: with arrays indexed
 // in a loop inside the loop over the taps, lavapipe made the pass twice as slow, not faster.
-const int run = 4;
+const int run = SACCADE_GABOR_RUN;
 const uint tap_row_cos = 0u, tap_row_sin = 4u, tap_col_cos = 8u, tap_col_sin = 12u, tap_col_dc = 16u,
            tap_envelope = 20u;  // the envelope in .x: the same for every θ
 

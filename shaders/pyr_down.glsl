@@ -14,7 +14,7 @@ void store(ivec2 p, vec4 v);
 // blocks. On lavapipe, 4 × 32 took channels_pyr_down and pyr_down 0.4 ms less than 4 × 4 at
 // 640 × 480, and 4 × 64 no less than 4 × 32. The rows are named variables, not arrays, and so
 // block_width is 4 by the fields of Row and Columns.
-const int block_width = 4, block_height = 32;
+const int block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH, block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
 
 // A source row filtered along x, at the block's four output columns.
 struct Row {

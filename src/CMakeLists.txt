@@ -8,7 +8,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # Every shaders/*.comp becomes SPIR-V in a generated C header (array spirv_<name>) that
 # src/vulkan/kernels.cpp includes: no shader file is read at run time.
 file(GLOB shader_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.comp)
-file(GLOB shader_includes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+file(GLOB shader_includes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl ${PROJECT_SOURCE_DIR}/shaders/*.h)
 set(shader_headers)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/shaders)
 foreach(source ${shader_sources})
@@ -95,7 +95,7 @@ add_library(saccade::saccade ALIAS saccade)
 set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(saccade
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR})
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(saccade saccade_shaders saccade_git_commit)
 target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE yaml-cpp Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
 target_compile_features(saccade PUBLIC cxx_std_20)  # its headers need C++20, so its users do too
@@ -112,7 +112,7 @@ install(TARGETS saccade EXPORT saccadeTargets
 # not installed, and not built for the library alone.
 if(SACCADE_BUILD_PROGRAM)
   add_library(saccade_pass_runner STATIC pass_runner.cpp conformance.cpp)
-  target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR})
+  target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(saccade_pass_runner PUBLIC saccade Vulkan::Headers glm::glm)
   target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)
 endif()

@@ -15,23 +15,29 @@
 #include <opencv2/core.hpp>
 
 #include "feature_maps.hpp"
+#include "saccade_layout.h"
 #include "saccade/config.hpp"
 
 namespace saccade::vulkan {
 
-// Mirrored by shaders/common.glsl.
-inline constexpr uint32_t max_sum_word = 0, primed_word = 1, header_words = 16;  // a multiple of 4
-inline constexpr uint32_t entry_words = 8;  // whole vec4s: across_scale_sum reads an entry as two
+// The constants the shaders share (shaders/saccade_layout.h).
+inline constexpr uint32_t max_sum_word = SACCADE_MAX_SUM_WORD, primed_word = SACCADE_PRIMED_WORD;
+inline constexpr uint32_t header_words = 16;  // a multiple of 4
+inline constexpr uint32_t entry_words = SACCADE_ENTRY_WORDS;  // whole vec4s: across_scale_sum reads an entry as two
 // raw: the feature map at its centre level, of width × height; chain: its planes at the levels
 // from c + 1 to the map level (c below it), or at the map level (c at or above it), each on a
 // whole vec4 after the one before: the last is the map at the map level. The normalize pass
 // writes the map's N(·) = ((v − lo)·scale)·factor into lo, scale, factor (1, 1, 0 → the
 // identity (0, 1, 1) where the iterative N(·) changed the map itself).
-enum EntryField : uint32_t { entry_raw, entry_width, entry_height, entry_level, entry_lo, entry_scale, entry_factor, entry_chain };
+enum EntryField : uint32_t {
+    entry_raw = SACCADE_ENTRY_RAW, entry_width = SACCADE_ENTRY_WIDTH, entry_height = SACCADE_ENTRY_HEIGHT,
+    entry_level = SACCADE_ENTRY_LEVEL, entry_lo = SACCADE_ENTRY_LO, entry_scale = SACCADE_ENTRY_SCALE,
+    entry_factor = SACCADE_ENTRY_FACTOR, entry_chain = SACCADE_ENTRY_CHAIN
+};
 static_assert(entry_words % 4 == 0 && entry_lo == 4, "shaders/across_scale_sum.comp reads an entry as two vec4s");
 // Per group of four θ and per tap offset j: row cos, row sin, column cos, column sin, column DC
 // (a vec4 each, one θ per lane), then the envelope g(j) (shaders/gabor.glsl).
-inline constexpr uint32_t gabor_tap_words = 24;
+inline constexpr uint32_t gabor_tap_words = SACCADE_GABOR_TAP_WORDS;
 // The iterative N(·)'s parameters (shaders/normalize.glsl's IterativeBlock).
 inline constexpr uint32_t iterative_block_words = 8;
 enum IterativeField : uint32_t {

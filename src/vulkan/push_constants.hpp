@@ -10,6 +10,8 @@
 
 #include <glm/glm.hpp>
 
+#include "saccade_layout.h"  // the constants the shaders share
+
 namespace saccade::vulkan {
 
 struct NormalizeParams {  // shaders/normalize.glsl
@@ -44,7 +46,9 @@ struct ChannelsPyrDownParams {  // shaders/channels_pyr_down.comp
 };
 static_assert(offsetof(ChannelsPyrDownParams, dst_size) == 16 && offsetof(ChannelsPyrDownParams, intensity_threshold) == 24);
 
-inline constexpr uint32_t gabor_levels_per_dispatch = 7;  // shaders/gabor.glsl
+inline constexpr uint32_t gabor_levels_per_dispatch = SACCADE_GABOR_LEVELS_PER_DISPATCH;
+inline constexpr uint32_t gabor_run = SACCADE_GABOR_RUN;  // outputs per invocation along the filter's axis
+inline constexpr uint32_t pyr_down_block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH, pyr_down_block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
 
 struct GaborParams {  // shaders/gabor.glsl: both stages of gabor, for up to gabor_levels_per_dispatch levels
     uint32_t taps;

@@ -17,10 +17,6 @@ namespace {
 // channels_max: at most this many workgroups, as lavapipe pays for each one's reduction: its
 // barriers switch between the group's SIMD batches.
 constexpr uint32_t max_channels_max_groups = 16;
-constexpr uint32_t gabor_run = 4;         // gabor_rows and gabor_columns: `run` of shaders/gabor.glsl
-// pyr_down and channels_pyr_down: an invocation's block of outputs (shaders/pyr_down.glsl); their
-// workgroups are of 8 × 8, so that level 1 of 640 × 480 is 10 workgroups for two threads, not 5.
-constexpr uint32_t pyr_down_block_width = 4, pyr_down_block_height = 32;
 
 glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
