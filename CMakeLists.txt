@@ -42,6 +42,9 @@ find_package(OpenCV REQUIRED COMPONENTS ${opencv_components})
 find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
+# The warnings of everything in host/. Designated initializers that leave members at their
+# defaults are the point of the plain structs: GCC 12 would warn about each.
+set(saccade_host_warnings -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
 add_subdirectory(host/attention)
 if(SACCADE_BUILD_PROGRAM)
   add_subdirectory(host)

@@ -10,10 +10,6 @@ find_package(spdlog REQUIRED)
 # attention/CMakeLists.txt), then here
 #   sim/  the simulated world, its experiments and the learning of weights;
 #   app/  the `saccade` program: its commands, their outputs and report pictures.
-# Designated initializers that leave members at their defaults are the point of the plain structs:
-# GCC 12 would warn about each.
-set(host_warnings -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
-
 add_library(saccade_sim STATIC
   sim/trapezoid.cpp
   sim/robot.cpp
@@ -27,7 +23,7 @@ add_library(saccade_sim STATIC
 )
 target_include_directories(saccade_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_sim PUBLIC saccade_attention glm::glm)
-target_compile_options(saccade_sim PRIVATE ${host_warnings})
+target_compile_options(saccade_sim PRIVATE ${saccade_host_warnings})
 
 # What `saccade run` does, without its command line: the frame sources, the run of the controller
 # over one and its outputs, and what the subcommands share. A library of its own so that the
@@ -49,7 +45,7 @@ add_library(saccade_run STATIC
 )
 target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_run PUBLIC saccade saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
-target_compile_options(saccade_run PRIVATE ${host_warnings})
+target_compile_options(saccade_run PRIVATE ${saccade_host_warnings})
 
 # The `saccade` program.
 add_executable(saccade_cli
@@ -78,5 +74,5 @@ set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
 target_link_libraries(saccade_cli PRIVATE saccade saccade_attention saccade_sim saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 # `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
 target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
-target_compile_options(saccade_cli PRIVATE ${host_warnings})
+target_compile_options(saccade_cli PRIVATE ${saccade_host_warnings})
 install(TARGETS saccade_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

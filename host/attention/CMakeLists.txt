@@ -25,7 +25,5 @@ set_target_properties(saccade_attention PROPERTIES EXPORT_NAME attention POSITIO
 # The task files read YAML with the library's readers (src/yaml_fields.hpp), which it exports.
 target_include_directories(saccade_attention PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(saccade_attention PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
-# Designated initializers that leave members at their defaults are the point of the plain structs:
-# GCC 12 would warn about each.
-target_compile_options(saccade_attention PRIVATE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+target_compile_options(saccade_attention PRIVATE ${saccade_host_warnings})
 install(TARGETS saccade_attention EXPORT saccadeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,14 @@ bool is_compute_main(std::span<const uint32_t> instruction) {
     return std::strncmp(name, "main", room) == 0 && room > 4;
 }
 
+// Calls visit(opcode, instruction) for each instruction of a module that check_spirv accepts
+// (every instruction's word count fits the module).
+template <class Visit>
+void for_each_instruction(std::span<const uint32_t> code, const Visit& visit) {
+    for (std::size_t at = header_words; at < code.size(); at += code[at] >> 16)
+        visit(code[at] & 0xffff, code.subspan(at, code[at] >> 16));
+}
+
 }  // namespace
 
 void check_spirv(std::span<const uint32_t> code, std::string_view name) {
@@ -59,11 +68,11 @@ void check_spirv(std::span<const uint32_t> code, std::string_view name) {
 
 LocalSize local_size(std::span<const uint32_t> code, std::string_view name) {
     // OpExecutionMode: word count and opcode, the entry point, the mode, then x, y, z for LocalSize.
-    for (std::size_t at = header_words; at < code.size(); at += code[at] >> 16) {
-        const uint32_t words = code[at] >> 16, opcode = code[at] & 0xffff;
-        if (opcode == op_execution_mode && words == 6 && code[at + 2] == execution_mode_local_size)
-            return {code[at + 3], code[at + 4], code[at + 5]};
-    }
+    std::optional<LocalSize> size;
+    for_each_instruction(code, [&](uint32_t opcode, std::span<const uint32_t> op) {
+        if (opcode == op_execution_mode && op.size() == 6 && op[2] == execution_mode_local_size) size = LocalSize{op[3], op[4], op[5]};
+    });
+    if (size) return *size;
     throw Error("the embedded shader " + std::string(name) + " declares no literal workgroup size (LocalSize)");
 }
 
@@ -71,26 +80,24 @@ uint32_t push_constant_bytes(std::span<const uint32_t> code, std::string_view na
     std::map<uint32_t, std::vector<uint32_t>> types;  // id → its OpType… instruction
     std::map<uint32_t, uint32_t> constants, array_strides;
     std::map<std::pair<uint32_t, uint32_t>, uint32_t> member_offsets;  // (struct, member) → offset
-    uint32_t block = 0;  // the pointee of the PushConstant variable's pointer type
-    std::vector<uint32_t> push_pointers;
-    for (std::size_t at = header_words; at < code.size(); at += code[at] >> 16) {
-        const uint32_t words = code[at] >> 16, opcode = code[at] & 0xffff;
-        const std::span<const uint32_t> op = code.subspan(at, words);
+    std::optional<uint32_t> push_pointer;  // the type of the PushConstant variable: a pointer to the block
+    for_each_instruction(code, [&](uint32_t opcode, std::span<const uint32_t> op) {
+        const std::size_t words = op.size();
         if (opcode == op_type_int || opcode == op_type_float || opcode == op_type_vector || opcode == op_type_array ||
             opcode == op_type_struct || opcode == op_type_pointer)
             types[op[1]] = {op.begin(), op.end()};
         else if (opcode == op_constant && words >= 4) constants[op[2]] = op[3];
         else if (opcode == op_decorate && words >= 4 && op[2] == decoration_array_stride) array_strides[op[1]] = op[3];
         else if (opcode == op_member_decorate && words >= 5 && op[3] == decoration_offset) member_offsets[{op[1], op[2]}] = op[4];
-        else if (opcode == op_variable && words >= 4 && op[3] == storage_class_push_constant) push_pointers.push_back(op[1]);
-    }
+        else if (opcode == op_variable && words >= 4 && op[3] == storage_class_push_constant) push_pointer = op[1];
+    });
     const auto fail = [&](const std::string& what) -> uint32_t {
         throw Error("the embedded shader " + std::string(name) + "'s push-constant block: " + what);
     };
-    if (push_pointers.empty()) return 0;
-    const auto pointer = types.find(push_pointers.front());
-    if (pointer == types.end() || pointer->second[0] >> 16 < 4) return fail("no pointer type");
-    block = pointer->second[3];
+    if (!push_pointer) return 0;
+    const auto pointer = types.find(*push_pointer);
+    if (pointer == types.end() || pointer->second.size() < 4) return fail("no pointer type");
+    const uint32_t block = pointer->second[3];
     // The bytes a value of a type spans, as laid out by its offsets and strides.
     const auto size_of = [&](const auto& self, uint32_t type) -> uint32_t {
         const auto found = types.find(type);
