@@ -4,7 +4,7 @@
 # to run the kept corpus.
 add_library(saccade_fuzz_inputs STATIC fuzz_inputs.cpp)
 target_include_directories(saccade_fuzz_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_fuzz_inputs PUBLIC saccade PRIVATE saccade_attention)
+target_link_libraries(saccade_fuzz_inputs PUBLIC saccade_core PRIVATE saccade_attention)
 target_compile_options(saccade_fuzz_inputs PRIVATE -Wall -Wextra -Wpedantic)
 if(NOT SACCADE_BUILD_FUZZ)
   return()

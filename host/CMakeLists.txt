@@ -22,7 +22,7 @@ add_library(saccade_sim STATIC
   sim/learning/weight_policy.cpp
 )
 target_include_directories(saccade_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_sim PUBLIC saccade_attention glm::glm)
+target_link_libraries(saccade_sim PUBLIC saccade_core saccade_attention glm::glm)
 target_compile_options(saccade_sim PRIVATE ${saccade_host_warnings})
 
 # What `saccade run` does, without its command line: the frame sources, the run of the controller
@@ -44,7 +44,7 @@ add_library(saccade_run STATIC
   app/report/frame_json.cpp
 )
 target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_run PUBLIC saccade saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_run PUBLIC saccade_core saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_run PRIVATE ${saccade_host_warnings})
 
 # The `saccade` program.
@@ -71,7 +71,7 @@ add_executable(saccade_cli
   app/bench/memory_rows.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
-target_link_libraries(saccade_cli PRIVATE saccade saccade_attention saccade_sim saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade_core saccade_attention saccade_sim saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 # `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
 target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 target_compile_options(saccade_cli PRIVATE ${saccade_host_warnings})

@@ -46,11 +46,16 @@ add_custom_target(saccade_git_commit BYPRODUCTS ${git_commit_source}
   COMMENT "git commit for saccade::git_commit()" VERBATIM)
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS SACCADE_VERSION="${PROJECT_VERSION}")
 
-add_library(saccade SHARED
+# saccade_core: the whole library as a static archive, which everything in this build links (the
+# program, the tests, the benchmarks reach the passes and the devices directly). libsaccade.so is
+# the same archive whole, built with hidden visibility: it exports only what the public headers
+# mark SACCADE_EXPORT (saccade/export.hpp), never saccade::cpu:: or saccade::vulkan::. Nothing
+# here links both, so no program holds two copies of the library's state.
+add_subdirectory(yaml)
+add_library(saccade_core STATIC
   version.cpp
   ${git_commit_source}
   config.cpp
-  yaml_fields.cpp
   maps.cpp
   attend.cpp
   postprocess.cpp
@@ -91,21 +96,37 @@ add_library(saccade SHARED
   vulkan/fault_injection.cpp
   vulkan/spirv_check.cpp
 )
-add_library(saccade::saccade ALIAS saccade)
-set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-target_include_directories(saccade
-  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+set_target_properties(saccade_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_include_directories(saccade_core
+  PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR})
-add_dependencies(saccade saccade_shaders saccade_git_commit)
-target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE yaml-cpp Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
-target_compile_features(saccade PUBLIC cxx_std_20)  # its headers need C++20, so its users do too
-target_compile_options(saccade PRIVATE -Wall -Wextra -Wpedantic)
+add_dependencies(saccade_core saccade_shaders saccade_git_commit)
+target_link_libraries(saccade_core PUBLIC opencv_core opencv_imgproc PRIVATE saccade_yaml Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
+target_compile_features(saccade_core PUBLIC cxx_std_20)
+target_compile_options(saccade_core PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan's C structs are zero-initialised as `{VK_STRUCTURE_TYPE_…}` and filled field by field.
 file(GLOB vulkan_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*.cpp)
 set_source_files_properties(${vulkan_sources} PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+
+# The installed library. A source file is needed for a target; the code is all in saccade_core.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/libsaccade.cpp CONTENT "// The code of libsaccade.so is saccade_core's (src/CMakeLists.txt).\n")
+add_library(saccade SHARED ${CMAKE_CURRENT_BINARY_DIR}/libsaccade.cpp)
+add_library(saccade::saccade ALIAS saccade)
+# SACCADE_EXPORT: default visibility, on the namespace of each public header.
+include(GenerateExportHeader)
+generate_export_header(saccade BASE_NAME saccade EXPORT_MACRO_NAME SACCADE_EXPORT
+  EXPORT_FILE_NAME ${PROJECT_BINARY_DIR}/include/saccade/export.hpp)
+set_target_properties(saccade PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(saccade PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(saccade PUBLIC opencv_core opencv_imgproc PRIVATE $<LINK_LIBRARY:WHOLE_ARCHIVE,saccade_core>)
+target_compile_features(saccade PUBLIC cxx_std_20)  # its headers need C++20, so its users do too
 install(TARGETS saccade EXPORT saccadeTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/saccade/export.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/saccade)
 
 # Each pass alone on both backends (src/pass_runner.hpp) and its conformance check
 # (src/conformance.hpp), for the conformance tests, `saccade selftest` and the per-pass benchmarks;
@@ -113,6 +134,6 @@ install(TARGETS saccade EXPORT saccadeTargets
 if(SACCADE_BUILD_PROGRAM)
   add_library(saccade_pass_runner STATIC pass_runner.cpp conformance.cpp)
   target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR})
-  target_link_libraries(saccade_pass_runner PUBLIC saccade Vulkan::Headers glm::glm)
+  target_link_libraries(saccade_pass_runner PUBLIC saccade_core Vulkan::Headers glm::glm)
   target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)
 endif()

@@ -7,7 +7,7 @@ include(GoogleTest)
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(saccade_tests ${test_sources})
 target_include_directories(saccade_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_tests PRIVATE saccade saccade_attention saccade_sim saccade_run saccade_pass_runner GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
+target_link_libraries(saccade_tests PRIVATE saccade_core saccade_attention saccade_sim saccade_run saccade_pass_runner GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
 target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
   SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -29,6 +29,11 @@ add_test(NAME InstallAndEmbed COMMAND ${CMAKE_COMMAND}
   -DCXX=${CMAKE_CXX_COMPILER} -DVERSION=${PROJECT_VERSION}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_embed.cmake)
 
+# Hidden visibility: the shared library exports what include/saccade/ declares, nothing of src/.
+add_test(NAME LibraryExportsOnlyItsApi COMMAND ${CMAKE_COMMAND}
+  -DLIBRARY=$<TARGET_FILE:saccade> -DNM=${CMAKE_NM}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/exported_symbols.cmake)
+
 # -DSACCADE_BUILD_PROGRAM=OFF needs none of the program's packages.
 add_test(NAME LibraryOnlyBuild COMMAND ${CMAKE_COMMAND}
   -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
@@ -40,7 +45,7 @@ find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 add_library(saccade_soak_run STATIC soak/soak.cpp)
 target_include_directories(saccade_soak_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(saccade_soak_run PUBLIC saccade saccade_sim PRIVATE opencv_videoio spdlog::spdlog)
+target_link_libraries(saccade_soak_run PUBLIC saccade_core saccade_sim PRIVATE opencv_videoio spdlog::spdlog)
 add_executable(saccade_soak soak/main.cpp)
 target_link_libraries(saccade_soak PRIVATE saccade_soak_run CLI11::CLI11)
 target_link_libraries(saccade_tests PRIVATE saccade_soak_run saccade_fuzz_inputs)

@@ -22,8 +22,14 @@ add_library(saccade_attention STATIC
 )
 add_library(saccade::attention ALIAS saccade_attention)
 set_target_properties(saccade_attention PROPERTIES EXPORT_NAME attention POSITION_INDEPENDENT_CODE ON)
-# The task files read YAML with the library's readers (src/yaml_fields.hpp), which it exports.
-target_include_directories(saccade_attention PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(saccade_attention PUBLIC saccade Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d yaml-cpp)
+# Its link to the maps differs by where it is used, which CMake 3.25 cannot say in the target:
+# in this build its users link saccade_core (src/CMakeLists.txt) beside it, and after
+# find_package(saccade) saccadeConfig.cmake adds saccade::saccade to it. Here it takes only the
+# public headers; the task files read YAML with the internal saccade_yaml.
+target_include_directories(saccade_attention PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(saccade_attention PUBLIC cxx_std_20)
+target_link_libraries(saccade_attention PUBLIC opencv_core opencv_imgproc Eigen3::Eigen opencv_objdetect opencv_aruco PRIVATE opencv_calib3d saccade_yaml)
 target_compile_options(saccade_attention PRIVATE ${saccade_host_warnings})
 install(TARGETS saccade_attention EXPORT saccadeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -6,9 +6,10 @@
 #include <opencv2/core.hpp>
 
 #include "saccade/config.hpp"
+#include "saccade/export.hpp"
 #include "saccade/maps.hpp"
 
-namespace saccade {
+namespace saccade SACCADE_EXPORT {
 
 struct Fixation {
     cv::Point2f position;  // input pixel coordinates

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace saccade {
+#include "saccade/export.hpp"
+
+namespace saccade SACCADE_EXPORT {
 
 // One plain struct tree; every default follows Itti, Koch & Niebur (1998) or the main paper
 // (Xu, Kühnlenz, Buss) unless docs/configuration.md gives the reason for another choice.

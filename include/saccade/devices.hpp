@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace saccade {
+#include "saccade/export.hpp"
+
+namespace saccade SACCADE_EXPORT {
 
 // One Vulkan physical device as `saccade devices` lists it; `index` is what `--device` and
 // SACCADE_VK_DEVICE take.

@@ -4,7 +4,9 @@
 #include <stdexcept>
 #include <string>
 
-namespace saccade {
+#include "saccade/export.hpp"
+
+namespace saccade SACCADE_EXPORT {
 
 // The one exception the library throws. The message says what went wrong and where
 // (a configuration key, a file, a frame); the program prints it as one line and exits with 2.

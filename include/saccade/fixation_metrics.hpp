@@ -10,7 +10,9 @@
 
 #include <opencv2/core.hpp>
 
-namespace saccade {
+#include "saccade/export.hpp"
+
+namespace saccade SACCADE_EXPORT {
 
 // The human fixations on one image: the fixated pixels, or a fixation density, or both.
 struct Fixations {

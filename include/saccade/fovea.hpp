@@ -11,8 +11,9 @@
 #include <opencv2/core.hpp>
 
 #include "saccade/config.hpp"
+#include "saccade/export.hpp"
 
-namespace saccade {
+namespace saccade SACCADE_EXPORT {
 
 // The window of each level in input pixels. Window sides shrink geometrically from the image's
 // to `size` (side_k = side·(size/side)^(k/(levels−1)), rounded); each window is centred on

@@ -7,9 +7,10 @@
 
 #include <opencv2/core.hpp>
 
+#include "saccade/export.hpp"
 #include "saccade/fovea.hpp"
 
-namespace saccade {
+namespace saccade SACCADE_EXPORT {
 
 // The three conspicuity maps of Itti et al.: Ī, C̄, Ō.
 enum class Feature { intensity = 0, color = 1, orientation = 2 };

@@ -10,9 +10,10 @@
 #include <opencv2/core.hpp>
 
 #include "saccade/config.hpp"
+#include "saccade/export.hpp"
 #include "saccade/maps.hpp"
 
-namespace saccade {
+namespace saccade SACCADE_EXPORT {
 
 enum class Backend { cpu, vulkan, automatic };
 std::string to_string(Backend backend);

@@ -8,9 +8,10 @@
 // nothing about the image (shuffled AUC discounts it).
 #include <opencv2/core.hpp>
 
+#include "saccade/export.hpp"
 #include "saccade/maps.hpp"
 
-namespace saccade {
+namespace saccade SACCADE_EXPORT {
 
 struct Postprocess {
     // σ of a Gaussian blur as a fraction of the map's width (the same fraction of the image's

@@ -5,7 +5,9 @@
 // results from two builds (bench JSON, summary.json, bug reports) can be told apart.
 #include <string_view>
 
-namespace saccade {
+#include "saccade/export.hpp"
+
+namespace saccade SACCADE_EXPORT {
 
 // The release version, MAJOR.MINOR.PATCH (CMakeLists.txt's project version; CHANGELOG.md).
 std::string_view version();
