@@ -55,9 +55,7 @@ if(SACCADE_BUILD_PROGRAM)
     enable_testing()
     add_subdirectory(tests)
   endif()
-  if(SACCADE_BUILD_BENCH)
-    add_subdirectory(bench)
-  endif()
+  add_subdirectory(bench)  # `saccade bench`'s measurements always; the Google Benchmark programs with SACCADE_BUILD_BENCH
 endif()
 
 # find_package(saccade) after `cmake --install`, and from this build folder as it is

@@ -59,19 +59,9 @@ add_executable(saccade_cli
   app/fovea_outputs.cpp
   app/bench_command.cpp
   app/selftest_command.cpp
-  app/bench/bench_frames.cpp
-  app/bench/timing_row.cpp
-  app/bench/machine_info.cpp
-  app/bench/bench_report.cpp
-  app/bench/pipeline_rows.cpp
-  app/bench/detection_rows.cpp
-  app/bench/peer_rows.cpp
-  app/bench/scaling_rows.cpp
-  app/bench/scaling_plot.cpp
-  app/bench/memory_rows.cpp
 )
 set_target_properties(saccade_cli PROPERTIES OUTPUT_NAME saccade)
-target_link_libraries(saccade_cli PRIVATE saccade_core saccade_attention saccade_sim saccade_run saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_cli PRIVATE saccade_core saccade_attention saccade_sim saccade_run saccade_bench saccade_pass_runner opencv_imgcodecs opencv_videoio opencv_saliency CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
 # `saccade bench` reads the sample video from here unless SACCADE_DATA or --input says otherwise.
 target_compile_definitions(saccade_cli PRIVATE SACCADE_DATA_DIR="${SACCADE_DATA_DIR}")
 target_compile_options(saccade_cli PRIVATE ${saccade_host_warnings})

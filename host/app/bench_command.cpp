@@ -15,14 +15,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <spdlog/spdlog.h>
 
-#include "app/bench/bench_frames.hpp"
-#include "app/bench/bench_report.hpp"
-#include "app/bench/detection_rows.hpp"
-#include "app/bench/memory_rows.hpp"
-#include "app/bench/peer_rows.hpp"
-#include "app/bench/pipeline_rows.hpp"
-#include "app/bench/scaling_plot.hpp"
-#include "app/bench/scaling_rows.hpp"
+#include "bench/command/bench_frames.hpp"
+#include "bench/command/bench_report.hpp"
+#include "bench/command/detection_rows.hpp"
+#include "bench/command/memory_rows.hpp"
+#include "bench/command/peer_rows.hpp"
+#include "bench/command/pipeline_rows.hpp"
+#include "bench/command/scaling_plot.hpp"
+#include "bench/command/scaling_rows.hpp"
 #include "app/cli_support.hpp"
 #include "saccade/config.hpp"
 #include "saccade/error.hpp"

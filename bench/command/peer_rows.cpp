@@ -1,11 +1,11 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/peer_rows.hpp"
+#include "bench/command/peer_rows.hpp"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/saliency.hpp>
 
-#include "app/bench/stopwatch.hpp"
+#include "bench/command/stopwatch.hpp"
 
 namespace saccade::cli {
 

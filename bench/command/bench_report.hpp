@@ -6,9 +6,9 @@
 #include <ostream>
 #include <vector>
 
-#include "app/bench/machine_info.hpp"
-#include "app/bench/memory_rows.hpp"
-#include "app/bench/timing_row.hpp"
+#include "bench/command/machine_info.hpp"
+#include "bench/command/memory_rows.hpp"
+#include "bench/command/timing_row.hpp"
 
 namespace saccade::cli {
 

@@ -10,7 +10,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "app/bench/timing_row.hpp"
+#include "bench/command/timing_row.hpp"
 #include "saccade/pipeline.hpp"
 
 namespace saccade::cli {

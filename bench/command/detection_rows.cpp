@@ -1,12 +1,12 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/detection_rows.hpp"
+#include "bench/command/detection_rows.hpp"
 
 #include <algorithm>
 #include <memory>
 
-#include "app/bench/cascades.hpp"
-#include "app/bench/stopwatch.hpp"
+#include "bench/command/cascades.hpp"
+#include "bench/command/stopwatch.hpp"
 #include "saccade/attention/cascade_detector.hpp"
 #include "saccade/attention/foa.hpp"
 #include "saccade/attention/host_config.hpp"

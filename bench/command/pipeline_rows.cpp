@@ -1,12 +1,12 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/pipeline_rows.hpp"
+#include "bench/command/pipeline_rows.hpp"
 
 #include <algorithm>
 
 #include "saccade/attention/attention_controller.hpp"
-#include "app/bench/cascades.hpp"
-#include "app/bench/stopwatch.hpp"
+#include "bench/command/cascades.hpp"
+#include "bench/command/stopwatch.hpp"
 #include "saccade/attention/host_config.hpp"
 #include "saccade/config.hpp"
 

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/memory_rows.hpp"
+#include "bench/command/memory_rows.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -12,9 +12,9 @@
 #include <fmt/format.h>
 
 #include "saccade/attention/attention_controller.hpp"
-#include "app/bench/bench_frames.hpp"
-#include "app/bench/cascades.hpp"
-#include "app/bench/timing_row.hpp"
+#include "bench/command/bench_frames.hpp"
+#include "bench/command/cascades.hpp"
+#include "bench/command/timing_row.hpp"
 #include "saccade/attention/host_config.hpp"
 #include "saccade/config.hpp"
 #include "saccade/error.hpp"

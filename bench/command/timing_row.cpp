@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/timing_row.hpp"
+#include "bench/command/timing_row.hpp"
 
 #include <algorithm>
 

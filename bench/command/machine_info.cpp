@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/machine_info.hpp"
+#include "bench/command/machine_info.hpp"
 
 #include <fstream>
 #include <thread>

@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/bench_frames.hpp"
+#include "bench/command/bench_frames.hpp"
 
 #include <opencv2/imgproc.hpp>
 
-#include "app/bench/stopwatch.hpp"
+#include "bench/command/stopwatch.hpp"
 #include "app/cli_support.hpp"
 #include "saccade/error.hpp"
 

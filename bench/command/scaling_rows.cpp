@@ -1,15 +1,15 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/scaling_rows.hpp"
+#include "bench/command/scaling_rows.hpp"
 
 #include <algorithm>
 #include <array>
 
 #include <fmt/format.h>
 
-#include "app/bench/bench_frames.hpp"
-#include "app/bench/pipeline_rows.hpp"
-#include "app/bench/stopwatch.hpp"
+#include "bench/command/bench_frames.hpp"
+#include "bench/command/pipeline_rows.hpp"
+#include "bench/command/stopwatch.hpp"
 #include "saccade/config.hpp"
 
 namespace saccade::cli {

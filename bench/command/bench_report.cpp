@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/bench_report.hpp"
+#include "bench/command/bench_report.hpp"
 
 #include <chrono>
 #include <fstream>

@@ -8,7 +8,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "app/bench/timing_row.hpp"
+#include "bench/command/timing_row.hpp"
 
 namespace saccade::cli {
 

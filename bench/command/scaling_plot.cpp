@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-#include "app/bench/scaling_plot.hpp"
+#include "bench/command/scaling_plot.hpp"
 
 #include <algorithm>
 #include <cmath>
