@@ -64,6 +64,9 @@ add_library(saccade_core STATIC
   frame_surround.cpp
   pipeline.cpp
   pipeline_batch.cpp
+  model/gabor_kernels.cpp
+  model/derivative_kernels.cpp
+  model/map_kernels.cpp
   cpu/channels.cpp
   cpu/pyr_down.cpp
   cpu/gabor.cpp

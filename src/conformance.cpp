@@ -119,7 +119,7 @@ std::vector<PassCheck> FoveaConformance::check(Pass pass) const {
         return compare(pass, std::move(what), cpu, vulkan, value_range(cpu), tolerance);
     };
     const int size = config_.goncalves.size;
-    const cpu::DerivativeKernels kernels = cpu::make_derivative_kernels(config_.goncalves);
+    const model::DerivativeKernels kernels = model::make_derivative_kernels(config_.goncalves);
     std::array<cv::Mat, 2> scratch;
     switch (pass) {
     case Pass::fovea: {

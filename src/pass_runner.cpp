@@ -18,7 +18,7 @@ using Compute = std::function<void(const cv::Mat& input, cv::Mat& out)>;
 PassRunner::PassRunner(const Config& config, const cv::Mat& bgr, int device)
     : config_(config.for_frame(bgr.cols, bgr.rows)), bgr_(bgr),
       engine_(config, PipelineOptions{.keep_features = true, .device = device}, vulkan::PlaneReuse::none),
-      kernels_(cpu::make_gabor_kernels(config.gabor)) {
+      kernels_(model::make_gabor_kernels(config.gabor)) {
     engine_.process(bgr_);
     engine_.download_all();
     const vulkan::FrameLayout& l = layout();

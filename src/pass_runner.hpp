@@ -82,7 +82,7 @@ private:
     std::vector<cv::Mat> pyramid_;
     std::vector<cv::Mat> reduced_;     // each feature map at the map level, before N(·)
     std::vector<cv::Mat> normalised_;  // never resized once filled: across_scale_sum's inputs point at them
-    cpu::GaborKernels kernels_;
+    model::GaborKernels kernels_;
     cpu::SurpriseState beliefs_;
     std::array<Stage, itti_passes.size()> passes_;
 };

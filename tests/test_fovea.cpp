@@ -93,7 +93,7 @@ cv::Mat grating(double omega, double phi, cpu::Axis axis) {
 // across it, the smoothed grating for order 0 and nothing for orders 1 and 2.
 TEST(GaussianDerivatives, EachFilterMatchesItsAnalyticResponseOnAGrating) {
     GoncalvesConfig config;
-    const cpu::DerivativeKernels kernels = cpu::make_derivative_kernels(config);
+    const model::DerivativeKernels kernels = model::make_derivative_kernels(config);
     const double sigma = config.sigma, omega = 2 * std::numbers::pi / 7, phi = 0.4;
     const double damping = std::exp(-0.5 * sigma * sigma * omega * omega);
     const int r = kernels.radius;
@@ -119,7 +119,7 @@ TEST(GaussianDerivatives, EachFilterMatchesItsAnalyticResponseOnAGrating) {
 }
 
 TEST(GaussianDerivatives, ExactOnPolynomials) {
-    const cpu::DerivativeKernels kernels = cpu::make_derivative_kernels(GoncalvesConfig{});
+    const model::DerivativeKernels kernels = model::make_derivative_kernels(GoncalvesConfig{});
     cv::Mat ramp(16, 16, CV_32F), parabola(16, 16, CV_32F), out;
     for (int y = 0; y < 16; ++y)
         for (int x = 0; x < 16; ++x) {
@@ -137,7 +137,7 @@ TEST(GaussianDerivatives, ExactOnPolynomials) {
 }
 
 TEST(GaussianDerivatives, EachLevelOfTheStackIsFilteredOnItsOwn) {
-    const cpu::DerivativeKernels kernels = cpu::make_derivative_kernels(GoncalvesConfig{});
+    const model::DerivativeKernels kernels = model::make_derivative_kernels(GoncalvesConfig{});
     cv::Mat F(64, 16, CV_32F);
     cv::RNG(4).fill(F, cv::RNG::UNIFORM, 0.0f, 1.0f);
     cpu::DerivativeMaps stack;

@@ -7,6 +7,7 @@
 
 #include "cpu/passes.hpp"
 #include "feature_maps.hpp"
+#include "model/map_kernels.hpp"
 #include "saccade/saccade.hpp"
 
 namespace saccade {
@@ -183,8 +184,8 @@ TEST(Normalize, IterativeKeepsALonePeakAndSilencesManyEqualOnes) {
 // The kernels of the iterative N(·): σ a fraction of the longer side, the reach 3σ, at most half
 // the shorter side less one, normalised over −reach … reach.
 TEST(Normalize, IterativeKernelsReachAtMostHalfTheMap) {
-    const std::vector<float> excitation = cpu::iterative_kernel({40, 30}, 0.02f);  // σ 0.8: reach 3
-    const std::vector<float> inhibition = cpu::iterative_kernel({40, 30}, 0.25f);  // σ 10: reach 14, not 30
+    const std::vector<float> excitation = model::iterative_kernel({40, 30}, 0.02f);  // σ 0.8: reach 3
+    const std::vector<float> inhibition = model::iterative_kernel({40, 30}, 0.25f);  // σ 10: reach 14, not 30
     EXPECT_EQ(excitation.size(), 4u);
     EXPECT_EQ(inhibition.size(), 15u);
     for (const auto& kernel : {excitation, inhibition}) {
@@ -206,7 +207,7 @@ cv::Mat grating(cv::Size size, double theta_degrees, double wavelength) {
 
 TEST(Gabor, RespondsMostToItsOwnOrientationAndNotToUniformLight) {
     const GaborConfig config;
-    const auto kernels = cpu::make_gabor_kernels(config);
+    const auto kernels = model::make_gabor_kernels(config);
     cv::Mat energy, scratch;
     for (int theta = 0; theta < config.orientations; ++theta) {
         std::vector<double> responses;
@@ -293,7 +294,7 @@ TEST(Saliency, IsTheWeightedMeanOfTheNormalisedConspicuityMaps) {
     cpu::saliency(conspicuity, WeightsConfig{1, 1, 2}, NormalizeConfig{}, 0.09f, S, scratch);
     EXPECT_LT(S.at<float>(8, 2), 0.5f);
     EXPECT_GT(S.at<float>(8, 3), 0.0f);
-    const std::vector<float> taps = cpu::saliency_blur_kernel({10, 10}, 0.09f);
+    const std::vector<float> taps = model::saliency_blur_kernel({10, 10}, 0.09f);
     EXPECT_EQ(taps.size(), 4u);  // reach ⌈3σ⌉ = 3
     // Its own peak and, three rows below, the second map's (3 pixels from the border: no reflected tap).
     EXPECT_NEAR(S.at<float>(2, 2), 0.25f * taps[0] * (taps[0] + taps[3]), 1e-6);
@@ -312,7 +313,7 @@ TEST(Gabor, SeparableFormEqualsTheTwoDimensionalKernels) {
     for (const int size : {3, 9, 15})
         for (const int orientations : {4, 6}) {
             const GaborConfig config{.orientations = orientations, .size = size, .sigma = size / 4.5f, .wavelength = 6};
-            const auto kernels = cpu::make_gabor_kernels(config);
+            const auto kernels = model::make_gabor_kernels(config);
             for (const cv::Size image_size : {cv::Size(160, 120), cv::Size(5, 3), cv::Size(2, 1), cv::Size(1, 1)}) {
                 cv::Mat image(image_size, CV_32F);
                 random.fill(image, cv::RNG::UNIFORM, 0, 1);

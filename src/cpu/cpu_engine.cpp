@@ -20,7 +20,7 @@ namespace {
 class CpuEngine final : public Engine {
 public:
     CpuEngine(const Config& config, const PipelineOptions& options)
-        : config_(config), options_(options), kernels_(cpu::make_gabor_kernels(config.gabor)) {}
+        : config_(config), options_(options), kernels_(model::make_gabor_kernels(config.gabor)) {}
 
     const Maps& process(const cv::Mat& bgr) override {
         if (bgr.size() != maps_.input_size) allocate(bgr.size());
@@ -238,7 +238,7 @@ private:
     int surround_level_ = 0, surround_width_ = 0;  // of the frame's surround (frame_surround.hpp), frame pixels
     LevelSizes sizes_;        // the pyramid's of the frame with its surround; the maps' of the frame
     FrameSurround surround_;
-    cpu::GaborKernels kernels_;
+    model::GaborKernels kernels_;
 
     std::vector<cv::Mat> pyramid_;                   // CV_32FC3 (I, RG, BY), levels 0 … L−1
     std::vector<cv::Mat> intensity_;                 // I alone, on the levels Gabor reads

@@ -14,7 +14,7 @@ namespace {
 class CpuFoveaEngine final : public Engine {
 public:
     explicit CpuFoveaEngine(const Config& config)
-        : config_(config.goncalves), kernels_(cpu::make_derivative_kernels(config.goncalves)) {}
+        : config_(config.goncalves), kernels_(model::make_derivative_kernels(config.goncalves)) {}
 
     void set_fovea_inputs(const FoveaInputs& inputs) override { inputs_ = inputs; }
 
@@ -61,7 +61,7 @@ private:
     }
 
     GoncalvesConfig config_;
-    cpu::DerivativeKernels kernels_;
+    model::DerivativeKernels kernels_;
     FoveaInputs inputs_;
     cpu::DerivativeMaps features_;
     std::array<cv::Mat, 2> scratch_;

@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "model/derivative_kernels.hpp"
 #include "saccade/config.hpp"
 
 namespace saccade::cpu {
@@ -17,30 +18,21 @@ namespace saccade::cpu {
 // 8-bit sums are exact integers, divided once, as the shader does.
 void fovea(const cv::Mat& bgr, const std::vector<cv::Rect>& windows, int size, cv::Mat& F);
 
-// Correlation taps, offsets −radius … radius, of the sampled Gaussian g (order 0) and its first
-// and second derivatives, scaled so that they are exact on polynomials: Σ k0 = 1; Σ k1 = 0 and
-// Σ t·k1(t) = 1; Σ k2 = 0, Σ t·k2 = 0 and Σ t²·k2(t) = 2. So order 1 of the ramp x gives 1 and
-// order 2 of x²/2 gives 1.
-struct DerivativeKernels {
-    int radius = 0;
-    std::array<std::vector<float>, 3> taps;
-};
-DerivativeKernels make_derivative_kernels(const GoncalvesConfig& config);
 
 enum class Axis { x, y };
 // G_d^(k) of one level: order k along d, the Gaussian (order 0) across it; border reflect-101.
-void gaussian_derivative(const cv::Mat& level, const DerivativeKernels& kernels, int order, Axis d, cv::Mat& out);
+void gaussian_derivative(const cv::Mat& level, const model::DerivativeKernels& kernels, int order, Axis d, cv::Mat& out);
 
 // (G_x^(k) * src)² + (G_y^(k) * src)² of every level of a fovea stack: one map of
 // gaussian_derivatives, as for the right image's I^(2).
-void magnitudes(const cv::Mat& stack, int size, const DerivativeKernels& kernels, int order, cv::Mat& out, std::array<cv::Mat, 2>& scratch);
+void magnitudes(const cv::Mat& stack, int size, const model::DerivativeKernels& kernels, int order, cv::Mat& out, std::array<cv::Mat, 2>& scratch);
 
 // gaussian_derivatives: per level, I^(k) = (G_x^(k) * F)² + (G_y^(k) * F)², k = 0, 1, 2, and
 // M = (G_x^(1) * ΔF)² + (G_y^(1) * ΔF)².
 struct DerivativeMaps {
     cv::Mat I0, I1, I2, M;
 };
-void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
+void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const model::DerivativeKernels& kernels, DerivativeMaps& out,
                           std::array<cv::Mat, 2>& scratch);
 
 // disparity: Gonçalves' D_a, "a simple cascade correlation approach over the second order

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include <opencv2/core/hal/intrin.hpp>
@@ -12,49 +11,6 @@
 #include "cpu/passes.hpp"
 
 namespace saccade::cpu {
-
-GaborKernels make_gabor_kernels(const GaborConfig& config) {
-    GaborKernels kernels;
-    const int half = config.size / 2;
-    const double k = 2.0 * std::numbers::pi / config.wavelength;
-    auto gauss = [&](int x) { return std::exp(-(x * x) / (2.0 * config.sigma * config.sigma)); };
-    for (int j = 0; j <= half; ++j) kernels.envelope.push_back(static_cast<float>(gauss(j)));
-    for (int i = 0; i < config.orientations; ++i) {
-        const double theta = std::numbers::pi * i / config.orientations;
-        cv::Mat envelope(config.size, config.size, CV_64F), even(envelope.size(), CV_64F), odd(envelope.size(), CV_64F);
-        for (int y = -half; y <= half; ++y)
-            for (int x = -half; x <= half; ++x) {
-                const double g = std::exp(-(x * x + y * y) / (2.0 * config.sigma * config.sigma));
-                const double phase = k * (x * std::cos(theta) + y * std::sin(theta));
-                envelope.at<double>(y + half, x + half) = g;
-                even.at<double>(y + half, x + half) = g * std::cos(phase);
-                odd.at<double>(y + half, x + half) = g * std::sin(phase);
-            }
-        // The even kernel loses its DC response so that uniform regions have no orientation energy.
-        const double envelope_sum = cv::sum(envelope)[0];
-        const double dc = cv::sum(even)[0] / envelope_sum;
-        even -= envelope * dc;
-        kernels.even.emplace_back();
-        kernels.odd.emplace_back();
-        even.convertTo(kernels.even.back(), CV_32F, 1.0 / envelope_sum);
-        odd.convertTo(kernels.odd.back(), CV_32F, 1.0 / envelope_sum);
-        // The separable form: exp(i·k·(x cos θ + y sin θ)) = exp(i·k·cos θ·x) · exp(i·k·sin θ·y).
-        GaborKernels::Separable& s = kernels.separable.emplace_back();
-        // cos 90° is 6e-17, not 0: a component that small is 0, so that the sine taps along that
-        // axis vanish and gabor() can skip them.
-        auto component = [&](double c) { return std::abs(c) < 1e-12 ? 0.0 : k * c; };
-        const double kx = component(std::cos(theta)), ky = component(std::sin(theta));
-        for (int j = 0; j <= half; ++j) {
-            const double g = gauss(j);
-            s.row_cos.push_back(static_cast<float>(g * std::cos(kx * j)));
-            s.row_sin.push_back(static_cast<float>(g * std::sin(kx * j)));
-            s.col_cos.push_back(static_cast<float>(g * std::cos(ky * j) / envelope_sum));
-            s.col_sin.push_back(static_cast<float>(g * std::sin(ky * j) / envelope_sum));
-            s.col_dc.push_back(static_cast<float>(dc * g / envelope_sum));
-        }
-    }
-    return kernels;
-}
 
 namespace {
 
@@ -151,7 +107,7 @@ thread_local std::vector<float> storage;
 
 // Correlation with reflect-101 borders, as cv::filter2D with the 2-D kernels does.
 template <int R, bool RowSin = true, bool ColSin = true>
-void gabor_separable(const cv::Mat& intensity, const GaborKernels::Separable& s, const std::vector<float>& envelope,
+void gabor_separable(const cv::Mat& intensity, const model::GaborKernels::Separable& s, const std::vector<float>& envelope,
                      cv::Mat& even, cv::Mat& odd) {
     Taps<R> t;
     for (int j = 0; j <= R; ++j) {
@@ -205,7 +161,7 @@ void gabor_separable(const cv::Mat& intensity, const GaborKernels::Separable& s,
 
 }  // namespace
 
-void gabor(const cv::Mat& intensity, const GaborKernels& kernels, int theta, cv::Mat& energy, cv::Mat& scratch) {
+void gabor(const cv::Mat& intensity, const model::GaborKernels& kernels, int theta, cv::Mat& energy, cv::Mat& scratch) {
     // Correlation (no kernel flip), reflect-101 borders: the shader does the same. The separable
     // form takes about a third of the multiplications of the 9×9 kernels.
     const int radius = kernels.even[theta].rows / 2;
@@ -214,7 +170,7 @@ void gabor(const cv::Mat& intensity, const GaborKernels& kernels, int theta, cv:
     auto nonzero = [](const std::vector<float>& taps) {
         return std::any_of(taps.begin(), taps.end(), [](float v) { return v != 0.0f; });
     };
-    const GaborKernels::Separable* s = separable ? &kernels.separable[theta] : nullptr;
+    const model::GaborKernels::Separable* s = separable ? &kernels.separable[theta] : nullptr;
     if (s && radius == 4) {
         // The default 9×9; at 0° and 90° it has sine taps along one axis only.
         const bool row_sin = nonzero(s->row_sin), col_sin = nonzero(s->col_sin);

@@ -2,39 +2,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "cpu/fovea_passes.hpp"
 
-#include <cmath>
-#include <numeric>
-
 #include <opencv2/imgproc.hpp>
 
 namespace saccade::cpu {
 
-DerivativeKernels make_derivative_kernels(const GoncalvesConfig& config) {
-    DerivativeKernels kernels;
-    const int r = kernels.radius = config.radius();
-    const double s2 = static_cast<double>(config.sigma) * config.sigma;
-    std::vector<double> g, g1, g2;
-    for (int t = -r; t <= r; ++t) {
-        g.push_back(std::exp(-0.5 * t * t / s2));
-        g1.push_back(t * g.back());
-        g2.push_back(t * t * g.back());
-    }
-    const double sum = std::accumulate(g.begin(), g.end(), 0.0);
-    double moment1 = 0, moment2 = 0;
-    for (int i = 0; i <= 2 * r; ++i) moment1 += (i - r) * g1[i];
-    // k2 ∝ (t² − m)·g with m = Σt²g/Σg (so Σ k2 = 0), then scaled to Σ t²·k2 = 2.
-    const double m = std::accumulate(g2.begin(), g2.end(), 0.0) / sum;
-    for (int i = 0; i <= 2 * r; ++i) g2[i] -= m * g[i];
-    for (int i = 0; i <= 2 * r; ++i) moment2 += (i - r) * (i - r) * g2[i];
-    for (int i = 0; i <= 2 * r; ++i) {
-        kernels.taps[0].push_back(static_cast<float>(g[i] / sum));
-        kernels.taps[1].push_back(static_cast<float>(g1[i] / moment1));
-        kernels.taps[2].push_back(static_cast<float>(2.0 * g2[i] / moment2));
-    }
-    return kernels;
-}
-
-void gaussian_derivative(const cv::Mat& level, const DerivativeKernels& kernels, int order, Axis d, cv::Mat& out) {
+void gaussian_derivative(const cv::Mat& level, const model::DerivativeKernels& kernels, int order, Axis d, cv::Mat& out) {
     const cv::Mat along(kernels.taps[order]), across(kernels.taps[0]);
     const bool x = d == Axis::x;
     // sepFilter2D correlates (no flip), filtering the rows first: the shader's order. A level is a
@@ -46,7 +18,7 @@ void gaussian_derivative(const cv::Mat& level, const DerivativeKernels& kernels,
 namespace {
 
 // (G_x^(k) * src)² + (G_y^(k) * src)² of one level into `out`.
-void magnitude(const cv::Mat& src, const DerivativeKernels& kernels, int order, cv::Mat out, std::array<cv::Mat, 2>& scratch) {
+void magnitude(const cv::Mat& src, const model::DerivativeKernels& kernels, int order, cv::Mat out, std::array<cv::Mat, 2>& scratch) {
     gaussian_derivative(src, kernels, order, Axis::x, scratch[0]);
     gaussian_derivative(src, kernels, order, Axis::y, scratch[1]);
     for (int y = 0; y < out.rows; ++y)
@@ -58,7 +30,7 @@ void magnitude(const cv::Mat& src, const DerivativeKernels& kernels, int order, 
 
 }  // namespace
 
-void magnitudes(const cv::Mat& stack, int size, const DerivativeKernels& kernels, int order, cv::Mat& out, std::array<cv::Mat, 2>& scratch) {
+void magnitudes(const cv::Mat& stack, int size, const model::DerivativeKernels& kernels, int order, cv::Mat& out, std::array<cv::Mat, 2>& scratch) {
     out.create(stack.size(), CV_32F);
     for (int k = 0; k < stack.rows / size; ++k) {
         const cv::Range rows(k * size, (k + 1) * size);
@@ -66,7 +38,7 @@ void magnitudes(const cv::Mat& stack, int size, const DerivativeKernels& kernels
     }
 }
 
-void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const DerivativeKernels& kernels, DerivativeMaps& out,
+void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size, const model::DerivativeKernels& kernels, DerivativeMaps& out,
                           std::array<cv::Mat, 2>& scratch) {
     magnitudes(F, size, kernels, 0, out.I0, scratch);
     magnitudes(F, size, kernels, 1, out.I1, scratch);

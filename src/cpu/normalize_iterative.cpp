@@ -12,13 +12,9 @@
 #include <vector>
 
 #include "cpu/passes.hpp"
+#include "model/map_kernels.hpp"
 
 namespace saccade::cpu {
-
-std::vector<float> iterative_kernel(cv::Size size, float fraction) {
-    const double sigma = static_cast<double>(fraction) * std::max(size.width, size.height);
-    return gaussian_taps(sigma, std::min(static_cast<int>(std::ceil(3 * sigma)), std::max(0, std::min(size.width, size.height) / 2 - 1)));
-}
 
 namespace {
 
@@ -59,8 +55,8 @@ void normalize_iterative(cv::Mat& map, const NormalizeConfig& config) {
         std::vector<float> excitation, inhibition;
     } kernels;
     if (kernels.size != map.size() || kernels.sigma_ex != config.sigma_ex || kernels.sigma_inh != config.sigma_inh)
-        kernels = {map.size(), config.sigma_ex, config.sigma_inh, iterative_kernel(map.size(), config.sigma_ex),
-                   iterative_kernel(map.size(), config.sigma_inh)};
+        kernels = {map.size(), config.sigma_ex, config.sigma_inh, model::iterative_kernel(map.size(), config.sigma_ex),
+                   model::iterative_kernel(map.size(), config.sigma_inh)};
     const std::vector<float>& excitation = kernels.excitation;
     const std::vector<float>& inhibition = kernels.inhibition;
     const float c_ex = config.c_ex * config.c_ex, c_inh = config.c_inh * config.c_inh;

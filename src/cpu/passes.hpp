@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "feature_maps.hpp"
+#include "model/gabor_kernels.hpp"
 #include "saccade/config.hpp"
 
 namespace saccade::cpu {
@@ -24,22 +25,8 @@ void channels(const cv::Mat& bgr, const ChannelsConfig& config, cv::Mat& irgby);
 void pyr_down(const cv::Mat& src, cv::Size size, cv::Mat& dst);
 
 // 3. gabor: orientation energy sqrt(even² + odd²) of a quadrature Gabor pair at angle θ on one
-// intensity level. The kernels are made once by make_gabor_kernels.
-struct GaborKernels {
-    std::vector<cv::Mat> even, odd;  // one CV_32F kernel pair per orientation
-    // The same pairs in separable form, which gabor() filters with (equal up to float rounding):
-    // even + i·odd = [v(y)·u(x) − c_θ·g(y)·g(x)] / Σ envelope, with g the 1-D Gaussian,
-    // u(x) = g(x)·exp(i·k·cos θ·x), v(y) = g(y)·exp(i·k·sin θ·y) and c_θ the DC correction.
-    // Taps for the offsets 0 … size/2: the cosine parts and g are even in the offset, the sine
-    // parts odd. The column taps carry the 1 / Σ envelope.
-    struct Separable {
-        std::vector<float> row_cos, row_sin, col_cos, col_sin, col_dc;
-    };
-    std::vector<Separable> separable;  // one per orientation
-    std::vector<float> envelope;       // g: the row taps of the DC term
-};
-GaborKernels make_gabor_kernels(const GaborConfig& config);
-void gabor(const cv::Mat& intensity, const GaborKernels& kernels, int theta, cv::Mat& energy, cv::Mat& scratch);
+// intensity level. The kernels are made once by model::make_gabor_kernels.
+void gabor(const cv::Mat& intensity, const model::GaborKernels& kernels, int theta, cv::Mat& energy, cv::Mat& scratch);
 
 // Bilinear interpolation between pyramid levels: pixel x of the destination samples the source
 // at x·2^−levels_up (border replicated), since pyr_down keeps the even samples; levels_up =
@@ -77,9 +64,6 @@ struct Normalisation {
     float lo = 0, scale = 0, factor = 0;
 };
 Normalisation maxima_normalisation(const cv::Mat& measured, const NormalizeConfig& config);
-// The iterative method's kernels: a 1-D Gaussian of σ = fraction × the longer side, normalised to
-// sum 1 over ±min(⌈3σ⌉, ⌊shorter side/2⌋ − 1) (the iLab toolkit's reach), the taps for 0 … reach.
-std::vector<float> iterative_kernel(cv::Size size, float fraction);
 void normalize_iterative(cv::Mat& map, const NormalizeConfig& config);
 
 // 6. across_scale_sum: ⊕, the normalised maps (all at the map level) added point by point.
@@ -89,10 +73,6 @@ void across_scale_sum(const std::vector<const cv::Mat*>& maps, cv::Mat& sum);
 // σ = blur × the map's width (none for 0), reflect-101.
 void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& weights, const NormalizeConfig& config,
               float blur, cv::Mat& S, cv::Mat& scratch);
-// The taps 0 … ⌈3σ⌉ of that blur, normalised to sum 1 over −⌈3σ⌉ … ⌈3σ⌉ (empty for σ = 0).
-std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur);
-// A Gaussian's taps 0 … reach, normalised to sum 1 over −reach … reach.
-std::vector<float> gaussian_taps(double sigma, int reach);
 
 // 8. surprise: local surprise LS in bits (main paper, Sec. III-A). The beliefs of the previous
 // frame live in SurpriseState; the first frame after a reset gives LS = 0.

@@ -5,26 +5,9 @@
 #include <opencv2/core/base.hpp>
 
 #include "cpu/passes.hpp"
+#include "model/map_kernels.hpp"
 
 namespace saccade::cpu {
-
-std::vector<float> gaussian_taps(double sigma, int reach) {
-    std::vector<double> taps(reach + 1);
-    double total = 0;
-    for (int j = 0; j <= reach; ++j) {
-        taps[j] = std::exp(-j * j / (2 * sigma * sigma));
-        total += j == 0 ? taps[j] : 2 * taps[j];
-    }
-    std::vector<float> kernel;
-    for (const double t : taps) kernel.push_back(static_cast<float>(t / total));
-    return kernel;
-}
-
-std::vector<float> saliency_blur_kernel(cv::Size map_size, float blur) {
-    const double sigma = static_cast<double>(blur) * map_size.width;
-    if (!(sigma > 0)) return {};
-    return gaussian_taps(sigma, static_cast<int>(std::ceil(3 * sigma)));
-}
 
 namespace {
 
@@ -83,7 +66,7 @@ void saliency(const std::array<cv::Mat, 3>& conspicuity, const WeightsConfig& we
         float blur = -1;
         std::vector<float> taps;
     } kernel;
-    if (kernel.size != S.size() || kernel.blur != blur_fraction) kernel = {S.size(), blur_fraction, saliency_blur_kernel(S.size(), blur_fraction)};
+    if (kernel.size != S.size() || kernel.blur != blur_fraction) kernel = {S.size(), blur_fraction, model::saliency_blur_kernel(S.size(), blur_fraction)};
     if (!kernel.taps.empty()) blur(S, kernel.taps, scratch);
 }
 

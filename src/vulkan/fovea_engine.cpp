@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <array>
 
-#include "cpu/fovea_passes.hpp"
+#include "model/derivative_kernels.hpp"
 #include "engine.hpp"
 #include "fovea_inputs.hpp"
 #include "vulkan/arena.hpp"
@@ -67,7 +67,7 @@ class VulkanFoveaEngine final : public Engine {
 public:
     VulkanFoveaEngine(const Config& config, const PipelineOptions& options)
         : config_(config.goncalves),
-          kernels_(cpu::make_derivative_kernels(config.goncalves)),
+          kernels_(model::make_derivative_kernels(config.goncalves)),
           gpu_(shared_gpu(options.device)),
           timer_(gpu_->context) {}
 
@@ -177,7 +177,7 @@ private:
     }
 
     GoncalvesConfig config_;
-    cpu::DerivativeKernels kernels_;
+    model::DerivativeKernels kernels_;
     std::shared_ptr<Gpu> gpu_;
     PassTimer timer_;
     std::unique_ptr<FoveaLayout> layout_;

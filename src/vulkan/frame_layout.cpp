@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "cpu/passes.hpp"
+#include "model/map_kernels.hpp"
 #include "frame_surround.hpp"
 #include "saccade/error.hpp"
 
@@ -48,13 +48,13 @@ FrameLayout::FrameLayout(const Config& config_of_any_size, cv::Size input, Plane
     gabor_taps = take(gabor_tap_words * orientation_groups * (config.gabor.size / 2 + 1));
     const cv::Size map = map_size();
     if (config.normalize.method == NormalizeMethod::iterative) {
-        excitation_reach = static_cast<int>(cpu::iterative_kernel(map, config.normalize.sigma_ex).size()) - 1;
-        inhibition_reach = static_cast<int>(cpu::iterative_kernel(map, config.normalize.sigma_inh).size()) - 1;
+        excitation_reach = static_cast<int>(model::iterative_kernel(map, config.normalize.sigma_ex).size()) - 1;
+        inhibition_reach = static_cast<int>(model::iterative_kernel(map, config.normalize.sigma_inh).size()) - 1;
         iterative_block = take(iterative_block_words);
         excitation_taps = take(excitation_reach + 1);
         inhibition_taps = take(inhibition_reach + 1);
     }
-    blur_reach = static_cast<int>(cpu::saliency_blur_kernel(map, config.saliency.blur).size()) - 1;
+    blur_reach = static_cast<int>(model::saliency_blur_kernel(map, config.saliency.blur).size()) - 1;
     if (blur_reach >= 0) blur_taps = take(blur_reach + 1);
     // A word per pixel (shaders/frame.glsl).
     frame = take(words(with_surround));

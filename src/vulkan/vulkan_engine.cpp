@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <bit>
 
-#include "cpu/passes.hpp"
+#include "model/gabor_kernels.hpp"
+#include "model/map_kernels.hpp"
 #include "vulkan/push_constants.hpp"
 
 namespace saccade::vulkan {
@@ -139,12 +140,12 @@ void VulkanEngine::write_constants() {
         block[iterative_inhibition_reach] = static_cast<uint32_t>(l.inhibition_reach);
         block[iterative_excitation_taps] = l.excitation_taps;
         block[iterative_inhibition_taps] = l.inhibition_taps;
-        write_taps(l.excitation_taps, cpu::iterative_kernel(l.map_size(), n.sigma_ex));
-        write_taps(l.inhibition_taps, cpu::iterative_kernel(l.map_size(), n.sigma_inh));
+        write_taps(l.excitation_taps, model::iterative_kernel(l.map_size(), n.sigma_ex));
+        write_taps(l.inhibition_taps, model::iterative_kernel(l.map_size(), n.sigma_inh));
     }
-    if (l.blur_reach >= 0) write_taps(l.blur_taps, cpu::saliency_blur_kernel(l.map_size(), l.config.saliency.blur));
+    if (l.blur_reach >= 0) write_taps(l.blur_taps, model::saliency_blur_kernel(l.map_size(), l.config.saliency.blur));
     // The separable taps, θ in the vec4 lanes; orientations past the last get zero taps.
-    const cpu::GaborKernels kernels = cpu::make_gabor_kernels(config_.gabor);
+    const model::GaborKernels kernels = model::make_gabor_kernels(config_.gabor);
     const int radius = config_.gabor.size / 2;
     float* taps = arena_->host_float(l.gabor_taps);
     std::fill_n(taps, gabor_tap_words * l.orientation_groups * (radius + 1), 0.0f);
@@ -153,7 +154,7 @@ void VulkanEngine::write_constants() {
             float* at = taps + (group * (radius + 1) + j) * gabor_tap_words;
             at[4 * tap_envelope] = kernels.envelope[j];
             for (int lane = 0; lane < 4 && 4 * group + lane < l.orientations; ++lane) {
-                const cpu::GaborKernels::Separable& s = kernels.separable[4 * group + lane];
+                const model::GaborKernels::Separable& s = kernels.separable[4 * group + lane];
                 for (const auto& [field, values] : {std::pair{tap_row_cos, &s.row_cos}, {tap_row_sin, &s.row_sin},
                                                    {tap_col_cos, &s.col_cos}, {tap_col_sin, &s.col_sin}, {tap_col_dc, &s.col_dc}})
                     at[4 * field + lane] = (*values)[j];
