@@ -35,7 +35,7 @@ gabor:
 
 normalize:
   method: maxima             # maxima (Itti, Koch & Niebur 1998) | iterative (Itti & Koch 2001)
-  M: 1.0                     # N(·) scales every map to [0, M]
+  ceiling: 1.0               # N(·) scales every map to [0, ceiling] (Itti's M)
   local_max_threshold: 0.1   # local maxima below 0.1 · M do not count in m̄
   flat_range: 0.00001        # a map with max − min below this is flat: N(·) gives 0
   iterations: 5              # iterative: the iterations of the competition

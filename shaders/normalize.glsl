@@ -9,7 +9,7 @@ const uint normalize_group_size = 64u;
 
 // NormalizeConfig (src/vulkan/push_constants.hpp mirrors it).
 struct NormalizeParams {
-    float M;
+    float ceiling;
     float local_max_threshold;
     float flat_range;
     uint iterative;  // normalize.method iterative: its IterativeBlock's word offset; 0: maxima
@@ -82,7 +82,7 @@ void include_in_range(inout float lo, inout float hi, float v, uint word, uint b
 
 // N(·) of the map at src (every invocation of the group calls it and gets the result).
 Normalisation normalisation(uint src, uint width, uint height, NormalizeParams params) {
-    const float M = params.M;
+    const float ceiling = params.ceiling;
     const uint n = width * height, l = gl_LocalInvocationIndex;
     // The range four words at a time (lavapipe fetches a vec4 for little more than a word),
     // over the whole vec4s that hold the map: their words outside it are left out.
@@ -101,8 +101,8 @@ Normalisation normalisation(uint src, uint width, uint height, NormalizeParams p
     if (!(hi > lo) || hi - lo < params.flat_range) return Normalisation(0.0, 0.0, 0.0);  // uniform over the group
     // Subtract first, then scale: the minimum becomes exactly 0. The local maxima are found on
     // src, before scaling, whose rounding could make neighbours equal (src/cpu/normalize.cpp).
-    const float scale = M / (hi - lo);
-    const float threshold = params.local_max_threshold * M;
+    const float scale = ceiling / (hi - lo);
+    const float threshold = params.local_max_threshold * ceiling;
     float sum = 0.0, largest = 0.0;
     uint count = 0u;
     // A local maximum is ≥ each of its 8 neighbours; outside the map there are none (rows clamp
@@ -131,7 +131,7 @@ Normalisation normalisation(uint src, uint width, uint height, NormalizeParams p
     }
     reduce_maxima(sum, largest, count);
     const float m_bar = count > 1u ? (sum - largest) / float(count - 1u) : 0.0;
-    precise float factor = (M - m_bar) * (M - m_bar);
+    precise float factor = (ceiling - m_bar) * (ceiling - m_bar);
     return Normalisation(lo, scale, factor);
 }
 
@@ -174,7 +174,7 @@ float clean_filter(uint taps, int reach, uint first, uint stride, int at, int n)
 }
 
 // The iterative N(·) of src/cpu/normalize_iterative.cpp of the map at `map`, in place, by the
-// whole workgroup: scaled to [0, M], then `iterations` times M ← max(M + c_ex²·G_ex ∗ M −
+// whole workgroup: scaled to [0, ceiling], then `iterations` times M ← max(M + c_ex²·G_ex ∗ M −
 // c_inh²·G_inh ∗ M − C_inh·max(M), 0). `scratch`: two planes of the map's size (the map filtered
 // along its rows by each Gaussian). Reads what this dispatch wrote, so through ld_coherent.
 void normalize_iterative_map(uint map, uint width, uint height, NormalizeParams params, uint scratch) {
@@ -187,7 +187,7 @@ void normalize_iterative_map(uint map, uint width, uint height, NormalizeParams 
     }
     const vec2 range = reduce_min_max(lo, hi);
     const bool is_flat = !(range.y > range.x) || range.y - range.x < params.flat_range;
-    const float scale = is_flat ? 0.0 : params.M / (range.y - range.x);
+    const float scale = is_flat ? 0.0 : params.ceiling / (range.y - range.x);
     for (uint i = l; i < n; i += normalize_group_size) {
         precise float v = (ld_coherent(map + i) - range.x) * scale;
         st(map + i, is_flat ? 0.0 : v);

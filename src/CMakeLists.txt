@@ -83,7 +83,7 @@ add_library(saccade_core STATIC
   cpu/fovea.cpp
   cpu/gaussian_derivatives.cpp
   cpu/disparity.cpp
-  cpu/salience.cpp
+  cpu/fovea_saliency.cpp
   cpu/fovea_engine.cpp
   vulkan/loader.cpp
   vulkan/context.cpp

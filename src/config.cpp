@@ -163,7 +163,7 @@ void validate_at(const Config& config, const std::string& where) {
                "0 <= intensity_threshold < 1");
     validate_feature_maps(config, check);
     validate_gabor(config.gabor, check);
-    check("normalize.M", config.normalize.M, config.normalize.M > 0, "M > 0");
+    check("normalize.ceiling", config.normalize.ceiling, config.normalize.ceiling > 0, "ceiling > 0");
     const float local_max = config.normalize.local_max_threshold;
     check("normalize.local_max_threshold", local_max, 0 <= local_max && local_max < 1,
                "0 <= local_max_threshold < 1");
@@ -231,7 +231,7 @@ const std::vector<yaml::Field<Config>>& sections() {
                                      [](Config& c) -> auto& { return c.gabor; }),
         section<Config, NormalizeConfig>("normalize",
                                          {field<NormalizeConfig>("method", [](auto& c) -> auto& { return c.method; }),
-                                          field<NormalizeConfig>("M", [](auto& c) -> auto& { return c.M; }),
+                                          field<NormalizeConfig>("ceiling", [](auto& c) -> auto& { return c.ceiling; }),
                                           field<NormalizeConfig>("local_max_threshold", [](auto& c) -> auto& { return c.local_max_threshold; }),
                                           field<NormalizeConfig>("flat_range", [](auto& c) -> auto& { return c.flat_range; }),
                                           field<NormalizeConfig>("iterations", [](auto& c) -> auto& { return c.iterations; }),

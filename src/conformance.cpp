@@ -142,10 +142,10 @@ std::vector<PassCheck> FoveaConformance::check(Pass pass) const {
         cpu::disparity(v.I2, v.I2_right, v.windows, config_.goncalves, shifts, D);
         return {relative("D", D, v.D, disparity_tolerance)};
     }
-    case Pass::salience: {
+    case Pass::fovea_saliency: {
         cv::Mat S;
-        cpu::salience({v.I0, v.I1, v.I2, v.M}, v.D, v.E, v.P, v.T, v.H, *inputs_.weights, S);
-        return {relative("S", S, v.S, salience_tolerance)};
+        cpu::fovea_saliency({v.I0, v.I1, v.I2, v.M}, v.D, v.E, v.P, v.T, v.H, *inputs_.weights, S);
+        return {relative("S", S, v.S, fovea_saliency_tolerance)};
     }
     default: throw Error("FoveaConformance: " + std::string(pass_name(pass)) + " is no pass of the goncalves model");
     }

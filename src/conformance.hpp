@@ -41,9 +41,9 @@ namespace saccade {
 //     order, the shader tap by tap; the squares double the relative rounding.
 //   disparity: 1e-6 — the same sums of squared differences in the same order give the same
 //     shifts; D = d·W_k / (R·W_0) is one division.
-//   salience: 1e-6 — the same sums in the same order; w / max is a division again.
+//   fovea_saliency: 1e-6 — the same sums in the same order; w / max is a division again.
 inline constexpr double exact_tolerance = 1e-6, normalize_tolerance = 1e-4, surprise_tolerance = 1e-4, surprise_floor_bits = 1e-5;
-inline constexpr double fovea_tolerance = 1e-6, derivative_tolerance = 2e-6, disparity_tolerance = 1e-6, salience_tolerance = 1e-6;
+inline constexpr double fovea_tolerance = 1e-6, derivative_tolerance = 2e-6, disparity_tolerance = 1e-6, fovea_saliency_tolerance = 1e-6;
 
 // One output of one pass.
 struct PassCheck {
@@ -73,7 +73,7 @@ class FoveaConformance {
 public:
     FoveaConformance(const Config& config, const cv::Mat& image, int device = -1);  // config.model: goncalves
     // The outputs of fovea, gaussian_derivatives (the right image's I^(2) among them), disparity
-    // or salience.
+    // or saliency.
     std::vector<PassCheck> check(Pass pass) const;
     std::vector<PassCheck> check_all() const;
 

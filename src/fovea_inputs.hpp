@@ -3,7 +3,7 @@
 #pragma once
 // What both backends of the goncalves model do on the host before the passes: check the
 // caller's inputs, place the windows, and make the per-cell maps that are parameters of the
-// salience pass (P from the geometry; T, E, H from the caller's region maps).
+// saliency pass (P from the geometry; T, E, H from the caller's region maps).
 #include "saccade/fovea.hpp"
 
 namespace saccade {

@@ -55,7 +55,7 @@ void expect_same(const Config& a, const Config& b) {
     EXPECT_EQ(a.gabor.size, b.gabor.size);
     EXPECT_EQ(a.gabor.sigma, b.gabor.sigma);
     EXPECT_EQ(a.gabor.wavelength, b.gabor.wavelength);
-    EXPECT_EQ(a.normalize.M, b.normalize.M);
+    EXPECT_EQ(a.normalize.ceiling, b.normalize.ceiling);
     EXPECT_EQ(a.normalize.local_max_threshold, b.normalize.local_max_threshold);
     EXPECT_EQ(a.normalize.flat_range, b.normalize.flat_range);
     EXPECT_EQ(a.normalize.method, b.normalize.method);
@@ -102,7 +102,7 @@ TEST(Config, DefaultsAreThePaperValuesAndValid) {
     EXPECT_EQ(config.gabor.size, 9);
     EXPECT_FLOAT_EQ(config.gabor.sigma, 2.0f);
     EXPECT_FLOAT_EQ(config.gabor.wavelength, 6.0f);
-    EXPECT_FLOAT_EQ(config.normalize.M, 1.0f);
+    EXPECT_FLOAT_EQ(config.normalize.ceiling, 1.0f);
     EXPECT_FLOAT_EQ(config.normalize.local_max_threshold, 0.1f);
     EXPECT_FLOAT_EQ(config.weights.intensity, 1.0f);
     EXPECT_FLOAT_EQ(config.weights.color, 1.0f);
@@ -159,7 +159,7 @@ TEST(Config, ScalesAdaptToTheFrame) {
 
 // A file that names the scales means them: adapt goes off unless the file sets it too.
 TEST(Config, AFileThatNamesTheScalesTurnsAdaptOff) {
-    EXPECT_TRUE(parse_config("normalize: {M: 2}").feature_maps.adapt);
+    EXPECT_TRUE(parse_config("normalize: {ceiling: 2}").feature_maps.adapt);
     EXPECT_FALSE(parse_config("feature_maps: {centers: [2, 3]}").feature_maps.adapt);
     EXPECT_TRUE(parse_config("feature_maps: {centers: [2, 3], adapt: true}").feature_maps.adapt);
     EXPECT_THROW(parse_config("feature_maps: {centers: [2, 3, 4]}").for_frame(200, 150), Error);
@@ -179,7 +179,7 @@ gabor:
   sigma: 3.5
   wavelength: 8
 normalize:
-  M: 2.5
+  ceiling: 2.5
   local_max_threshold: 0.25
 weights:
   intensity: 0.5
@@ -202,7 +202,7 @@ fixations:
     EXPECT_EQ(config.gabor.size, 11);
     EXPECT_FLOAT_EQ(config.gabor.sigma, 3.5f);
     EXPECT_FLOAT_EQ(config.gabor.wavelength, 8.0f);
-    EXPECT_FLOAT_EQ(config.normalize.M, 2.5f);
+    EXPECT_FLOAT_EQ(config.normalize.ceiling, 2.5f);
     EXPECT_FLOAT_EQ(config.normalize.local_max_threshold, 0.25f);
     EXPECT_FLOAT_EQ(config.weights.intensity, 0.5f);
     EXPECT_FLOAT_EQ(config.weights.color, 2.0f);
@@ -273,8 +273,8 @@ TEST(Config, EveryOutOfRangeValueIsRejectedNamingItsKey) {
         {"gabor: {sigma: .inf}", "gabor.sigma", "inf"},
         {"gabor: {wavelength: 1.5}", "gabor.wavelength", "1.5"},
         {"gabor: {wavelength: .inf}", "gabor.wavelength", "inf"},
-        {"normalize: {M: 0}", "normalize.M", "0"},
-        {"normalize: {M: -1}", "normalize.M", "-1"},
+        {"normalize: {ceiling: 0}", "normalize.ceiling", "0"},
+        {"normalize: {ceiling: -1}", "normalize.ceiling", "-1"},
         {"normalize: {local_max_threshold: 1}", "normalize.local_max_threshold", "1"},
         {"normalize: {local_max_threshold: -0.5}", "normalize.local_max_threshold", "-0.5"},
         {"normalize: {flat_range: -1}", "normalize.flat_range", "-1"},
@@ -315,7 +315,7 @@ TEST(Config, ValidateChecksAStructBuiltInCode) {
 }
 
 TEST(Config, ANumberBeyondFloatIsRejected) {
-    EXPECT_TRUE(Contains(parse_error("normalize:\n  M: 1e40\n"), "normalize.M: expected a number within the range"));
+    EXPECT_TRUE(Contains(parse_error("normalize:\n  ceiling: 1e40\n"), "normalize.ceiling: expected a number within the range"));
 }
 
 TEST(Config, UnknownKeysAreErrorsNamingTheKey) {
@@ -324,6 +324,10 @@ TEST(Config, UnknownKeysAreErrorsNamingTheKey) {
     EXPECT_TRUE(Contains(typo, "A, B, xi, formula, memory"));  // what the section does have
     EXPECT_TRUE(Contains(parse_error("suprise:\n  xi: 0.5\n"), "unknown key suprise"));
     EXPECT_TRUE(Contains(parse_error("surprise:\n  Xi: 0.5\n"), "unknown key surprise.Xi"));  // case matters
+    // The N(·) ceiling was normalize.M, the name of the goncalves model's motion map too.
+    const std::string renamed = parse_error("normalize:\n  M: 1\n");
+    EXPECT_TRUE(Contains(renamed, "unknown key normalize.M"));
+    EXPECT_TRUE(Contains(renamed, "ceiling"));
 }
 
 TEST(Config, AKeyGivenTwiceIsAnError) {
@@ -341,7 +345,7 @@ TEST(Config, WrongTypesAreErrorsNamingTheKey) {
         {"surprise:\n  xi: abc\n", "test.yaml:2:7: surprise.xi: expected a number, got `abc`"},
         {"surprise:\n  xi:\n", "surprise.xi: expected a number, got nothing"},
         {"channels: {intensity_threshold: true}", "channels.intensity_threshold: expected a number, got `true`"},
-        {"normalize: {M: [1]}", "normalize.M: expected a number, got a list"},
+        {"normalize: {ceiling: [1]}", "normalize.ceiling: expected a number, got a list"},
         {"gabor: {size: 9.5}", "gabor.size: expected an integer, got `9.5`"},
         {"gabor: {orientations: four}", "gabor.orientations: expected an integer"},
         {"feature_maps: {centers: 3}", "feature_maps.centers: expected a list of integers"},

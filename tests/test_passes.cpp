@@ -127,7 +127,7 @@ TEST(Normalize, PromotesOneStrongPeakOverManyEqualPeaks) {
     double max_one = 0, max_many = 0, min_one = 1;
     cv::minMaxLoc(n_one, &min_one, &max_one);
     cv::minMaxLoc(n_many, nullptr, &max_many);
-    EXPECT_NEAR(max_one, config.M, 1e-5);  // the faint peak is under the threshold: m̄ = 0
+    EXPECT_NEAR(max_one, config.ceiling, 1e-5);  // the faint peak is under the threshold: m̄ = 0
     EXPECT_NEAR(min_one, 0, 1e-6);
     EXPECT_LT(max_many, 0.01 * max_one);    // m̄ ≈ M: the many equal peaks cancel out
 }
@@ -175,8 +175,8 @@ TEST(Normalize, IterativeKeepsALonePeakAndSilencesManyEqualOnes) {
     cv::minMaxLoc(n_one, nullptr, &peak_one, nullptr, &where);
     cv::minMaxLoc(n_many, nullptr, &peak_many);
     EXPECT_EQ(where, cv::Point(20, 15));
-    EXPECT_GT(peak_one, 0.5 * config.M);
-    EXPECT_GT(peak_one, config.M);                                            // excitation outweighs the little inhibition
+    EXPECT_GT(peak_one, 0.5 * config.ceiling);
+    EXPECT_GT(peak_one, config.ceiling);                                            // excitation outweighs the little inhibition
     EXPECT_LT(n_one.at<float>(6, 6), 0.5f * 0.3f * static_cast<float>(peak_one));  // 0.3 of the peak before, under half that after
     EXPECT_LT(peak_many, 0.5 * peak_one);
 }

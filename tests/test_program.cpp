@@ -40,7 +40,7 @@ constexpr int map_level = 4;  // the default configuration's
 constexpr float largest = std::numeric_limits<float>::max();
 
 // A float map at the map level whose values are finite and within [low, high]; the spec bounds
-// only S (to [0, M]), so by default only finiteness is checked.
+// only S (to [0, ceiling]), so by default only finiteness is checked.
 void expect_map(const fs::path& file, cv::Size input_size, float low = -largest, float high = largest) {
     SCOPED_TRACE(file.string());
     const cv::Mat map = cv::imread(file.string(), cv::IMREAD_UNCHANGED);

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-// `saccade saliency` with model goncalves: the fovea's salience S, the disparity D of a stereo
+// `saccade saliency` with model goncalves: the fovea's saliency S, the disparity D of a stereo
 // pair (--right) and the regions of interest, end to end through the real binary; the files hold
 // what the library computes for the same inputs.
 #include <cmath>
@@ -72,7 +72,7 @@ TEST_F(ProgramGoncalves, AStereoImageWritesSalienceDisparityHeatmapAndTheRegions
     ASSERT_EQ(result.status, 0) << result.err;
     const fs::path folder = out() / "fruits";
     const saccade::FoveaMaps expected = library_maps(right_);
-    const cv::Mat S = read_float(folder / "salience.tiff"), D = read_float(folder / "disparity.tiff");
+    const cv::Mat S = read_float(folder / "fovea_saliency.tiff"), D = read_float(folder / "disparity.tiff");
     ASSERT_EQ(S.size(), cv::Size(16, 4 * 16));
     EXPECT_EQ(cv::norm(S, expected.S, cv::NORM_INF), 0);
     EXPECT_EQ(cv::norm(D, expected.D, cv::NORM_INF), 0);
@@ -103,7 +103,7 @@ TEST_F(ProgramGoncalves, AStereoImageWritesSalienceDisparityHeatmapAndTheRegions
 TEST_F(ProgramGoncalves, WithoutARightImageThereIsNoDisparity) {
     const ProgramResult result = saliency(data_file("fruits.jpg"), "--fixations 1");
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_EQ(cv::norm(read_float(out() / "fruits" / "salience.tiff"), library_maps(cv::Mat()).S, cv::NORM_INF), 0);
+    EXPECT_EQ(cv::norm(read_float(out() / "fruits" / "fovea_saliency.tiff"), library_maps(cv::Mat()).S, cv::NORM_INF), 0);
     EXPECT_FALSE(fs::exists(out() / "fruits" / "disparity.tiff"));
     EXPECT_EQ(result.records().at(0)["stereo"], false);
 }
@@ -120,7 +120,7 @@ TEST_F(ProgramGoncalves, AVideoIsOneSequenceWithOneRegionOfInterestAFrame) {
         EXPECT_EQ(records[frame]["frame"], frame);
         ASSERT_EQ(records[frame]["fixations"].size(), 1u);
         expect_fixations_inside(records[frame], size);
-        EXPECT_EQ(fs::exists(frame_file(out() / "short", frame, "salience")), frame % 2 == 0);
+        EXPECT_EQ(fs::exists(frame_file(out() / "short", frame, "fovea_saliency")), frame % 2 == 0);
         EXPECT_FALSE(fs::exists(frame_file(out() / "short", frame, "disparity")));
         if (frame > 0) EXPECT_NE(records[frame]["fixations"][0], records[frame - 1]["fixations"][0]) << "the fovea moves on";
     }

@@ -46,7 +46,7 @@ TEST_F(Selftest, ChecksEveryPassOfBothModelsAndPassesOnThisDevice) {
     EXPECT_EQ(lines, static_cast<int>(report["results"].size()));
     const std::set<std::string> every_pass{"itti channels", "itti pyr_down", "itti gabor", "itti center_surround", "itti normalize",
                                            "itti across_scale_sum", "itti saliency", "itti surprise", "goncalves fovea",
-                                           "goncalves gaussian_derivatives", "goncalves disparity", "goncalves salience"};
+                                           "goncalves gaussian_derivatives", "goncalves disparity", "goncalves fovea_saliency"};
     EXPECT_EQ(passes, every_pass);
     EXPECT_TRUE(sizes.contains("641x479") && sizes.contains("333x257")) << "odd sizes";
     EXPECT_NE(result.out.find("selftest: all " + std::to_string(lines) + " passes within tolerance"), std::string::npos) << result.out;
@@ -91,7 +91,7 @@ TEST(SelftestResults, APassFailsWithItsWorstOutputAndANanFails) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::vector<PassCheck> checks{{"pyr_down", "level 1", 1e-7, 1e-6}, {"pyr_down", "level 2", 3e-6, 1e-6},
                                         {"pyr_down", "level 3", 2e-6, 1e-6}, {"normalize", "map 0", 2e-5, 1e-4},
-                                        {"normalize", "map 1", 5e-5, 1e-4},  {"salience", "S", nan, 1e-6}};
+                                        {"normalize", "map 1", 5e-5, 1e-4},  {"fovea_saliency", "S", nan, 1e-6}};
     const std::vector<cli::PassResult> results = cli::by_pass(checks);
     ASSERT_EQ(results.size(), 3u);
     EXPECT_EQ(results[0].pass, "pyr_down");

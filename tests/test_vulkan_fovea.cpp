@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // Conformance of the goncalves model's passes: the CPU reference function against the shader on
-// the Vulkan backend's own inputs (its F and ΔF for the derivatives, its maps for the salience),
+// the Vulkan backend's own inputs (its F and ΔF for the derivatives, its maps for the saliency),
 // so that each pass is judged alone (src/conformance.hpp, where the tolerances are argued). Two
 // frames, the second shifted, for a frame difference, each with a right image shifted 6 pixels
 // for the disparity; a moved fovea centre, and region maps and weights that are all non-zero.
@@ -69,7 +69,7 @@ TEST_P(VulkanFovea, Disparity) {
     EXPECT_GT(cv::countNonZero(D), D.total() / 2) << "most cells see the shift";
 }
 
-TEST_P(VulkanFovea, Salience) { expect_conformant(Pass::salience); }
+TEST_P(VulkanFovea, Salience) { expect_conformant(Pass::fovea_saliency); }
 
 TEST_P(VulkanFovea, EndToEndAsTheCpuBackend) {
     const cv::Mat& second = conformance_->frame();

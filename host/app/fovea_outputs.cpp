@@ -18,14 +18,14 @@ cv::Mat fovea_picture(const FoveaMaps& maps, const cv::Mat& stack) {
 
 std::vector<Fixation> as_fixations(const std::vector<FoveaFixation>& fixations) {
     std::vector<Fixation> marks;
-    for (const FoveaFixation& f : fixations) marks.push_back({f.position, f.salience});
+    for (const FoveaFixation& f : fixations) marks.push_back({f.position, f.saliency});
     return marks;
 }
 
 nlohmann::ordered_json describe_fixations(const std::vector<FoveaFixation>& fixations) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const FoveaFixation& f : fixations)
-        list.push_back({{"x", f.position.x}, {"y", f.position.y}, {"value", f.salience}, {"level", f.level}});
+        list.push_back({{"x", f.position.x}, {"y", f.position.y}, {"value", f.saliency}, {"level", f.level}});
     return list;
 }
 

@@ -101,7 +101,7 @@ Config load_saliency_config(const SaliencyOptions& options, std::size_t inputs, 
     if (!options.peer.empty() && options.peer != "spectral_residual")
         throw Error("--peer " + options.peer + " is unknown: spectral_residual expected");
     if (config.model == Model::goncalves && options.size == "input" && !options.flat)
-        throw Error("--size input: model goncalves's salience is a stack of fovea levels, not a map over the image; "
+        throw Error("--size input: model goncalves's saliency is a stack of fovea levels, not a map over the image; "
                     "--flat writes it over the image");
     if (rights == 0) return config;
     if (config.model != Model::goncalves)
@@ -283,8 +283,8 @@ private:
     // S, and D where a right image came: the float stacks of the fovea; with --flat, S over the
     // image (each level's cells over its window, the finer over the coarser).
     void write_fovea_maps(const FoveaMaps& f, long frame) const {
-        if (options_.flat) return writer_.main_map("salience", frame, fovea_picture(f, f.S), unchanged);
-        writer_.main_map("salience", frame, f.S, unchanged);
+        if (options_.flat) return writer_.main_map("fovea_saliency", frame, fovea_picture(f, f.S), unchanged);
+        writer_.main_map("fovea_saliency", frame, f.S, unchanged);
         if (!f.I2_right.empty()) writer_.other_map("disparity", frame, f.D, unchanged);
     }
 
@@ -399,10 +399,10 @@ void add_saliency_command(CLI::App& app) {
         "map_height, fixations [{x, y, value}] and surprise_peak {x, y, bits} (null for an image and a video's "
         "first frame); positions in input pixels. --peer spectral_residual writes OpenCV's spectral residual map "
         "(at the input's size) instead of saccade's, for a comparison in the same run.\n"
-        "With model goncalves (--config) the fovea's maps instead: an image's salience.tiff (S, float32, the "
+        "With model goncalves (--config) the fovea's maps instead: an image's fovea_saliency.tiff (S, float32, the "
         "levels' size x size cells stacked, level 0 on top; with --flat S over the image), disparity.tiff (D, with "
         "--right) and heatmap.png (S less its minimum, each level over its window); a video's "
-        "frame_NNNNNN_{salience,disparity}.tiff. Its JSON line has model, levels, size, stereo and fixations "
+        "frame_NNNNNN_{fovea_saliency,disparity}.tiff. Its JSON line has model, levels, size, stereo and fixations "
         "[{x, y, value, level}]: the regions of interest, --fixations shifts of attention over an image, one a video "
         "frame (the fovea follows them).\n"
         "A single input that fails is one line on stderr and exit status 2. Of several, each that fails is reported "

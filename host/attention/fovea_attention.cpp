@@ -56,7 +56,7 @@ FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
         hi = finer_hi;
         best.level = k;
     }
-    best.salience = static_cast<float>(hi);
+    best.saliency = static_cast<float>(hi);
     best.position = cell_centre(maps.windows, size_, best.level, cell);
 
     ++fixations_;

@@ -17,9 +17,9 @@ struct Fixation {
 };
 
 // Winner-take-all with inhibition of return: the `count` most salient locations of `map` (CV_32F,
-// any size; its pixel x lies at x · input width / map width) in the order they are attended. After each winner a disk of radius
-// config.ior_radius · min(input_size) around it is suppressed. Stops early when the rest of the
-// map is zero or inhibited.
+// any size; its pixel x lies at x · input width / map width) in the order they are attended.
+// After each winner a disk of radius config.ior_radius · min(input_size) around it is
+// suppressed. Stops early when the rest of the map is zero or inhibited.
 std::vector<Fixation> attend(const cv::Mat& map, cv::Size input_size, int count,
                              const FixationsConfig& config = {});
 // The same on one of the pipeline's maps (maps.saliency, maps.surprise): its pixels lie where

@@ -46,7 +46,7 @@ enum class NormalizeMethod { maxima, iterative };
 
 struct NormalizeConfig {
     NormalizeMethod method = NormalizeMethod::maxima;
-    float M = 1.0f;                     // N(·) scales every map to [0, M]
+    float ceiling = 1.0f;               // N(·) scales every map to [0, ceiling] (Itti's M)
     float local_max_threshold = 0.1f;   // maxima: local maxima below this fraction of M are not counted in m̄
     float flat_range = 1e-5f;           // a map whose max − min is below this is flat: N(·) gives 0
     // iterative: M ← |M + M ∗ DoG − C_inh·max(M)|≥0, `iterations` times, with the difference of
@@ -87,7 +87,7 @@ struct FixationsConfig {
 };
 
 // The bottom-up model that Pipeline runs: Itti, Koch & Niebur's saliency with the main paper's
-// surprise (the default), or Gonçalves' multi-resolution fovea with task-weighted salience.
+// surprise (the default), or Gonçalves' multi-resolution fovea with task-weighted saliency.
 enum class Model { itti, goncalves };
 
 // The weights w of Gonçalves' eq. 7, S = w_D·D + w_I0·I^(0) + w_I1·I^(1) + w_I2·I^(2) + w_M·M

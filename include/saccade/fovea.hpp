@@ -60,7 +60,7 @@ struct FoveaMaps {
     cv::Mat D;
     cv::Mat I2_right;  // I^(2) of the right image over the same windows; empty without one
     cv::Mat P, T, E, H;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
-    cv::Mat S;   // salience, eq. 7: I^(k) and M divided by their maxima over the fovea, D and the rest as they are
+    cv::Mat S;   // saliency, eq. 7: I^(k) and M divided by their maxima over the fovea, D and the rest as they are
     int size = 0;
     bool empty() const { return S.empty(); }
     cv::Mat level(const cv::Mat& map, int k) const { return map.rowRange(k * size, (k + 1) * size); }

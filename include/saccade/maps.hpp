@@ -42,7 +42,7 @@ struct PassTime {
 // frame: clone what you keep.
 struct Maps {
     std::array<cv::Mat, feature_count> conspicuity;  // Ī, C̄, Ō (⊕ of the normalised feature maps)
-    cv::Mat saliency;                                // S, in [0, M]
+    cv::Mat saliency;                                // S, in [0, ceiling]
     cv::Mat surprise;                                // LS in bits; zero on the first frame
     std::vector<FeatureMap> features;                // the 54 feature maps, when asked for (their part inside the frame)
     cv::Size input_size;                             // the frame these maps come from

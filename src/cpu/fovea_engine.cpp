@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // The CPU backend of the goncalves model: the fovea, its Gaussian-derivative and motion maps, the
-// stereo disparity where a right image comes with the frame, and the salience, on one frame, with
+// stereo disparity where a right image comes with the frame, and the saliency, on one frame, with
 // the previous frame's fovea kept for the frame difference.
 #include "cpu/fovea_passes.hpp"
 #include "engine.hpp"
@@ -33,7 +33,7 @@ public:
         cpu::gaussian_derivatives(f.F, f.difference, config_.size, kernels_, features_, scratch_);
         f.I0 = features_.I0, f.I1 = features_.I1, f.I2 = features_.I2, f.M = features_.M;
         stereo(f);
-        cpu::salience(features_, f.D, f.E, f.P, f.T, f.H, inputs_.weights.value_or(config_.profiles[config_.profile]), f.S);
+        cpu::fovea_saliency(features_, f.D, f.E, f.P, f.T, f.H, inputs_.weights.value_or(config_.profiles[config_.profile]), f.S);
         if (bgr.size() != maps_.input_size) frame_index_ = 0;
         maps_.input_size = bgr.size();
         maps_.frame_index = frame_index_++;

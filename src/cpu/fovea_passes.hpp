@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The CPU reference of the goncalves model's passes (src/pass_table.hpp): fovea,
-// gaussian_derivatives, disparity, salience. Maps are fovea stacks (saccade/fovea.hpp): levels·size rows of
+// gaussian_derivatives, disparity, saliency. Maps are fovea stacks (saccade/fovea.hpp): levels·size rows of
 // size columns, written into caller-owned cv::Mats that are reused.
 #include <array>
 #include <vector>
@@ -44,10 +44,10 @@ void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size,
 void disparity(const cv::Mat& I2, const cv::Mat& I2_right, const std::vector<cv::Rect>& windows, const GoncalvesConfig& config,
                cv::Mat& shift, cv::Mat& D);
 
-// salience, Gonçalves eq. 7: S = Σ w·map over I^(0), I^(1), I^(2), M (each divided by its
+// saliency, Gonçalves eq. 7: S = Σ w·map over I^(0), I^(1), I^(2), M (each divided by its
 // maximum over the whole fovea, so in [0, 1]; a map whose maximum is 0 adds 0), then D, E, P, T,
 // H as they are. Summed in this order, float.
-void salience(const DerivativeMaps& features, const cv::Mat& D, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T,
+void fovea_saliency(const DerivativeMaps& features, const cv::Mat& D, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T,
               const cv::Mat& H, const TaskWeights& w, cv::Mat& S);
 
 }  // namespace saccade::cpu

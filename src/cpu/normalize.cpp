@@ -119,9 +119,9 @@ Normalisation maxima_normalisation(const cv::Mat& src, const NormalizeConfig& co
     }
     // Subtract first, then scale: the minimum becomes exactly 0 and nothing goes below it. The
     // same float operations as subtract(src, lo) followed by *= M / (hi − lo), then by the factor.
-    const float scale = static_cast<float>(config.M / (hi - lo));
-    const float m_bar = mean_of_other_local_maxima(padded, lo_f, scale, config.local_max_threshold * config.M);
-    return {lo_f, scale, (config.M - m_bar) * (config.M - m_bar)};
+    const float scale = static_cast<float>(config.ceiling / (hi - lo));
+    const float m_bar = mean_of_other_local_maxima(padded, lo_f, scale, config.local_max_threshold * config.ceiling);
+    return {lo_f, scale, (config.ceiling - m_bar) * (config.ceiling - m_bar)};
 }
 
 void normalize(const cv::Mat& measured, const cv::Mat& map, const NormalizeConfig& config, cv::Mat& dst) {

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // The iterative N(·) of Itti & Koch (2001, J. Electronic Imaging 10(1)), as the iLab
-// Neuromorphic Vision Toolkit (maxNormalizeFancy) implements it: the map scaled to [0, M], then
+// Neuromorphic Vision Toolkit (maxNormalizeFancy) implements it: the map scaled to [0, ceiling], then
 // `iterations` times M ← max(M + c_ex²·G_ex ∗ M − c_inh²·G_inh ∗ M − C_inh·max(M), 0). The
 // Gaussians are separable, their reach at most half the map's shorter side, and renormalised at
 // the borders to the part of the kernel inside the map (the toolkit's CONV_BOUNDARY_CLEAN), so
@@ -46,7 +46,7 @@ void normalize_iterative(cv::Mat& map, const NormalizeConfig& config) {
     }
     const int w = map.cols, h = map.rows;
     float* m = map.ptr<float>();
-    const float low = static_cast<float>(lo), scale = static_cast<float>(config.M / (hi - lo));
+    const float low = static_cast<float>(lo), scale = static_cast<float>(config.ceiling / (hi - lo));
     for (int i = 0; i < w * h; ++i) m[i] = (m[i] - low) * scale;
     // Per thread, made again only when the map's size or the σ change: no allocation per frame.
     thread_local struct {

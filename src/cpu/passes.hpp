@@ -50,12 +50,12 @@ void to_map_level(const cv::Mat& map, int level, int map_level, const std::vecto
                   cv::Mat& scratch);
 
 // 5. normalize: N(·) of a feature map into `dst`, applied to `map` (the map at the map level).
-// maxima: scale to [0, M]; m̄ = mean of the local maxima (≥ their 8 neighbours and ≥
+// maxima: scale to [0, ceiling]; m̄ = mean of the local maxima (≥ their 8 neighbours and ≥
 // local_max_threshold · M) other than the global one; multiply by (M − m̄)². Measured on
 // `measured` (the map at its own level; `map` itself where that is the map level) and applied to
 // `map` as the affine ((v − lo)·scale)·factor. A flat map (max − min < flat_range: float
 // rounding, not a feature) becomes 0.
-// iterative: `map` scaled to [0, M] and then, `iterations` times, M ← max(M + c_ex²·G_ex ∗ M −
+// iterative: `map` scaled to [0, ceiling] and then, `iterations` times, M ← max(M + c_ex²·G_ex ∗ M −
 // c_inh²·G_inh ∗ M − C_inh·max(M), 0) (normalize_iterative.cpp); `measured` is not used.
 // In place (dst the same as map) is allowed.
 void normalize(const cv::Mat& measured, const cv::Mat& map, const NormalizeConfig& config, cv::Mat& dst);

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // The Vulkan backend of the goncalves model: the passes fovea, gaussian_derivatives, disparity and
-// salience as compute shaders over one arena, recorded once per frame size into one command
+// saliency as compute shaders over one arena, recorded once per frame size into one command
 // buffer, and again when a right image starts or stops coming with the frames (the right image's
 // fovea and I^(2) are then recorded or left out). The previous frame's fovea stays on the device
 // for the frame difference.
@@ -170,8 +170,8 @@ private:
                    1);
         r.pass_barrier();
         timer_.record_end_of(r.commands(), Pass::disparity);
-        r.dispatch(Kernel::salience, SalienceParams{l.features, l.D, l.maps, l.S, l.cells, l.weights}, 1);
-        timer_.record_end_of(r.commands(), Pass::salience);
+        r.dispatch(Kernel::fovea_saliency, FoveaSaliencyParams{l.features, l.D, l.maps, l.S, l.cells, l.weights}, 1);
+        timer_.record_end_of(r.commands(), Pass::fovea_saliency);
         arena_->record_download(r.commands(), l.download_begin, l.total);
         r.end();
     }

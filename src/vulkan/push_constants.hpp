@@ -15,7 +15,7 @@
 namespace saccade::vulkan {
 
 struct NormalizeParams {  // shaders/normalize.glsl
-    float M, local_max_threshold, flat_range;
+    float ceiling, local_max_threshold, flat_range;
     uint32_t iterative;  // FrameLayout::iterative_block, 0 for the maxima method
 };
 static_assert(sizeof(NormalizeParams) == 16);
@@ -148,10 +148,10 @@ struct DisparityParams {  // shaders/disparity.comp
 };
 static_assert(sizeof(DisparityParams) == 40);
 
-struct SalienceParams {  // shaders/salience.comp
+struct FoveaSaliencyParams {  // shaders/fovea_saliency.comp
     uint32_t features, D, maps, out_plane, cells, weights;
 };
-static_assert(sizeof(SalienceParams) == 24);
+static_assert(sizeof(FoveaSaliencyParams) == 24);
 
 struct SpecialFunctionsProbeParams {  // shaders/special_functions_probe.comp
     uint32_t points, results, count;

@@ -29,7 +29,7 @@ glm::uvec2 pyr_down_grid(cv::Size size, const LocalSize& group) {
 }
 
 NormalizeParams normalize_params(const NormalizeConfig& config, const FrameLayout& l) {
-    return {config.M, config.local_max_threshold, config.flat_range, l.iterative_block};
+    return {config.ceiling, config.local_max_threshold, config.flat_range, l.iterative_block};
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Attention shifts with the goncalves model (Gonçalves, Sec. 4 and 6): the region of interest is
-// the maximum of the salience S on level 0, refined level by level inside it; each visit resets the visited map
+// the maximum of the saliency S on level 0, refined level by level inside it; each visit resets the visited map
 // T and the interest E of its region, so that the region loses to the ones not visited since,
 // and the fovea moves to the region of interest.
 #include <array>
@@ -20,7 +20,7 @@ struct FoveaFixation {
     cv::Point2f position;  // input pixels: the centre of the winning cell
     cv::Point region;      // the level-0 cell that holds it
     int level = 0;         // of the winning cell
-    float salience = 0;
+    float saliency = 0;
 };
 
 class FoveaAttention {

@@ -4,7 +4,7 @@
 
 namespace saccade::cpu {
 
-void salience(const DerivativeMaps& features, const cv::Mat& D, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T,
+void fovea_saliency(const DerivativeMaps& features, const cv::Mat& D, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T,
               const cv::Mat& H, const TaskWeights& w, cv::Mat& S) {
     const std::array<std::pair<const cv::Mat*, float>, 4> normalised{
         {{&features.I0, w.I0}, {&features.I1, w.I1}, {&features.I2, w.I2}, {&features.M, w.M}}};

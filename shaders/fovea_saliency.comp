@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 #version 450
-// salience: Gonçalves' eq. 7, S = Σ w·map (src/cpu/salience.cpp): I^(0), I^(1), I^(2) and M
+// saliency: Gonçalves' eq. 7, S = Σ w·map (src/cpu/fovea_saliency.cpp): I^(0), I^(1), I^(2) and M
 // divided by their maxima over the fovea (a map whose maximum is 0 adds 0), then D, E, P, T, H
 // as they are, summed in that order. One workgroup: the fovea is small.
 #extension GL_GOOGLE_include_directive : require
