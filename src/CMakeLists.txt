@@ -62,7 +62,10 @@ add_library(saccade_core STATIC
   fixation_metrics.cpp
   frame_input.cpp
   frame_surround.cpp
+  backend.cpp
+  engine.cpp
   pipeline.cpp
+  fovea_pipeline.cpp
   pipeline_batch.cpp
   model/gabor_kernels.cpp
   model/derivative_kernels.cpp

@@ -106,11 +106,11 @@ FoveaConformance::FoveaConformance(const Config& config, const cv::Mat& image, i
     inputs_.E = region_map(n, 2, false);
     inputs_.H = region_map(n, 3, true);
     inputs_.weights = TaskWeights{1.5f, 1, 2, 0.5f, 3, 0.25f, 1.5f, 0.75f, 2};
-    pipeline_ = std::make_unique<Pipeline>(config_, Backend::vulkan, PipelineOptions{.device = device});
+    pipeline_ = std::make_unique<FoveaPipeline>(config_, Backend::vulkan, PipelineOptions{.device = device});
     inputs_.right = right_of(image);
-    first_F_ = pipeline_->process(image, inputs_).fovea.F.clone();
+    first_F_ = pipeline_->process(image, inputs_).F.clone();
     inputs_.right = right_;
-    maps_ = &pipeline_->process(second_, inputs_).fovea;
+    maps_ = &pipeline_->process(second_, inputs_);
 }
 
 std::vector<PassCheck> FoveaConformance::check(Pass pass) const {

@@ -16,7 +16,7 @@
 #include "pass_table.hpp"
 #include "saccade/config.hpp"
 #include "saccade/fovea.hpp"
-#include "saccade/pipeline.hpp"
+#include "saccade/fovea_pipeline.hpp"
 
 namespace saccade {
 
@@ -86,7 +86,7 @@ private:
     Config config_;
     cv::Mat second_, right_, first_F_;
     FoveaInputs inputs_;
-    std::unique_ptr<Pipeline> pipeline_;  // kept private: another frame through it would overwrite maps()
+    std::unique_ptr<FoveaPipeline> pipeline_;  // kept private: another frame through it would overwrite maps()
     const FoveaMaps* maps_ = nullptr;
 };
 

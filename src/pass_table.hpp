@@ -20,10 +20,11 @@ inline constexpr std::array<Pass, 8> itti_passes{Pass::channels,        Pass::py
                                                  Pass::center_surround, Pass::normalize, Pass::across_scale_sum,
                                                  Pass::saliency,        Pass::surprise};
 inline constexpr std::array<Pass, 4> goncalves_passes{Pass::fovea, Pass::gaussian_derivatives, Pass::disparity, Pass::fovea_saliency};
+inline constexpr std::size_t pass_count = static_cast<std::size_t>(Pass::fovea_saliency) + 1;
 inline constexpr std::size_t max_model_passes = std::max(itti_passes.size(), goncalves_passes.size());
 
 constexpr std::string_view pass_name(Pass pass) {
-    constexpr std::array<std::string_view, 12> names{"channels",  "pyr_down",         "gabor",    "center_surround",
+    constexpr std::array<std::string_view, pass_count> names{"channels",  "pyr_down",         "gabor",    "center_surround",
                                                      "normalize", "across_scale_sum", "saliency", "surprise",
                                                      "fovea",     "gaussian_derivatives", "disparity", "fovea_saliency"};
     return names[static_cast<int>(pass)];

@@ -7,70 +7,45 @@
 #include <utility>
 
 #include "engine.hpp"
-#include "fovea_inputs.hpp"
 #include "frame_input.hpp"
 #include "saccade/error.hpp"
 
 namespace saccade {
 
-std::string to_string(Backend backend) {
-    switch (backend) {
-        case Backend::cpu: return "cpu";
-        case Backend::vulkan: return "vulkan";
-        case Backend::automatic: return "auto";
-    }
-    return "unknown";
-}
-
-Backend parse_backend(const std::string& name) {
-    if (name == "cpu") return Backend::cpu;
-    if (name == "vulkan") return Backend::vulkan;
-    if (name == "auto") return Backend::automatic;
-    throw Error("unknown backend '" + name + "': cpu, vulkan or auto expected");
-}
-
-ChosenEngine make_engine(const Config& config, Backend requested, const PipelineOptions& options) {
-    ChosenEngine chosen;
-    if (requested == Backend::automatic) {
-        try {
-            chosen.engine = make_vulkan_engine(config, options);
-            chosen.backend = Backend::vulkan;
-        } catch (const Error& error) {
-            chosen.notice = std::string("no usable Vulkan device, using the CPU backend (") + error.what() + ")";
-        }
-    } else if (requested == Backend::vulkan) {
-        chosen.engine = make_vulkan_engine(config, options);
-        chosen.backend = Backend::vulkan;
-    }
-    if (!chosen.engine) chosen.engine = make_cpu_engine(config, options);
-    return chosen;
-}
-
-ChosenEngine cpu_engine_after(const DeviceLost& lost, const Config& config, const PipelineOptions& options) {
-    return {make_cpu_engine(config, options), Backend::cpu,
-            std::string("the Vulkan device was lost, continuing on the CPU backend (") + lost.what() + ")"};
-}
-
 namespace {
-Error out_of_memory(const cv::Mat& frame) {
-    return Error("frame " + std::to_string(frame.cols) + "×" + std::to_string(frame.rows) + ": out of memory allocating its maps");
+
+ChosenEngine<IttiEngine> make_itti_engine(const Config& config, Backend requested, const PipelineOptions& options) {
+    if (config.model != Model::itti)
+        throw Error("Pipeline: model " + to_string(config.model) + " runs in saccade::FoveaPipeline (saccade/fovea_pipeline.hpp)");
+    return choose_engine(requested, [&] { return make_vulkan_engine(config, options); }, [&] { return make_cpu_engine(config, options); });
 }
+
 }  // namespace
 
 class Pipeline::Implementation {
 public:
     Implementation(const Config& config, Backend requested, const PipelineOptions& options)
-        : config(config), requested(requested), options(options), chosen(make_engine(config, requested, options)),
+        : config(config), requested(requested), options(options), chosen(make_itti_engine(config, requested, options)),
           weights(config.weights) {}
+
+    // The frame's maps; after a lost device under Backend::automatic the frame runs again on
+    // the CPU, whose surprise beliefs start anew from it.
+    const Maps& process(const cv::Mat& bgr) {
+        return with_cpu_fallback(
+            requested, [&]() -> const Maps& { return chosen.engine->process(bgr); },
+            [&](const DeviceLost& lost) {
+                chosen = {make_cpu_engine(config, options), Backend::cpu, device_lost_notice(lost)};
+                chosen.engine->set_weights(weights);
+            });
+    }
 
     Config config;
     cv::Size size;  // of the last frame
     Backend requested;
     PipelineOptions options;
-    ChosenEngine chosen;
+    ChosenEngine<IttiEngine> chosen;
     WeightsConfig weights;  // in use: config.weights or the last set_weights()
-    cv::Mat converted, converted_right;
-    FoveaInputs stereo;  // the caller's inputs with the right image as BGR8
+    cv::Mat converted;
 };
 
 Pipeline::Pipeline(const Config& config, Backend backend, PipelineOptions options) {
@@ -84,51 +59,19 @@ Pipeline& Pipeline::operator=(Pipeline&&) noexcept = default;
 
 const Maps& Pipeline::process(const cv::Mat& frame) {
     Implementation& p = *impl_;
-    if (p.config.model == Model::goncalves) return process(frame, FoveaInputs{});
     const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
-    try {
-        const Maps& maps = p.chosen.engine->process(bgr);
+    return naming_out_of_memory(bgr, [&]() -> const Maps& {
+        const Maps& maps = p.process(bgr);
         // A new frame size freed the old size's buffers; glibc keeps such blocks in its heap (its
         // mmap threshold rises to their size), where the other size's blocks fragment it: a
         // video whose size alternated every 500 frames grew by 5.5 MiB in 3,000 frames (scripts/soak).
         // Given back here, once a change.
         if (std::exchange(p.size, bgr.size()) != bgr.size()) malloc_trim(0);
         return maps;
-    } catch (const DeviceLost& lost) {
-        if (p.requested != Backend::automatic) throw;
-        // The frame is run again on the CPU; its surprise beliefs start anew from it.
-        p.chosen = cpu_engine_after(lost, p.config, p.options);
-        p.chosen.engine->set_weights(p.weights);
-        return p.chosen.engine->process(bgr);
-    } catch (const std::bad_alloc&) {
-        throw out_of_memory(bgr);
-    } catch (const cv::Exception& e) {  // cv::Mat's allocation failing
-        if (e.code != cv::Error::StsNoMem) throw;
-        throw out_of_memory(bgr);
-    }
-}
-
-const Maps& Pipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {
-    if (impl_->config.model != Model::goncalves)
-        throw Error("Pipeline::process: fovea inputs are for model goncalves, the configuration's model is " +
-                    to_string(impl_->config.model));
-    Implementation& p = *impl_;
-    const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
-    if (inputs.right.empty()) {
-        p.chosen.engine->set_fovea_inputs(inputs);
-    } else {
-        check_right(inputs.right, frame);
-        p.stereo = inputs;
-        p.stereo.right = as_bgr8(inputs.right, p.config, p.converted_right);
-        p.chosen.engine->set_fovea_inputs(p.stereo);
-    }
-    return p.chosen.engine->process(bgr);
+    });
 }
 
 void Pipeline::set_weights(const WeightsConfig& weights) {
-    if (impl_->config.model != Model::itti)
-        throw Error("Pipeline::set_weights: the weights w_f are model itti's; model " + to_string(impl_->config.model) +
-                    " takes its weights with each frame");
     Config biased = impl_->config;
     biased.weights = weights;
     validate(biased);

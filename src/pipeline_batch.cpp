@@ -13,25 +13,39 @@ public:
         : config(config), requested(requested), options(options) {
         if (streams < 1) throw Error("PipelineBatch: at least one stream expected, got " + std::to_string(streams));
         if (config.model != Model::itti)
-            throw Error("PipelineBatch: model " + to_string(config.model) + " runs one Pipeline per stream; model itti expected");
-        ChosenEngine first = make_engine(config, requested, options);
+            throw Error("PipelineBatch: model " + to_string(config.model) + " runs one FoveaPipeline per stream; model itti expected");
+        const auto make_cpu = [&] { return make_cpu_engine(config, options); };
+        ChosenEngine<IttiEngine> first = choose_engine(requested, [&] { return make_vulkan_engine(config, options); }, make_cpu);
         backend = first.backend;
         notice = first.notice;
         engines.push_back(std::move(first.engine));
-        for (int i = 1; i < streams; ++i) engines.push_back(make_engine(config, backend, options).engine);
+        for (int i = 1; i < streams; ++i)
+            engines.push_back(backend == Backend::vulkan ? make_vulkan_engine(config, options) : make_cpu());
         converted.resize(streams);
         inputs.resize(streams);
     }
 
-    // Backend::automatic after a lost device: every stream goes on on the CPU (its beliefs start
-    // anew, the device's are gone), and the notice says so once for the batch.
-    void continue_on_cpu(const DeviceLost& lost) {
-        for (auto& engine : engines) {
-            ChosenEngine cpu = cpu_engine_after(lost, config, options);
-            engine = std::move(cpu.engine);
-            notice = std::move(cpu.notice);
-        }
-        backend = Backend::cpu;
+    // The streams' maps: on Vulkan in one submission. After a lost device under
+    // Backend::automatic every stream goes on on the CPU (its beliefs start anew, the device's
+    // are gone) with the frames that were lost with the device, and the notice says so once.
+    std::vector<const Maps*> process() {
+        return with_cpu_fallback(
+            requested,
+            [&] {
+                if (backend == Backend::vulkan) {
+                    std::vector<IttiEngine*> vulkan;
+                    for (const auto& engine : engines) vulkan.push_back(engine.get());
+                    return process_vulkan_batch(vulkan, inputs);
+                }
+                std::vector<const Maps*> maps;
+                for (std::size_t i = 0; i < engines.size(); ++i) maps.push_back(&engines[i]->process(inputs[i]));
+                return maps;
+            },
+            [&](const DeviceLost& lost) {
+                for (auto& engine : engines) engine = make_cpu_engine(config, options);
+                backend = Backend::cpu;
+                notice = device_lost_notice(lost);
+            });
     }
 
     Config config;
@@ -39,7 +53,7 @@ public:
     PipelineOptions options;
     Backend backend;  // that runs: cpu or vulkan
     std::string notice;
-    std::vector<std::unique_ptr<Engine>> engines;
+    std::vector<std::unique_ptr<IttiEngine>> engines;
     std::vector<cv::Mat> converted, inputs;
 };
 
@@ -65,19 +79,7 @@ std::vector<const Maps*> PipelineBatch::process(const std::vector<cv::Mat>& fram
             throw Error("stream " + std::to_string(i) + ": " + error.what());
         }
     }
-    if (batch.backend == Backend::vulkan) {
-        std::vector<Engine*> engines;
-        for (const auto& engine : batch.engines) engines.push_back(engine.get());
-        try {
-            return process_vulkan_batch(engines, batch.inputs);
-        } catch (const DeviceLost& lost) {
-            if (batch.requested != Backend::automatic) throw;
-            batch.continue_on_cpu(lost);  // and the frames that were lost with the device run again there
-        }
-    }
-    std::vector<const Maps*> maps;
-    for (std::size_t i = 0; i < batch.engines.size(); ++i) maps.push_back(&batch.engines[i]->process(batch.inputs[i]));
-    return maps;
+    return batch.process();
 }
 
 void PipelineBatch::reset() {

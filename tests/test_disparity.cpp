@@ -71,10 +71,10 @@ struct Expected {
 
 // The pair's D on the CPU, against what is expected where.
 void expect_disparity(const cv::Mat& left, const cv::Mat& right, std::initializer_list<Expected> expected) {
-    Pipeline pipeline(stereo_config(), Backend::cpu);
+    FoveaPipeline pipeline(stereo_config(), Backend::cpu);
     FoveaInputs inputs;
     inputs.right = right;
-    const FoveaMaps& f = pipeline.process(left, inputs).fovea;
+    const FoveaMaps& f = pipeline.process(left, inputs);
     for (const Expected& e : expected) {
         const cv::Mat map = f.level(f.D, e.level).colRange(e.columns);
         for (int y = 0; y < map.rows; ++y)
@@ -126,10 +126,10 @@ TEST(FoveaDisparity, OnARealSceneTheFinestLevelsRefineASmallShift) {
     cv::resize(cv::imread(test::data_file("fruits.jpg").string(), cv::IMREAD_COLOR), frame, {640, 480}, 0, 0, cv::INTER_AREA);
     const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -4, 0, 1, 0);
     cv::warpAffine(frame, right, shift, frame.size(), cv::INTER_NEAREST, cv::BORDER_REFLECT_101);
-    Pipeline pipeline(test::goncalves_config(), Backend::cpu);
+    FoveaPipeline pipeline(test::goncalves_config(), Backend::cpu);
     FoveaInputs inputs;
     inputs.right = right;
-    const FoveaMaps& f = pipeline.process(frame, inputs).fovea;
+    const FoveaMaps& f = pipeline.process(frame, inputs);
     const auto share_near = [&](int k) {
         const cv::Mat error = cv::abs(f.level(f.D, k) - 0.05f);
         return cv::countNonZero(error < 0.02f) / static_cast<double>(error.total());
@@ -145,14 +145,14 @@ TEST(FoveaDisparity, NoShiftAndNoRightImageGiveZero) {
     cv::resize(cv::imread(test::data_file("fruits.jpg").string(), cv::IMREAD_COLOR), frame, {640, 480}, 0, 0, cv::INTER_AREA);
     FoveaInputs avoid;  // w_D = 3
     avoid.weights = config.goncalves.profiles.avoid;
-    Pipeline mono(config, Backend::cpu);
-    const FoveaMaps& m = mono.process(frame, avoid).fovea;
+    FoveaPipeline mono(config, Backend::cpu);
+    const FoveaMaps& m = mono.process(frame, avoid);
     EXPECT_TRUE(m.I2_right.empty());
     EXPECT_EQ(cv::countNonZero(m.D), 0);
     FoveaInputs same = avoid;
     same.right = frame.clone();
-    Pipeline pair(config, Backend::cpu);
-    const FoveaMaps& p = pair.process(frame, same).fovea;
+    FoveaPipeline pair(config, Backend::cpu);
+    const FoveaMaps& p = pair.process(frame, same);
     EXPECT_EQ(cv::norm(p.I2_right, m.I2, cv::NORM_INF), 0);
     EXPECT_GT(cv::countNonZero(p.I2), 0);
     EXPECT_EQ(cv::countNonZero(p.D), 0);
@@ -164,17 +164,17 @@ TEST(FoveaDisparity, DEntersTheSalienceWithItsWeight) {
     const Config config = stereo_config();
     FoveaInputs avoid = stereo(shifted_right(left, 16, texture(99)));
     avoid.weights = config.goncalves.profiles.avoid;
-    Pipeline pair(config, Backend::cpu);
-    const FoveaMaps& p = pair.process(left, avoid).fovea;
+    FoveaPipeline pair(config, Backend::cpu);
+    const FoveaMaps& p = pair.process(left, avoid);
     ASSERT_GT(cv::countNonZero(p.D), 0);
     avoid.right = cv::Mat();
-    Pipeline mono(config, Backend::cpu);
-    const FoveaMaps& m = mono.process(left, avoid).fovea;
+    FoveaPipeline mono(config, Backend::cpu);
+    const FoveaMaps& m = mono.process(left, avoid);
     EXPECT_LE(cv::norm(p.S - m.S, 3.0f * p.D, cv::NORM_INF), 1e-5);  // w_D = 3 in the avoid profile
 }
 
 TEST(FoveaDisparity, ARightImageUnlikeTheFrameIsRefused) {
-    Pipeline pipeline(stereo_config(), Backend::cpu);
+    FoveaPipeline pipeline(stereo_config(), Backend::cpu);
     const cv::Mat left = texture(4);
     EXPECT_EQ(error_of([&] { pipeline.process(left, stereo(cv::Mat(200, 256, CV_8UC3, cv::Scalar::all(0)))); }),
               "fovea input right is 256×200 CV_8UC3: the frame's 256×256 CV_8UC3 expected (a rectified stereo pair)");
@@ -185,11 +185,11 @@ TEST(FoveaDisparity, ARightImageUnlikeTheFrameIsRefused) {
     // A grey pair is converted like the frame: the same as its BGR pair.
     cv::Mat grey_right;
     cv::cvtColor(shifted_right(left, 16, texture(99)), grey_right, cv::COLOR_BGR2GRAY);
-    const cv::Mat D = pipeline.process(grey, stereo(grey_right)).fovea.D.clone();
+    const cv::Mat D = pipeline.process(grey, stereo(grey_right)).D.clone();
     cv::Mat bgr, bgr_right;
     cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
     cv::cvtColor(grey_right, bgr_right, cv::COLOR_GRAY2BGR);
-    EXPECT_EQ(cv::norm(D, pipeline.process(bgr, stereo(bgr_right)).fovea.D, cv::NORM_INF), 0);
+    EXPECT_EQ(cv::norm(D, pipeline.process(bgr, stereo(bgr_right)).D, cv::NORM_INF), 0);
     EXPECT_GT(cv::countNonZero(D), 0);
 }
 

@@ -20,6 +20,7 @@
 #include "saccade/devices.hpp"
 #include "vulkan/memory_in_use.hpp"
 #include "saccade/error.hpp"
+#include "saccade/fovea_pipeline.hpp"
 #include "saccade/pipeline.hpp"
 #include "soak/soak.hpp"
 #include "test_data.hpp"
@@ -90,6 +91,27 @@ TEST_F(Faults, AutoContinuesOnTheCpuWhenTheDeviceIsLostAndSaysSo) {
     Pipeline cpu(Config{});
     EXPECT_EQ(cv::norm(after, cpu.process(frame).saliency, cv::NORM_INF), 0.0) << "the frame itself ran on the CPU";
     EXPECT_EQ(pipeline.process(frame).frame_index, 1) << "and the next goes on there";
+}
+
+// The fovea pipeline shares the fallback: the frame runs again on the CPU, as a first frame.
+TEST_F(Faults, AutoFoveaPipelineContinuesOnTheCpuWhenTheDeviceIsLost) {
+    Config config;
+    config.model = Model::goncalves;
+    const cv::Mat frame = video_frame(10);
+    FoveaPipeline pipeline(config, Backend::automatic);
+    ASSERT_EQ(pipeline.backend(), Backend::vulkan) << pipeline.notice();
+    pipeline.process(frame);
+    inject_fault(FaultSite::submit, 1);
+    const cv::Mat after = pipeline.process(frame).S.clone();
+    EXPECT_EQ(pipeline.backend(), Backend::cpu);
+    EXPECT_NE(pipeline.notice().find("lost, continuing on the CPU backend"), std::string::npos) << pipeline.notice();
+    FoveaPipeline cpu(config);
+    EXPECT_EQ(cv::norm(after, cpu.process(frame).S, cv::NORM_INF), 0.0) << "the frame itself ran on the CPU";
+    EXPECT_EQ(pipeline.process(frame).frame_index, 1) << "and the next goes on there";
+    FoveaPipeline strict(config, Backend::vulkan);
+    strict.process(frame);
+    inject_fault(FaultSite::submit, 1);
+    EXPECT_THROW(strict.process(frame), DeviceLost);
 }
 
 // A batch's streams share the device and its one submission: when it is lost, every stream of an

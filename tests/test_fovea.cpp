@@ -2,8 +2,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // The goncalves model on the CPU: the fovea's geometry and sampling, each Gaussian-derivative
 // filter against its analytic response, motion, and the checks of the caller's inputs.
+#include <chrono>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -159,37 +162,63 @@ cv::Mat scene_with_square(cv::Point at) {
 }
 
 TEST(Motion, ZeroForAStillSceneAndPeakingOnTheMovingObject) {
-    Pipeline pipeline(goncalves_config());
-    const Maps& first = pipeline.process(scene_with_square({100, 300}));
-    EXPECT_EQ(cv::countNonZero(first.fovea.M), 0) << "no previous frame";
-    EXPECT_GT(cv::norm(first.fovea.I1, cv::NORM_INF), 0);
-    const Maps& still = pipeline.process(scene_with_square({100, 300}));
-    EXPECT_EQ(cv::countNonZero(still.fovea.difference), 0);
-    EXPECT_EQ(cv::countNonZero(still.fovea.M), 0);
-    const Maps& moved = pipeline.process(scene_with_square({130, 300}));
+    FoveaPipeline pipeline(goncalves_config());
+    const FoveaMaps& first = pipeline.process(scene_with_square({100, 300}));
+    EXPECT_EQ(cv::countNonZero(first.M), 0) << "no previous frame";
+    EXPECT_GT(cv::norm(first.I1, cv::NORM_INF), 0);
+    const FoveaMaps& still = pipeline.process(scene_with_square({100, 300}));
+    EXPECT_EQ(cv::countNonZero(still.difference), 0);
+    EXPECT_EQ(cv::countNonZero(still.M), 0);
+    const FoveaMaps& moved = pipeline.process(scene_with_square({130, 300}));
     cv::Point peak;
     double hi = 0;
-    cv::minMaxLoc(moved.fovea.level(moved.fovea.M, 0), nullptr, &hi, nullptr, &peak);
+    cv::minMaxLoc(moved.level(moved.M, 0), nullptr, &hi, nullptr, &peak);
     EXPECT_GT(hi, 0);
     // Level 0 cells are 40 × 30 pixels: the square moved over x 100 … 190, y 300 … 360.
-    const cv::Point2f at = cell_centre(moved.fovea.windows, 16, 0, peak);
+    const cv::Point2f at = cell_centre(moved.windows, 16, 0, peak);
     EXPECT_TRUE(cv::Rect(100 - 40, 300 - 30, 90 + 80, 60 + 60).contains(at)) << at;
     // Away from the object the scene did not change.
-    EXPECT_EQ(moved.fovea.M.at<float>(2, 14), 0.0f);
+    EXPECT_EQ(moved.M.at<float>(2, 14), 0.0f);
 }
 
 TEST(Motion, AMovedFoveaHasNoFrameDifference) {
-    Pipeline pipeline(goncalves_config());
+    FoveaPipeline pipeline(goncalves_config());
     pipeline.process(scene_with_square({100, 300}));
     FoveaInputs inputs;
     inputs.centre = cv::Point2f(130, 330);
-    const Maps& maps = pipeline.process(scene_with_square({130, 300}), inputs);
-    EXPECT_EQ(cv::countNonZero(maps.fovea.M), 0);
-    EXPECT_EQ(maps.fovea.windows[3], cv::Rect(122, 322, 16, 16));
+    const FoveaMaps& maps = pipeline.process(scene_with_square({130, 300}), inputs);
+    EXPECT_EQ(cv::countNonZero(maps.M), 0);
+    EXPECT_EQ(maps.windows[3], cv::Rect(122, 322, 16, 16));
+}
+
+// The CPU backend times the goncalves model's passes as it does the Itti model's, and the maps
+// say which frame they come from.
+TEST(FoveaPipeline, ReportsTheWallTimeOfEveryPassAndTheFrame) {
+    FoveaPipeline pipeline(goncalves_config());
+    const cv::Mat frame = scene_with_square({100, 300});
+    for (long i = 0; i < 2; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        const FoveaMaps& maps = pipeline.process(frame);
+        const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        std::vector<std::string> names;
+        double sum = 0;
+        for (const PassTime& t : maps.pass_times) {
+            names.push_back(t.pass);
+            EXPECT_GE(t.ms, 0.0) << t.pass;
+            sum += t.ms;
+        }
+        EXPECT_EQ(names, (std::vector<std::string>{"fovea", "gaussian_derivatives", "disparity", "fovea_saliency"}));
+        EXPECT_GT(sum, 0.0);
+        EXPECT_LE(sum, frame_ms);
+        EXPECT_EQ(maps.frame_index, i);
+        EXPECT_EQ(maps.input_size, frame.size());
+    }
+    pipeline.reset();
+    EXPECT_EQ(pipeline.process(frame).frame_index, 0);
 }
 
 TEST(FoveaInputsCheck, BadInputsNameWhatIsWrong) {
-    Pipeline pipeline(goncalves_config());
+    FoveaPipeline pipeline(goncalves_config());
     const cv::Mat frame = scene_with_square({10, 10});
     FoveaInputs inputs;
     inputs.H = cv::Mat::zeros(8, 8, CV_32F);
@@ -210,9 +239,6 @@ TEST(FoveaInputsCheck, BadInputsNameWhatIsWrong) {
     EXPECT_NE(error_of([&] { pipeline.process(frame, inputs); }).find("weights"), std::string::npos);
     EXPECT_NE(error_of([&] { pipeline.process(cv::Mat(), {}); }).find("empty"), std::string::npos);
     EXPECT_NE(error_of([&] { pipeline.process(cv::Mat(10, 100, CV_8UC3), {}); }).find("16×16 cells"), std::string::npos);
-    Pipeline itti{Config{}};
-    EXPECT_NE(error_of([&] { itti.process(frame, {}); }).find("model goncalves"), std::string::npos);
-    EXPECT_NE(error_of([&] { PipelineBatch(goncalves_config(), 2); }).find("PipelineBatch: model goncalves"), std::string::npos);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ cv::Mat monitored_scene() {
 
 TEST(FoveaMonitor, VisitsEveryRegionAndNoneTwiceInARow) {
     const Config config = goncalves_config();
-    Pipeline pipeline(config);
+    FoveaPipeline pipeline(config);
     FoveaAttention attention(config.goncalves);
     const cv::Mat scene = monitored_scene();
     const int regions = config.goncalves.size * config.goncalves.size;
@@ -38,8 +38,8 @@ TEST(FoveaMonitor, VisitsEveryRegionAndNoneTwiceInARow) {
     cv::Point last(-1, -1);
     int fixations = 0, first_round = 0;
     for (; fixations < 3 * regions; ++fixations) {
-        const Maps& maps = pipeline.process(scene, attention.inputs(config.goncalves.profiles.monitor));
-        const FoveaFixation f = attention.attend(maps.fovea);
+        const FoveaMaps& maps = pipeline.process(scene, attention.inputs(config.goncalves.profiles.monitor));
+        const FoveaFixation f = attention.attend(maps);
         EXPECT_NE(f.region, last) << "fixation " << fixations << " stayed in region " << f.region;
         if (fixations == 0) EXPECT_TRUE(cv::Rect(420, 300, 100, 90).contains(f.position)) << "the largest square first: " << f.position;
         last = f.region;
@@ -67,12 +67,12 @@ cv::Mat search_scene(const std::vector<cv::Point>& blobs, const std::vector<cv::
 // The first fixation of the search profile with the model of the object at `example_box` in the
 // example scene.
 cv::Point2f first_fixation(const Config& config, const cv::Mat& example, const cv::Rect& example_box, const cv::Mat& scene) {
-    Pipeline pipeline(config);
-    const FeatureModel model = feature_model(pipeline.process(example).fovea, example_box);
+    FoveaPipeline pipeline(config);
+    const FeatureModel model = feature_model(pipeline.process(example), example_box);
     pipeline.reset();
     FoveaAttention attention(config.goncalves);
     const TaskWeights weights = search_weights(config.goncalves.profiles.search, model);
-    return attention.attend(pipeline.process(scene, attention.inputs(weights)).fovea).position;
+    return attention.attend(pipeline.process(scene, attention.inputs(weights))).position;
 }
 
 double distance_to_nearest(cv::Point2f p, const std::vector<cv::Point>& objects) {
@@ -100,9 +100,9 @@ TEST(FoveaAttentionChecks, MapsOfAnotherFoveaAreAnError) {
     EXPECT_THROW(attention.attend(FoveaMaps{}), Error);
     Config small = goncalves_config();
     small.goncalves.size = 8;
-    Pipeline pipeline(small);
-    EXPECT_THROW(attention.attend(pipeline.process(monitored_scene()).fovea), Error);
-    EXPECT_THROW(feature_model(pipeline.process(monitored_scene()).fovea, {0, 0, 2, 2}), Error);
+    FoveaPipeline pipeline(small);
+    EXPECT_THROW(attention.attend(pipeline.process(monitored_scene())), Error);
+    EXPECT_THROW(feature_model(pipeline.process(monitored_scene()), {0, 0, 2, 2}), Error);
 }
 
 }  // namespace

@@ -204,10 +204,22 @@ TEST(Pipeline, SetWeightsActsAsConfiguredWeights) {
     EXPECT_GT(cv::norm(after, before, cv::NORM_INF), 0.01);
     EXPECT_THROW(pipeline.set_weights({.intensity = -1}), Error);
     EXPECT_THROW(pipeline.set_weights({.intensity = 0, .color = 0, .orientation = 0}), Error);
+}
+
+TEST(Pipeline, EachModelHasItsOwnPipeline) {
     Config goncalves;
     goncalves.model = Model::goncalves;
-    Pipeline fovea(goncalves);
-    EXPECT_THROW(fovea.set_weights(intensity_only), Error);
+    const auto error_of = [](const auto& make) {
+        try {
+            make();
+        } catch (const Error& error) {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    EXPECT_NE(error_of([&] { Pipeline{goncalves}; }).find("model goncalves runs in saccade::FoveaPipeline"), std::string::npos);
+    EXPECT_NE(error_of([&] { FoveaPipeline{Config{}}; }).find("model itti runs in saccade::Pipeline"), std::string::npos);
+    EXPECT_NE(error_of([&] { PipelineBatch(goncalves, 2); }).find("PipelineBatch: model goncalves"), std::string::npos);
 }
 
 TEST(Pipeline, ResetClearsTheBeliefs) {

@@ -64,11 +64,11 @@ void expect_goncalves_pop_out(Backend backend) {
         if (stimulus.singleton.colour != white || stimulus.singleton.angle != stimulus.distractor.angle) continue;
         for (unsigned seed = 1; seed <= arrays_per_stimulus; ++seed, ++arrays) {
             const SearchArray array = make_array(stimulus, seed);
-            Pipeline pipeline(config, backend);
+            FoveaPipeline pipeline(config, backend);
             FoveaAttention attention(config.goncalves);
             bool hit = false;
             for (int shift = 0; shift < 5 && !hit; ++shift)
-                hit = array.on_singleton(attention.attend(pipeline.process(array.image, attention.inputs(weights)).fovea).position);
+                hit = array.on_singleton(attention.attend(pipeline.process(array.image, attention.inputs(weights))).position);
             hits += hit;
             if (!hit) misses += "\n" + stimulus.name + ", seed " + std::to_string(seed);
         }

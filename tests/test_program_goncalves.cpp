@@ -42,10 +42,10 @@ protected:
     saccade::FoveaMaps library_maps(const cv::Mat& right) const {
         saccade::Config config;
         config.model = saccade::Model::goncalves;
-        saccade::Pipeline pipeline(config, saccade::Backend::cpu);
+        saccade::FoveaPipeline pipeline(config, saccade::Backend::cpu);
         saccade::FoveaInputs inputs;
         inputs.right = right;
-        const saccade::FoveaMaps& f = pipeline.process(left_, inputs).fovea;
+        const saccade::FoveaMaps& f = pipeline.process(left_, inputs);
         return {.windows = f.windows, .D = f.D.clone(), .S = f.S.clone(), .size = f.size};
     }
 

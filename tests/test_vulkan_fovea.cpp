@@ -69,29 +69,29 @@ TEST_P(VulkanFovea, Disparity) {
     EXPECT_GT(cv::countNonZero(D), D.total() / 2) << "most cells see the shift";
 }
 
-TEST_P(VulkanFovea, Salience) { expect_conformant(Pass::fovea_saliency); }
+TEST_P(VulkanFovea, FoveaSaliency) { expect_conformant(Pass::fovea_saliency); }
 
 TEST_P(VulkanFovea, EndToEndAsTheCpuBackend) {
     const cv::Mat& second = conformance_->frame();
     const FoveaInputs& inputs = conformance_->inputs();
-    Pipeline vulkan(config_, Backend::vulkan);
-    Pipeline cpu(config_, Backend::cpu);
+    FoveaPipeline vulkan(config_, Backend::vulkan);
+    FoveaPipeline cpu(config_, Backend::cpu);
     cpu.process(second, inputs);
     vulkan.process(second, inputs);
-    const FoveaMaps& c = cpu.process(second, inputs).fovea;  // ΔF = 0 on both: the same frame twice
-    const FoveaMaps& v = vulkan.process(second, inputs).fovea;
+    const FoveaMaps& c = cpu.process(second, inputs);  // ΔF = 0 on both: the same frame twice
+    const FoveaMaps& v = vulkan.process(second, inputs);
     EXPECT_LE(relative_max_diff(c.S, v.S), derivative_tolerance);
     EXPECT_LE(relative_max_diff(c.D, v.D), disparity_tolerance);
     EXPECT_EQ(c.windows, v.windows);
     // Without the right image (the commands are recorded again): D = 0 on both.
     FoveaInputs mono = inputs;
     mono.right = cv::Mat();
-    const cv::Mat cpu_S = cpu.process(second, mono).fovea.S.clone();
-    const FoveaMaps& v_mono = vulkan.process(second, mono).fovea;
+    const cv::Mat cpu_S = cpu.process(second, mono).S.clone();
+    const FoveaMaps& v_mono = vulkan.process(second, mono);
     EXPECT_EQ(cv::countNonZero(v_mono.D), 0);
     EXPECT_TRUE(v_mono.I2_right.empty());
     EXPECT_LE(relative_max_diff(cpu_S, v_mono.S), derivative_tolerance);
-    const Maps& maps = vulkan.process(second, inputs);
+    const FoveaMaps& maps = vulkan.process(second, inputs);
     ASSERT_EQ(maps.pass_times.size(), goncalves_passes.size());  // lavapipe has timestamps
     for (std::size_t i = 0; i < goncalves_passes.size(); ++i) EXPECT_EQ(maps.pass_times[i].pass, pass_name(goncalves_passes[i]));
 }

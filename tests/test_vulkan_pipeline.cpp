@@ -10,6 +10,9 @@
 // map, by up to a few per cent (seen with a frame shifted in by cv::warpAffine, whose black
 // border leaves near-flat maps). Hence correlations here, not pixel tolerances.
 #include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -20,6 +23,8 @@
 #include "saccade/devices.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
+#include "vulkan/gpu.hpp"
+#include "vulkan/kernels.hpp"
 #include "vulkan/vulkan_engine.hpp"
 #include "vulkan_test_support.hpp"
 
@@ -299,6 +304,32 @@ TEST_F(VulkanPipeline, NoUsableDeviceIsAnErrorForVulkanAndANoticeForAutomatic) {
     unsetenv("SACCADE_VK_DEVICE");
     EXPECT_EQ(fallback.backend(), Backend::cpu);
     EXPECT_NE(fallback.notice().find("CPU"), std::string::npos) << fallback.notice();
+}
+
+// A device compiles the kernels of the models that run on it, and no others.
+TEST_F(VulkanPipeline, EachModelCompilesOnlyItsOwnKernels) {
+    // A device of its own, which no other test's pipeline has used: the default one, named by
+    // SACCADE_VK_DEVICE (shared_gpu keeps one device per way of naming it).
+    setenv("SACCADE_VK_DEVICE", std::to_string(vulkan_device().index).c_str(), 1);
+    const auto gpu = vulkan::shared_gpu(-1);
+    const auto created = [&] {
+        std::vector<std::string_view> names;
+        for (std::size_t k = 0; k < vulkan::kernel_count; ++k)
+            if (gpu->kernels.created(static_cast<vulkan::Kernel>(k))) names.push_back(vulkan::kernel_names[k]);
+        return names;
+    };
+    EXPECT_TRUE(created().empty());
+    Config goncalves;
+    goncalves.model = Model::goncalves;
+    const cv::Mat frame = sample("fruits.jpg", {640, 480});
+    FoveaPipeline fovea(goncalves, Backend::vulkan);
+    fovea.process(frame);
+    EXPECT_EQ(created(), (std::vector<std::string_view>{"disparity", "fovea", "fovea_saliency", "gaussian_derivatives"}));
+    Pipeline itti(Config{}, Backend::vulkan);
+    itti.process(frame);
+    unsetenv("SACCADE_VK_DEVICE");
+    EXPECT_EQ(created().size(), vulkan::kernel_count - 1) << "every kernel but the test-only probe";
+    EXPECT_FALSE(gpu->kernels.created(vulkan::Kernel::special_functions_probe));
 }
 
 }  // namespace

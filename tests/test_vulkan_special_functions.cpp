@@ -6,6 +6,7 @@
 // Error measure: |GLSL − reference| / max(1, |reference|): relative where |value| ≥ 1 and
 // absolute below, since both functions have roots (lnΓ at 1 and 2, ψ at 1.4616) where no
 // float evaluation has a small relative error.
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -20,10 +21,14 @@
 namespace saccade {
 namespace {
 
+// The test-only kernel, which no engine prepares.
+constexpr std::array probe{vulkan::Kernel::special_functions_probe};
+
 class VulkanSpecialFunctions : public test::VulkanTest {};
 
 TEST_F(VulkanSpecialFunctions, LnGammaAndDigammaAgreeWithDoublePrecision) {
     const auto gpu = vulkan::shared_gpu(-1);
+    gpu->prepare(probe);
     std::vector<float> points;
     for (double x = 1e-4; x < 200; x *= 1.01) points.push_back(static_cast<float>(x));
     for (int i = 0; i <= 2000; ++i) points.push_back(1.0f + 2.0f * static_cast<float>(i) / 2000);  // paper mode, A = 1
@@ -57,6 +62,7 @@ TEST_F(VulkanSpecialFunctions, LnGammaAndDigammaAgreeWithDoublePrecision) {
 // is refused when the dispatch is recorded, naming the kernel, before the device sees it.
 TEST_F(VulkanSpecialFunctions, APushConstantStructThatDiffersFromTheShadersIsRefused) {
     const auto gpu = vulkan::shared_gpu(-1);
+    gpu->prepare(probe);
     EXPECT_EQ(gpu->kernels.push_constant_bytes(vulkan::Kernel::special_functions_probe), sizeof(vulkan::SpecialFunctionsProbeParams));
     const vulkan::Arena arena(gpu->context, 64);
     vulkan::Recorder recorder(*gpu, arena);

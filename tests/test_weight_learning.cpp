@@ -24,7 +24,7 @@ using test::goncalves_config;
 // A 320 × 240 camera with the default's 62° field: the views render four times as fast.
 PinholeCamera small_camera() { return {.fx = 262.5, .fy = 262.5, .cx = 159.5, .cy = 119.5, .size = {320, 240}}; }
 
-double mean_fixations(Pipeline& pipeline, SignViews& views, int max_fixations,
+double mean_fixations(FoveaPipeline& pipeline, SignViews& views, int max_fixations,
                       const std::function<const TaskWeights&(int)>& choose) {
     double total = 0;
     for (int i = 0; i < test_views; ++i)
@@ -36,7 +36,7 @@ class WeightLearning : public testing::Test {
 protected:
     static void SetUpTestSuite() {
         const auto start = std::chrono::steady_clock::now();
-        Pipeline pipeline(goncalves_config());
+        FoveaPipeline pipeline(goncalves_config());
         SignViews views(1, small_camera());
         const QLearningConfig config{.episodes = training_views};
         policy_ = new WeightPolicy(learn_weights(pipeline, views, Profile::search, default_actions(GoncalvesConfig{}), config));
@@ -50,7 +50,7 @@ protected:
 WeightPolicy* WeightLearning::policy_ = nullptr;
 
 TEST_F(WeightLearning, LearnedWeightsFindTheSignsInFewerFixationsThanUniformWeights) {
-    Pipeline pipeline(goncalves_config());
+    FoveaPipeline pipeline(goncalves_config());
     SignViews views(1, small_camera());
     const int max_fixations = QLearningConfig{}.max_fixations;
     const TaskWeights uniform{1, 1, 1, 1, 1, 1, 1, 1, 1};

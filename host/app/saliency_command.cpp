@@ -174,10 +174,13 @@ std::vector<std::string> expand_folders(const std::vector<std::string>& inputs) 
 class SaliencyRun {
 public:
     SaliencyRun(const SaliencyOptions& options, const Config& config)
-        : options_(options), config_(config), writer_(options.out, options.outputs()),
-          pipeline_(config_, options.backend.parsed(), options.backend.pipeline_options()), attention_(config_.goncalves),
+        : options_(options), config_(config), writer_(options.out, options.outputs()), attention_(config_.goncalves),
           weights_(config_.goncalves.profiles[config_.goncalves.profile]) {
-        notice_.show(pipeline_.notice());
+        if (goncalves())
+            fovea_.emplace(config_, options.backend.parsed(), options.backend.pipeline_options());
+        else
+            itti_.emplace(config_, options.backend.parsed(), options.backend.pipeline_options());
+        notice_.show(notice());
     }
 
     // quiet: no progress line of the video's frames (a batch shows its own).
@@ -207,12 +210,17 @@ private:
 
     bool goncalves() const { return config_.model == Model::goncalves; }
     bool peer() const { return !options_.peer.empty(); }
+    const std::string& notice() const { return itti_ ? itti_->notice() : fovea_->notice(); }
+    void reset() {
+        if (itti_) itti_->reset();
+        if (fovea_) fovea_->reset();
+    }
 
     // The goncalves model's inputs: the fovea where attention left it, the right image if any.
-    const Maps& process_fovea(const cv::Mat& image, const cv::Mat& right) {
+    const FoveaMaps& process_fovea(const cv::Mat& image, const cv::Mat& right) {
         FoveaInputs inputs = attention_.inputs(weights_);
         inputs.right = right;
-        return pipeline_.process(image, inputs);
+        return fovea_->process(image, inputs);
     }
 
     // OpenCV's spectral residual map (Hou & Zhang 2007) at the input's size.
@@ -224,16 +232,16 @@ private:
 
     void process_image(const std::string& input, const std::string& right) {
         const cv::Mat image = read_image(input);
-        pipeline_.reset();  // images are independent of each other
+        reset();  // images are independent of each other
         attention_.reset();
         if (peer()) return process_peer_image(input, image);
         if (goncalves()) {
             const cv::Mat right_image = right.empty() ? cv::Mat() : read_right(right, [&] { return read_image(right); });
             return process_fovea_image(input, image, right_image);
         }
-        const Maps& maps = pipeline_.process(image);
+        const Maps& maps = itti_->process(image);
         const std::vector<Fixation> fixations = attend(maps, maps.saliency, options_.fixations, config_.fixations);
-        notice_.show(pipeline_.notice());
+        notice_.show(notice());
         const auto to_input = [&](const cv::Mat& map) { return to_input_size(map, maps); };
         writer_.main_map("saliency", -1, maps.saliency, to_input);
         for (int f = 0; f < feature_count; ++f)
@@ -265,17 +273,17 @@ private:
     // The maps of the fovea at the image centre; then --fixations shifts of attention over the
     // still image, each fixating the region of interest of the fovea the one before placed.
     void process_fovea_image(const std::string& input, const cv::Mat& image, const cv::Mat& right) {
-        const Maps& maps = process_fovea(image, right);
-        notice_.show(pipeline_.notice());
-        write_fovea_maps(maps.fovea, -1);
+        const FoveaMaps& maps = process_fovea(image, right);
+        notice_.show(notice());
+        write_fovea_maps(maps, -1);
         // S less its minimum: E and T add a constant to every cell not yet visited, which would
         // leave the colours of the heat map (0 … peak) with little range.
         double low = 0;
-        cv::minMaxLoc(maps.fovea.S, &low);
-        const cv::Mat picture = fovea_picture(maps.fovea, cv::Mat(maps.fovea.S - low));
+        cv::minMaxLoc(maps.S, &low);
+        const cv::Mat picture = fovea_picture(maps, cv::Mat(maps.S - low));
         std::vector<FoveaFixation> fixations;
         for (int k = 0; k < options_.fixations; ++k)
-            fixations.push_back(attention_.attend(k == 0 ? maps.fovea : process_fovea(image, right).fovea));
+            fixations.push_back(attention_.attend(k == 0 ? maps : process_fovea(image, right)));
         write_heatmap(image, picture, as_fixations(fixations));
         print(describe_fovea_frame(input, 0, maps, fixations));
     }
@@ -288,7 +296,7 @@ private:
         if (!f.I2_right.empty()) writer_.other_map("disparity", frame, f.D, unchanged);
     }
 
-    Json describe_fovea_frame(const std::string& input, long frame, const Maps& maps, const std::vector<FoveaFixation>& fixations) const {
+    Json describe_fovea_frame(const std::string& input, long frame, const FoveaMaps& maps, const std::vector<FoveaFixation>& fixations) const {
         return {{"input", input},
                 {"frame", frame},
                 {"width", maps.input_size.width},
@@ -296,7 +304,7 @@ private:
                 {"model", "goncalves"},
                 {"levels", config_.goncalves.levels},
                 {"size", config_.goncalves.size},
-                {"stereo", !maps.fovea.I2_right.empty()},
+                {"stereo", !maps.I2_right.empty()},
                 {"fixations", cli::describe_fixations(fixations)}};
     }
 
@@ -308,7 +316,7 @@ private:
         const long declared_frames = video.declared_frames();
         if (declared_frames <= 0 && !video.camera())
             spdlog::warn("{}: the container declares no frame count, so a truncated video goes unnoticed", input);
-        pipeline_.reset();
+        reset();
         attention_.reset();
         ProgressLine progress(fs::path(input).filename().string(), declared_frames, quiet);
         long frame = 0;
@@ -320,11 +328,11 @@ private:
                 print(describe_peer_frame(input, frame, map, fixate(map, image.size())));
             } else if (goncalves()) {
                 // One shift of attention a frame: the next frame's fovea is centred on this one's region of interest.
-                const Maps& maps = process_fovea(image, right_image);
-                if (write) write_fovea_maps(maps.fovea, frame);
-                print(describe_fovea_frame(input, frame, maps, {attention_.attend(maps.fovea)}));
+                const FoveaMaps& maps = process_fovea(image, right_image);
+                if (write) write_fovea_maps(maps, frame);
+                print(describe_fovea_frame(input, frame, maps, {attention_.attend(maps)}));
             } else {
-                const Maps& maps = pipeline_.process(image);
+                const Maps& maps = itti_->process(image);
                 if (write) {
                     const auto to_input = [&](const cv::Mat& map) { return to_input_size(map, maps); };
                     writer_.main_map("saliency", frame, maps.saliency, to_input);
@@ -333,7 +341,7 @@ private:
                 const auto peak = frame == 0 ? std::nullopt : std::optional(find_surprise_peak(maps));
                 print(describe_frame(input, frame, maps, attend(maps, maps.saliency, options_.fixations, config_.fixations), peak));
             }
-            notice_.show(pipeline_.notice());
+            notice_.show(notice());
             progress.show(frame + 1);
         }
         if (video.camera()) throw Error(fmt::format("the camera stopped delivering after {} frames", frame));
@@ -346,7 +354,8 @@ private:
     const SaliencyOptions& options_;
     Config config_;
     MapWriter writer_;
-    Pipeline pipeline_;
+    std::optional<Pipeline> itti_;        // the configuration's model: one of the two
+    std::optional<FoveaPipeline> fovea_;
     FoveaAttention attention_;  // model goncalves
     TaskWeights weights_;       // model goncalves: the profile goncalves.profile
     cv::Ptr<cv::saliency::StaticSaliencySpectralResidual> spectral_residual_ = cv::saliency::StaticSaliencySpectralResidual::create();

@@ -12,6 +12,7 @@
 
 #include "saccade/config.hpp"
 #include "saccade/export.hpp"
+#include "saccade/pass_time.hpp"
 
 namespace saccade SACCADE_EXPORT {
 
@@ -47,7 +48,8 @@ struct FoveaInputs {
     cv::Mat right;
 };
 
-// What the goncalves model gives back per frame (owned by the pipeline, as the Maps are).
+// What one frame of saccade::FoveaPipeline (the goncalves model) produces. The buffers are owned
+// by the pipeline and overwritten by the next frame: clone what you keep.
 struct FoveaMaps {
     cv::Point2f centre;
     std::vector<cv::Rect> windows;  // per level, input pixels
@@ -62,6 +64,11 @@ struct FoveaMaps {
     cv::Mat P, T, E, H;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
     cv::Mat S;   // saliency, eq. 7: I^(k) and M divided by their maxima over the fovea, D and the rest as they are
     int size = 0;
+    cv::Size input_size;  // the frame these maps come from
+    long frame_index = 0;  // counts from 0 since construction or reset()
+    // Per-pass times in pass-table order (fovea, gaussian_derivatives, disparity, fovea_saliency):
+    // always on the CPU backend; on the Vulkan backend on a device with timestamps only.
+    std::vector<PassTime> pass_times;
     bool empty() const { return S.empty(); }
     cv::Mat level(const cv::Mat& map, int k) const { return map.rowRange(k * size, (k + 1) * size); }
 };

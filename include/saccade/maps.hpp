@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "saccade/export.hpp"
-#include "saccade/fovea.hpp"
+#include "saccade/pass_time.hpp"
 
 namespace saccade SACCADE_EXPORT {
 
@@ -27,18 +27,9 @@ struct FeatureMap {
     cv::Mat map;       // CV_32F, ⌈input side / 2^c⌉: the pixels of level c inside the frame
 };
 
-// The time of one pass of the pass table for the last frame: device time from timestamp queries
-// on the Vulkan backend, wall time on the CPU backend (where passes share a parallel region, its
-// time split between them by their share of the threads' time).
-struct PassTime {
-    std::string pass;  // the pass table's name: "channels", "pyr_down", ...
-    double ms = 0;
-};
-
-// What one frame produces. Model itti: all maps are CV_32F at the map level (default 4: ⌈1/16⌉ of
-// the input side; headers into the maps of the frame with its surround, so not continuous),
-// `fovea` is empty. Model goncalves: only `fovea`, `input_size`, `frame_index`
-// and `pass_times` are filled. The buffers are owned by the pipeline and overwritten by the next
+// What one frame of saccade::Pipeline (the Itti model) produces: all maps are CV_32F at the map
+// level (default 4: ⌈1/16⌉ of the input side; headers into the maps of the frame with its
+// surround, so not continuous). The buffers are owned by the pipeline and overwritten by the next
 // frame: clone what you keep.
 struct Maps {
     std::array<cv::Mat, feature_count> conspicuity;  // Ī, C̄, Ō (⊕ of the normalised feature maps)
@@ -51,7 +42,6 @@ struct Maps {
     // Per-pass times, in pass-table order: always on the CPU backend; on the Vulkan backend on a
     // device with timestamps only, empty otherwise.
     std::vector<PassTime> pass_times;
-    FoveaMaps fovea;                                 // model goncalves
 
     const cv::Mat& operator[](Feature f) const { return conspicuity[static_cast<int>(f)]; }
     // Where a map pixel lies in input pixel coordinates: pixel i of level l is the frame's i·2^l.

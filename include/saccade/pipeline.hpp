@@ -9,29 +9,21 @@
 
 #include <opencv2/core.hpp>
 
+#include "saccade/backend.hpp"
 #include "saccade/config.hpp"
 #include "saccade/export.hpp"
 #include "saccade/maps.hpp"
 
 namespace saccade SACCADE_EXPORT {
 
-enum class Backend { cpu, vulkan, automatic };
-std::string to_string(Backend backend);
-Backend parse_backend(const std::string& name);  // "cpu", "vulkan", "auto"
-
-struct PipelineOptions {
-    bool keep_features = false;  // also return the 54 feature maps
-    // The Vulkan device (an index of list_vulkan_devices()); −1: the environment variable
-    // SACCADE_VK_DEVICE, else a discrete GPU, then an integrated one, then a CPU device.
-    int device = -1;
-};
-
-// The bottom-up part for one camera stream: passes 1–8 of the pass table on each frame, with the
-// surprise beliefs kept from frame to frame.
+// The Itti model for one camera stream: passes 1–8 of the pass table on each frame (saliency and
+// surprise), with the surprise beliefs kept from frame to frame. The goncalves model has its own
+// pipeline, saccade::FoveaPipeline (saccade/fovea_pipeline.hpp).
 class Pipeline {
 public:
     // Backend::vulkan throws saccade::Error when no Vulkan device is usable (no loader, no driver,
-    // no compute queue); Backend::automatic then takes the CPU and says why in notice().
+    // no compute queue); Backend::automatic then takes the CPU and says why in notice(). Throws
+    // saccade::Error for a configuration of model goncalves.
     explicit Pipeline(const Config& config, Backend backend = Backend::cpu, PipelineOptions options = {});
     ~Pipeline();
     Pipeline(Pipeline&&) noexcept;
@@ -41,18 +33,14 @@ public:
     // Throws saccade::Error for an empty frame, an unsupported type or a frame smaller than
     // config.min_frame_side(). A change of frame size reallocates and restarts the beliefs.
     const Maps& process(const cv::Mat& frame);
-    // Model goncalves: the frame with its fovea centre, region maps and weights (saccade/fovea.hpp);
-    // process(frame) gives the defaults. Throws saccade::Error for model itti, and for inputs
-    // of the wrong size, type or range, naming them.
-    const Maps& process(const cv::Mat& frame, const FoveaInputs& inputs);
-    // Model itti: the top-down bias w_f of S = Σ w_f N(F̄_f) / Σ w_f for the frames that follow
+    // The top-down bias w_f of S = Σ w_f N(F̄_f) / Σ w_f for the frames that follow
     // (config().weights until then). Throws saccade::Error for a weight out of range (as
-    // weights.* of the configuration) or for model goncalves, whose weights come with each frame.
+    // weights.* of the configuration).
     void set_weights(const WeightsConfig& weights);
     const WeightsConfig& weights() const;
-    // Forget the surprise beliefs (and the goncalves model's previous frame): the next frame is a
-    // first frame, with LS = 0. Call it when the camera moved: LS is defined on frames without
-    // motion between them, and across a motion it measures the change of viewpoint.
+    // Forget the surprise beliefs: the next frame is a first frame, with LS = 0. Call it when the
+    // camera moved: LS is defined on frames without motion between them, and across a motion it
+    // measures the change of viewpoint.
     void reset();
     // The device memory this stream holds for its frame size: the Vulkan backend's arena (every
     // plane of a frame), allocated at the first frame of each size; 0 before it and on the CPU.
@@ -68,11 +56,6 @@ private:
     class Implementation;
     std::unique_ptr<Implementation> impl_;
 };
-
-// The most pixels a frame may have here: its maps must fit in the machine's physical memory.
-// Pipeline::process refuses larger frames with saccade::Error; a reader can refuse them before
-// it decodes them.
-std::uint64_t max_frame_pixels();
 
 // Several camera streams, each with its own surprise beliefs, one frame per stream in each call.
 // On the Vulkan backend the streams' frames go to the device in one submission.

@@ -17,7 +17,7 @@ namespace saccade {
 
 namespace {
 
-class CpuEngine final : public Engine {
+class CpuEngine final : public IttiEngine {
 public:
     CpuEngine(const Config& config, const PipelineOptions& options)
         : config_(config), options_(options), kernels_(model::make_gabor_kernels(config.gabor)) {}
@@ -264,15 +264,14 @@ private:
     cv::Mat saliency_, surprise_;
     cv::Mat scratch_;
     cpu::SurpriseState beliefs_;
-    cpu::PassClock clock_;
+    cpu::PassClock clock_{itti_passes};
     Maps maps_;
     long frame_index_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<Engine> make_cpu_engine(const Config& config, const PipelineOptions& options) {
-    if (config.model == Model::goncalves) return make_cpu_fovea_engine(config);
+std::unique_ptr<IttiEngine> make_cpu_engine(const Config& config, const PipelineOptions& options) {
     return std::make_unique<CpuEngine>(config, options);
 }
 

@@ -7,11 +7,11 @@
 namespace saccade::cpu {
 
 void PassClock::finish(std::vector<PassTime>& times) {
-    if (times.size() != itti_passes.size()) {
+    if (times.size() != passes_.size()) {
         times.clear();
-        for (Pass pass : itti_passes) times.push_back({std::string(pass_name(pass)), 0});
+        for (Pass pass : passes_) times.push_back({std::string(pass_name(pass)), 0});
     }
-    for (std::size_t p = 0; p < itti_passes.size(); ++p) times[p].ms = ms_[p];
+    for (std::size_t p = 0; p < passes_.size(); ++p) times[p].ms = ms_[index(passes_[p])];
     ms_.fill(0);
 }
 

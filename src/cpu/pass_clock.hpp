@@ -10,6 +10,7 @@
 #include <array>
 #include <chrono>
 #include <cstddef>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,9 @@ namespace saccade::cpu {
 
 class PassClock {
 public:
+    // The passes of one model (itti_passes, goncalves_passes), in the order of Maps::pass_times.
+    explicit PassClock(std::span<const Pass> passes) : passes_(passes) {}
+
     // Slots for the jobs of the largest parallel region; once per frame size.
     void resize_jobs(std::size_t jobs) { job_ms_.assign(jobs, {}); }
 
@@ -40,7 +44,7 @@ public:
     template <class F>
     void time_region(F&& region) {
         const double wall = elapsed_ms(std::forward<F>(region));
-        std::array<double, itti_passes.size()> share{};
+        std::array<double, pass_count> share{};
         double total = 0;
         for (auto& job : job_ms_)
             for (std::size_t p = 0; p < share.size(); ++p) {
@@ -66,8 +70,9 @@ private:
         return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
 
-    std::array<double, itti_passes.size()> ms_{};
-    std::vector<std::array<double, itti_passes.size()>> job_ms_;
+    std::span<const Pass> passes_;
+    std::array<double, pass_count> ms_{};
+    std::vector<std::array<double, pass_count>> job_ms_;
 };
 
 }  // namespace saccade::cpu

@@ -63,27 +63,30 @@ struct FoveaLayout {
         previous_right, shift, download_begin, F, difference, features, features_right, D, S, total;
 };
 
-class VulkanFoveaEngine final : public Engine {
+class VulkanFoveaEngine final : public FoveaEngine {
 public:
+    // The kernels record() dispatches: the only ones this model's device compiles.
+    static constexpr std::array kernels{Kernel::fovea, Kernel::gaussian_derivatives, Kernel::disparity, Kernel::fovea_saliency};
+
     VulkanFoveaEngine(const Config& config, const PipelineOptions& options)
         : config_(config.goncalves),
           kernels_(model::make_derivative_kernels(config.goncalves)),
           gpu_(shared_gpu(options.device)),
-          timer_(gpu_->context) {}
+          timer_(gpu_->context) {
+        gpu_->prepare(kernels);
+    }
 
-    void set_fovea_inputs(const FoveaInputs& inputs) override { inputs_ = inputs; }
-
-    const Maps& process(const cv::Mat& bgr) override {
-        FoveaMaps& f = maps_.fovea;
-        prepare_fovea(inputs_, config_, bgr.size(), f);
+    const FoveaMaps& process(const cv::Mat& bgr, const FoveaInputs& inputs) override {
+        FoveaMaps& f = maps_;
+        prepare_fovea(inputs, config_, bgr.size(), f);
         if (!layout_ || bgr.size() != maps_.input_size) allocate(bgr.size());
-        const bool stereo = !inputs_.right.empty();
+        const bool stereo = !inputs.right.empty();
         if (stereo != stereo_) {
             stereo_ = stereo;
             record(bgr.size());  // the previous submission has completed: process() waits for it
         }
         f.I2_right = stereo ? plane(layout_->I2(layout_->features_right)) : cv::Mat();
-        upload(bgr, primed_ && f.windows == previous_windows_);
+        upload(bgr, inputs, primed_ && f.windows == previous_windows_);
         recorder_->submit_and_wait();
         timer_.read(maps_.pass_times);
         previous_windows_ = f.windows;
@@ -117,7 +120,7 @@ private:
         primed_ = false;
         frame_index_ = 0;
         maps_.input_size = input;
-        FoveaMaps& f = maps_.fovea;
+        FoveaMaps& f = maps_;
         const FoveaLayout& l = *layout_;
         f.F = plane(l.F), f.difference = plane(l.difference), f.S = plane(l.S);
         f.I0 = plane(l.features), f.I1 = plane(l.features + l.cells), f.I2 = plane(l.features + 2 * l.cells);
@@ -125,19 +128,19 @@ private:
         f.D = plane(l.D);
     }
 
-    void upload(const cv::Mat& bgr, bool primed) {
+    void upload(const cv::Mat& bgr, const FoveaInputs& inputs, bool primed) {
         const FoveaLayout& l = *layout_;
-        const FoveaMaps& f = maps_.fovea;
+        const FoveaMaps& f = maps_;
         *arena_->host_float(l.primed) = primed ? 1.0f : 0.0f;
         float* window = arena_->host_float(l.windows);
         for (const cv::Rect& w : f.windows)
             for (const int v : {w.x, w.y, w.width, w.height}) *window++ = static_cast<float>(v);
-        const TaskWeights w = inputs_.weights.value_or(config_.profiles[config_.profile]);
+        const TaskWeights w = inputs.weights.value_or(config_.profiles[config_.profile]);
         std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.D, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
         for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H})
             map->copyTo(plane(l.maps + static_cast<uint32_t>(m++) * l.cells));
         arena_->write_bgrx8(l.frame, bgr);
-        if (stereo_) arena_->write_bgrx8(l.right, inputs_.right);
+        if (stereo_) arena_->write_bgrx8(l.right, inputs.right);
     }
 
     void record(cv::Size input) {
@@ -183,12 +186,11 @@ private:
     std::unique_ptr<FoveaLayout> layout_;
     std::unique_ptr<Arena> arena_;
     std::unique_ptr<Recorder> recorder_;  // after arena_: destroyed before it
-    FoveaInputs inputs_;
     std::vector<cv::Rect> previous_windows_;
     bool primed_ = false;
     bool stereo_ = false;  // as recorded
     long frame_index_ = 0;
-    Maps maps_;
+    FoveaMaps maps_;
 };
 
 }  // namespace
@@ -197,7 +199,7 @@ private:
 
 namespace saccade {
 
-std::unique_ptr<Engine> make_vulkan_fovea_engine(const Config& config, const PipelineOptions& options) {
+std::unique_ptr<FoveaEngine> make_vulkan_fovea_engine(const Config& config, const PipelineOptions& options) {
     return std::make_unique<vulkan::VulkanFoveaEngine>(config, options);
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "vulkan/arena.hpp"
 #include "vulkan/recorder.hpp"
@@ -15,15 +16,15 @@ namespace saccade::vulkan {
 namespace {
 
 // Drivers like lavapipe compile a pipeline at its first dispatch (30–100 ms each): one dispatch
-// of every kernel on a small zeroed arena, with all sizes 0 so that none does any work, moves
-// that to start-up.
-void warm_up(const Gpu& gpu) {
+// of each new kernel on a small zeroed arena, with all sizes 0 so that none does any work, moves
+// that to the engine's construction.
+void warm_up(const Gpu& gpu, std::span<const Kernel> kernels) {
     const Arena arena(gpu.context, 256);
     std::fill_n(arena.host(), arena.words(), 0u);
     Recorder recorder(gpu, arena);
     recorder.begin();
     arena.record_upload(recorder.commands(), 0, arena.words());
-    for (std::size_t k = 0; k < kernel_count; ++k) recorder.dispatch_zeroed(static_cast<Kernel>(k), 1);
+    for (const Kernel kernel : kernels) recorder.dispatch_zeroed(kernel, 1);
     arena.record_download(recorder.commands(), 0, 0);
     recorder.end();
     recorder.submit_and_wait();
@@ -31,7 +32,13 @@ void warm_up(const Gpu& gpu) {
 
 }  // namespace
 
-Gpu::Gpu(int requested_device) : context(requested_device), kernels(context) { warm_up(*this); }
+Gpu::Gpu(int requested_device) : context(requested_device), kernels(context) {}
+
+void Gpu::prepare(std::span<const Kernel> wanted) {
+    const std::lock_guard lock(preparing_);
+    const std::vector<Kernel> made = kernels.create(wanted);
+    if (!made.empty()) warm_up(*this, made);
+}
 
 std::shared_ptr<Gpu> shared_gpu(int requested_device) {
     static std::mutex mutex;

@@ -3,7 +3,9 @@
 #include "vulkan/kernels.hpp"
 
 #include <array>
+#include <string>
 
+#include "saccade/error.hpp"
 
 // Generated at build time (src/CMakeLists.txt): glslangValidator's uint32_t array spirv_<name>
 // for every shader.
@@ -44,6 +46,14 @@ Kernels::Kernels(const Context& context) : device_(context.device()) {
         check_spirv(code, kernel_names[k]);
         local_sizes_[k] = vulkan::local_size(code, kernel_names[k]);
         push_bytes_[k] = vulkan::push_constant_bytes(code, kernel_names[k]);
+    }
+}
+
+std::vector<Kernel> Kernels::create(std::span<const Kernel> kernels) {
+    std::vector<Kernel> made;
+    for (const Kernel kernel : kernels) {
+        if (created(kernel)) continue;
+        const auto code = spirv(kernel);
         VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         module_info.codeSize = code.size_bytes();
         module_info.pCode = code.data();
@@ -53,10 +63,20 @@ Kernels::Kernels(const Context& context) : device_(context.device()) {
         info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
                       "main", nullptr};
         info.layout = layout_;
-        const VkResult result = vk.vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipelines_[k]);
+        const VkResult result =
+            vk.vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipelines_[static_cast<std::size_t>(kernel)]);
         vk.vkDestroyShaderModule(device_, module, nullptr);
         check(result, "creating a compute pipeline");
+        made.push_back(kernel);
     }
+    return made;
+}
+
+VkPipeline Kernels::pipeline(Kernel kernel) const {
+    if (!created(kernel))
+        throw Error("the Vulkan kernel " + std::string(kernel_names[static_cast<std::size_t>(kernel)]) +
+                    " was dispatched before it was prepared (its engine's kernel list lacks it)");
+    return pipelines_[static_cast<std::size_t>(kernel)];
 }
 
 Kernels::~Kernels() {

@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The compute pipelines, one per shader in shaders/ (SPIR-V embedded at build time), all with
-// the same layout: one storage buffer (the arena) and up to 128 bytes of push constants.
-// Created, and compiled by the driver, once per device at start-up.
+// the same layout: one storage buffer (the arena) and up to 128 bytes of push constants. Each is
+// created, and compiled by the driver, once per device, when the first engine that dispatches it
+// asks for it (Gpu::prepare): a device compiles only the kernels of the models in use.
 #include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 #include <string_view>
 
 #include "shaders/kernel_list.h"  // generated: SACCADE_VULKAN_KERNELS(X), one X(name) per shaders/*.comp
@@ -41,12 +43,18 @@ inline constexpr std::array<VkDescriptorType, 4> arena_bindings{
 
 class Kernels {
 public:
+    // The layouts, and every kernel's SPIR-V checked and reflected; no pipeline yet.
     explicit Kernels(const Context& context);
     ~Kernels();
     Kernels(const Kernels&) = delete;
     Kernels& operator=(const Kernels&) = delete;
 
-    VkPipeline pipeline(Kernel kernel) const { return pipelines_[static_cast<std::size_t>(kernel)]; }
+    // Creates the pipelines of `kernels` that do not exist yet and returns those it created. Not
+    // thread-safe: Gpu::prepare calls it under its lock.
+    std::vector<Kernel> create(std::span<const Kernel> kernels);
+    bool created(Kernel kernel) const { return pipelines_[static_cast<std::size_t>(kernel)] != VK_NULL_HANDLE; }
+    // Throws saccade::Error for a kernel whose pipeline was not created: its engine does not list it.
+    VkPipeline pipeline(Kernel kernel) const;
     // The kernel's workgroup size, as its SPIR-V declares it.
     const LocalSize& local_size(Kernel kernel) const { return local_sizes_[static_cast<std::size_t>(kernel)]; }
     // The bytes of the kernel's push-constant block, as its SPIR-V declares it.

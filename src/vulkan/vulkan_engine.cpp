@@ -34,8 +34,17 @@ NormalizeParams normalize_params(const NormalizeConfig& config, const FrameLayou
 
 }  // namespace
 
+// The kernels record() dispatches: the only ones this model's device compiles.
+constexpr std::array itti_kernels{Kernel::channels,         Kernel::channels_max,  Kernel::channels_pyr_down,
+                                  Kernel::pyr_down,         Kernel::gabor_rows,    Kernel::gabor_columns,
+                                  Kernel::center_surround,  Kernel::normalize,     Kernel::reduce_maps,
+                                  Kernel::across_scale_sum, Kernel::across_scale_sum_orientation,
+                                  Kernel::saliency,         Kernel::surprise};
+
 VulkanEngine::VulkanEngine(const Config& config, const PipelineOptions& options, PlaneReuse reuse)
-    : config_(config), options_(options), reuse_(reuse), gpu_(shared_gpu(options.device)), timer_(gpu_->context) {}
+    : config_(config), options_(options), reuse_(reuse), gpu_(shared_gpu(options.device)), timer_(gpu_->context) {
+    gpu_->prepare(itti_kernels);
+}
 
 void VulkanEngine::reset() {
     primed_ = false;
@@ -324,7 +333,7 @@ void VulkanEngine::download_all() {
 
 namespace saccade {
 
-std::vector<const Maps*> process_vulkan_batch(const std::vector<Engine*>& engines, const std::vector<cv::Mat>& frames) {
+std::vector<const Maps*> process_vulkan_batch(const std::vector<IttiEngine*>& engines, const std::vector<cv::Mat>& frames) {
     std::vector<vulkan::VulkanEngine*> streams;
     std::vector<VkCommandBuffer> commands;
     for (std::size_t i = 0; i < engines.size(); ++i) {
@@ -339,8 +348,7 @@ std::vector<const Maps*> process_vulkan_batch(const std::vector<Engine*>& engine
     return maps;
 }
 
-std::unique_ptr<Engine> make_vulkan_engine(const Config& config, const PipelineOptions& options) {
-    if (config.model == Model::goncalves) return make_vulkan_fovea_engine(config, options);
+std::unique_ptr<IttiEngine> make_vulkan_engine(const Config& config, const PipelineOptions& options) {
     return std::make_unique<vulkan::VulkanEngine>(config, options);
 }
 

@@ -16,7 +16,7 @@
 
 namespace saccade::vulkan {
 
-class VulkanEngine final : public Engine {
+class VulkanEngine final : public IttiEngine {
 public:
     VulkanEngine(const Config& config, const PipelineOptions& options, PlaneReuse reuse = PlaneReuse::dead_planes);
     const Maps& process(const cv::Mat& bgr) override;

@@ -107,14 +107,14 @@ WeightPolicy WeightPolicy::load(const std::filesystem::path& path) {
     }
 }
 
-int fixations_to_find(Pipeline& pipeline, const SignView& view, int max_fixations,
+int fixations_to_find(FoveaPipeline& pipeline, const SignView& view, int max_fixations,
                       const std::function<const TaskWeights&(int fixation)>& choose,
                       const std::function<void(int fixation, bool hit)>& observe) {
     pipeline.reset();
     FoveaAttention attention(pipeline.config().goncalves);
     pipeline.process(view.previous, attention.inputs(choose(0)));  // the frame difference of the first fixation
     for (int fixation = 0; fixation < max_fixations; ++fixation) {
-        const FoveaFixation f = attention.attend(pipeline.process(view.frame, attention.inputs(choose(fixation))).fovea);
+        const FoveaFixation f = attention.attend(pipeline.process(view.frame, attention.inputs(choose(fixation))));
         const bool hit = std::ranges::any_of(view.signs, [&](const cv::Rect& box) { return box.contains(f.position); });
         if (observe) observe(fixation, hit);
         if (hit) return fixation + 1;
@@ -122,7 +122,7 @@ int fixations_to_find(Pipeline& pipeline, const SignView& view, int max_fixation
     return max_fixations + 1;
 }
 
-WeightPolicy learn_weights(Pipeline& pipeline, SignViews& views, Profile task, std::vector<WeightAction> actions,
+WeightPolicy learn_weights(FoveaPipeline& pipeline, SignViews& views, Profile task, std::vector<WeightAction> actions,
                            const QLearningConfig& config) {
     WeightPolicy policy(std::move(actions));
     const int n = static_cast<int>(policy.actions().size());

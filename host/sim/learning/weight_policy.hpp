@@ -12,7 +12,7 @@
 
 #include "sim/learning/sign_views.hpp"
 #include "saccade/config.hpp"
-#include "saccade/pipeline.hpp"
+#include "saccade/fovea_pipeline.hpp"
 #include "saccade/attention/state_machine.hpp"
 
 namespace saccade {
@@ -65,12 +65,12 @@ private:
 // for each fixation until one lands in a sign;
 // the number of fixations made, or max_fixations + 1 when none did. `observe(fixation, hit)`
 // after each. Restarts the pipeline's frame difference: each view is a scene of its own.
-int fixations_to_find(Pipeline& pipeline, const SignView& view, int max_fixations,
+int fixations_to_find(FoveaPipeline& pipeline, const SignView& view, int max_fixations,
                       const std::function<const TaskWeights&(int fixation)>& choose,
                       const std::function<void(int fixation, bool hit)>& observe = {});
 
 // Trains a policy for `task` in BU_s on views 0 … episodes − 1 of `views`.
-WeightPolicy learn_weights(Pipeline& pipeline, SignViews& views, Profile task, std::vector<WeightAction> actions,
+WeightPolicy learn_weights(FoveaPipeline& pipeline, SignViews& views, Profile task, std::vector<WeightAction> actions,
                            const QLearningConfig& config);
 
 }  // namespace saccade
