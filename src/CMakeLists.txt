@@ -97,7 +97,19 @@ add_library(saccade_core STATIC
   vulkan/recorder.cpp
   vulkan/pass_timer.cpp
   vulkan/frame_layout.cpp
+  vulkan/passes/channels.cpp
+  vulkan/passes/pyr_down.cpp
+  vulkan/passes/gabor.cpp
+  vulkan/passes/center_surround.cpp
+  vulkan/passes/normalize.cpp
+  vulkan/passes/across_scale_sum.cpp
+  vulkan/passes/saliency.cpp
+  vulkan/passes/surprise.cpp
   vulkan/vulkan_engine.cpp
+  vulkan/passes/fovea.cpp
+  vulkan/passes/gaussian_derivatives.cpp
+  vulkan/passes/disparity.cpp
+  vulkan/passes/fovea_saliency.cpp
   vulkan/fovea_engine.cpp
   vulkan/fault_injection.cpp
   vulkan/spirv_check.cpp

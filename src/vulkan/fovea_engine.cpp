@@ -13,67 +13,29 @@
 #include "fovea_inputs.hpp"
 #include "vulkan/arena.hpp"
 #include "vulkan/gpu.hpp"
+#include "vulkan/fovea_layout.hpp"
 #include "vulkan/pass_timer.hpp"
-#include "vulkan/push_constants.hpp"
+#include "vulkan/passes/fovea_passes.hpp"
 #include "vulkan/recorder.hpp"
 
 namespace saccade::vulkan {
 
 namespace {
 
-// Where the planes live in the arena, in words. First what is uploaded every frame (the primed
-// flag, the windows, the kernel taps, the weights, E, P, T, H, the BGR8 frame and the right
-// one), then what stays on the device, last what is downloaded.
-// Numbers the shaders read are floats, read through ld().
-struct FoveaLayout {
-    FoveaLayout(const GoncalvesConfig& config, cv::Size input) {
-        cells = static_cast<uint32_t>(config.levels * config.size * config.size);
-        uint32_t next = 0;
-        const auto take = [&next](uint32_t words) {
-            const uint32_t at = next;
-            next += words;
-            return at;
-        };
-        primed = take(1);
-        unprimed = take(1);  // 0.0: the right image's fovea has no frame difference
-        windows = take(4 * config.levels);
-        taps = take(3 * (2 * config.radius() + 1));
-        weights = take(9);
-        maps = take(4 * cells);  // E, P, T, H
-        const auto frame_words = static_cast<uint32_t>(input.area());  // a word per pixel (shaders/frame.glsl)
-        frame = take(frame_words);
-        right = take(frame_words);
-        upload_end = next;
-        previous = take(cells);
-        F_right = take(cells);
-        difference_right = take(cells);  // 0
-        previous_right = take(cells);
-        shift = take(cells);
-        download_begin = next;
-        F = take(cells);
-        difference = take(cells);
-        features = take(4 * cells);  // I0, I1, I2, M
-        features_right = take(4 * cells);  // of them only I2 is used
-        D = take(cells);
-        S = take(cells);
-        total = next;
-    }
-    uint32_t I2(uint32_t stack) const { return stack + 2 * cells; }
-    uint32_t cells, primed, unprimed, windows, taps, weights, maps, frame, right, upload_end, previous, F_right, difference_right,
-        previous_right, shift, download_begin, F, difference, features, features_right, D, S, total;
-};
+// The passes in the order of goncalves_passes (src/vulkan/passes/, one file each).
+constexpr std::array goncalves_records{&fovea_pass, &gaussian_derivatives_pass, &disparity_pass, &fovea_saliency_pass};
+static_assert(goncalves_records.size() == goncalves_passes.size());
+
 
 class VulkanFoveaEngine final : public FoveaEngine {
 public:
-    // The kernels record() dispatches: the only ones this model's device compiles.
-    static constexpr std::array kernels{Kernel::fovea, Kernel::gaussian_derivatives, Kernel::disparity, Kernel::fovea_saliency};
 
     VulkanFoveaEngine(const Config& config, const PipelineOptions& options)
         : config_(config.goncalves),
           kernels_(model::make_derivative_kernels(config.goncalves)),
           gpu_(shared_gpu(options.device)),
           timer_(gpu_->context) {
-        gpu_->prepare(kernels);
+        gpu_->prepare(kernels_of(goncalves_records));
     }
 
     const FoveaMaps& process(const cv::Mat& bgr, const FoveaInputs& inputs) override {
@@ -144,38 +106,13 @@ private:
     }
 
     void record(cv::Size input) {
-        const FoveaLayout& l = *layout_;
         Recorder& r = *recorder_;
-        const auto size = static_cast<uint32_t>(config_.size), levels = static_cast<uint32_t>(config_.levels);
         r.begin();
-        arena_->record_upload(r.commands(), 0, l.upload_end);
+        arena_->record_upload(r.commands(), 0, layout_->upload_end);
         timer_.record_start(r.commands());
-        const auto width = static_cast<uint32_t>(input.width);
-        r.dispatch(Kernel::fovea, FoveaParams{l.frame, width, l.windows, size, levels, l.F, l.difference, l.previous, l.primed},
-                   groups(l.cells, r.local_size(Kernel::fovea).x));
-        if (stereo_)
-            r.dispatch(Kernel::fovea,
-                       FoveaParams{l.right, width, l.windows, size, levels, l.F_right, l.difference_right, l.previous_right, l.unprimed},
-                       groups(l.cells, r.local_size(Kernel::fovea).x));
-        r.pass_barrier();
-        timer_.record_end_of(r.commands(), Pass::fovea);
-        const auto derivatives = [&](uint32_t F, uint32_t difference, uint32_t features) {
-            r.dispatch(Kernel::gaussian_derivatives, GaussianDerivativesParams{F, difference, features, l.taps, kernels_.radius, size, levels},
-                       groups(size, r.local_size(Kernel::gaussian_derivatives).x), groups(size * levels, r.local_size(Kernel::gaussian_derivatives).y));
-        };
-        derivatives(l.F, l.difference, l.features);
-        if (stereo_) derivatives(l.F_right, l.difference_right, l.features_right);
-        r.pass_barrier();
-        timer_.record_end_of(r.commands(), Pass::gaussian_derivatives);
-        r.dispatch(Kernel::disparity,
-                   DisparityParams{l.I2(l.features), l.I2(l.features_right), l.windows, l.shift, l.D, size, levels, config_.disparity_range,
-                                   config_.disparity_patch, stereo_ ? 1u : 0u},
-                   1);
-        r.pass_barrier();
-        timer_.record_end_of(r.commands(), Pass::disparity);
-        r.dispatch(Kernel::fovea_saliency, FoveaSaliencyParams{l.features, l.D, l.maps, l.S, l.cells, l.weights}, 1);
-        timer_.record_end_of(r.commands(), Pass::fovea_saliency);
-        arena_->record_download(r.commands(), l.download_begin, l.total);
+        record_passes(goncalves_records,
+                      FoveaRecording{r, *layout_, config_, static_cast<uint32_t>(input.width), stereo_, kernels_.radius}, timer_);
+        arena_->record_download(r.commands(), layout_->download_begin, layout_->total);
         r.end();
     }
 
