@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// The frame's surround: what both backends take as the frame (src/feature_maps.hpp). Beyond its
+// The frame's surround: what both backends take as the frame (src/model/feature_maps.hpp). Beyond its
 // borders a camera sees nothing, so the frame is extended by two pixels of the map level on each
 // side (of the last centre level, where that is coarser: the maps must start on a pixel of every
 // level they are made at) with its own mirror image (reflect-101) at that level's resolution: the

@@ -4,7 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "feature_maps.hpp"
+#include "model/feature_maps.hpp"
 #include "frame_surround.hpp"
 
 namespace saccade {

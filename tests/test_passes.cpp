@@ -6,7 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cpu/passes.hpp"
-#include "feature_maps.hpp"
+#include "model/feature_maps.hpp"
 #include "model/map_kernels.hpp"
 #include "saccade/saccade.hpp"
 

@@ -10,7 +10,7 @@
 #include "cpu/pass_clock.hpp"
 #include "cpu/passes.hpp"
 #include "engine.hpp"
-#include "feature_maps.hpp"
+#include "model/feature_maps.hpp"
 #include "frame_surround.hpp"
 
 namespace saccade {

@@ -9,7 +9,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "feature_maps.hpp"
+#include "model/feature_maps.hpp"
 #include "model/gabor_kernels.hpp"
 #include "saccade/config.hpp"
 
@@ -20,7 +20,7 @@ namespace saccade::cpu {
 void channels(const cv::Mat& bgr, const ChannelsConfig& config, cv::Mat& irgby);
 
 // 2. pyr_down: [1 4 6 4 1]/16 separable blur, border reflect-101, then 2× decimation to `size`
-// (the level below: feature_maps.hpp's pyramid_level_below or map_level_below). Any number of
+// (the level below: model/feature_maps.hpp's pyramid_level_below or map_level_below). Any number of
 // float channels.
 void pyr_down(const cv::Mat& src, cv::Size size, cv::Mat& dst);
 
@@ -40,7 +40,7 @@ void interpolate_level(const cv::Mat& src, int levels_up, cv::Size size, cv::Mat
 // channel by channel (multi-channel maps); `scratch` holds the interpolated surround.
 void center_surround(const cv::Mat& center, const cv::Mat& surround, int levels_up, cv::Size size, cv::Mat& difference,
                      cv::Mat& scratch);
-// A feature map from one channel of that difference, by its contrast (feature_maps.hpp).
+// A feature map from one channel of that difference, by its contrast (model/feature_maps.hpp).
 void contrast(const cv::Mat& difference, int channel, Contrast contrast, cv::Mat& feature);
 // Also pass 4: a feature map at its level brought to the map level, where ⊕ adds it and the
 // iterative N(·) works on it: pyr_down level by level from a finer level (so that a small

@@ -39,7 +39,7 @@ void pyr_down_pixels(const cv::Mat& src, cv::Range xs, cv::Range ys, cv::Mat& ds
 void pyr_down(const cv::Mat& src, cv::Size size, cv::Mat& dst) {
     // cv::pyrDown is exactly the [1 4 6 4 1]/16 separable kernel with reflect-101 borders, at the
     // even samples, except for an output pixel past half an even source (the pyramid's levels
-    // cover the frame: feature_maps.hpp), which it does not reflect: that column and row again.
+    // cover the frame: model/feature_maps.hpp), which it does not reflect: that column and row again.
     cv::pyrDown(src, dst, size, cv::BORDER_REFLECT_101);
     if (2 * size.width > src.cols + 1) pyr_down_pixels(src, {size.width - 1, size.width}, {0, size.height}, dst);
     if (2 * size.height > src.rows + 1) pyr_down_pixels(src, {0, size.width}, {size.height - 1, size.height}, dst);

@@ -14,7 +14,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "feature_maps.hpp"
+#include "model/feature_maps.hpp"
 #include "saccade_layout.h"
 #include "saccade/config.hpp"
 
@@ -71,7 +71,7 @@ struct FrameLayout {
     int surround_level = 0, surround_width = 0;
     std::vector<CenterSurroundPair> pairs;
     int orientations = 0, map_level = 0, first_gabor_level = 0, feature_count = 0;
-    std::vector<cv::Size> sizes;      // per pyramid level, covering the frame with its surround (feature_maps.hpp)
+    std::vector<cv::Size> sizes;      // per pyramid level, covering the frame with its surround (model/feature_maps.hpp)
     std::vector<cv::Size> map_sizes;  // per level, its pixels inside the frame with its surround
 
     uint32_t feature_table = 0;  // entry_words per feature map
