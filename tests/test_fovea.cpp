@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The goncalves model on the CPU: the fovea's geometry and sampling, each Gaussian-derivative
 // filter against its analytic response, motion, and the checks of the caller's inputs.
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -13,6 +12,7 @@
 
 #include "cpu/fovea_passes.hpp"
 #include "goncalves_test_support.hpp"
+#include "pipeline_checks.hpp"
 #include "saccade/saccade.hpp"
 
 namespace saccade {
@@ -196,23 +196,9 @@ TEST(Motion, AMovedFoveaHasNoFrameDifference) {
 TEST(FoveaPipeline, ReportsTheWallTimeOfEveryPassAndTheFrame) {
     FoveaPipeline pipeline(goncalves_config());
     const cv::Mat frame = scene_with_square({100, 300});
-    for (long i = 0; i < 2; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        const FoveaMaps& maps = pipeline.process(frame);
-        const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        std::vector<std::string> names;
-        double sum = 0;
-        for (const PassTime& t : maps.pass_times) {
-            names.push_back(t.pass);
-            EXPECT_GE(t.ms, 0.0) << t.pass;
-            sum += t.ms;
-        }
-        EXPECT_EQ(names, (std::vector<std::string>{"fovea", "gaussian_derivatives", "disparity", "fovea_saliency"}));
-        EXPECT_GT(sum, 0.0);
-        EXPECT_LE(sum, frame_ms);
-        EXPECT_EQ(maps.frame_index, i);
-        EXPECT_EQ(maps.input_size, frame.size());
-    }
+    const FoveaMaps& maps = test::expect_pass_times(pipeline, frame, {"fovea", "gaussian_derivatives", "disparity", "fovea_saliency"});
+    EXPECT_EQ(maps.frame_index, 1);
+    EXPECT_EQ(maps.input_size, frame.size());
     pipeline.reset();
     EXPECT_EQ(pipeline.process(frame).frame_index, 0);
 }

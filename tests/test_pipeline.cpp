@@ -1,8 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-// The pipeline object: map shapes and ranges, the 42 feature maps, frame types, sizes, beliefs.
-#include <chrono>
-
+// The pipeline object: map shapes and ranges, the 54 feature maps, frame types, sizes, beliefs.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -63,26 +61,10 @@ TEST(Pipeline, FiftyFourFeatureMapsOnRequest) {
     EXPECT_EQ(per_channel, expected);
 }
 
-// The passes' times are parts of the frame's: together no more than the whole call took.
 TEST(Pipeline, ReportsTheWallTimeOfEveryPass) {
     Pipeline pipeline(Config{});
-    const cv::Mat frame = sample_image();
-    for (int i = 0; i < 2; ++i) {  // the second frame reuses the names written by the first
-        const auto start = std::chrono::steady_clock::now();
-        const Maps& maps = pipeline.process(frame);
-        const double frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        std::vector<std::string> names;
-        double sum = 0;
-        for (const PassTime& t : maps.pass_times) {
-            names.push_back(t.pass);
-            EXPECT_GE(t.ms, 0.0) << t.pass;
-            sum += t.ms;
-        }
-        EXPECT_EQ(names, (std::vector<std::string>{"channels", "pyr_down", "gabor", "center_surround", "normalize",
-                                                   "across_scale_sum", "saliency", "surprise"}));
-        EXPECT_GT(sum, 0.0);
-        EXPECT_LE(sum, frame_ms);
-    }
+    test::expect_pass_times(pipeline, sample_image(),
+                            {"channels", "pyr_down", "gabor", "center_surround", "normalize", "across_scale_sum", "saliency", "surprise"});
 }
 
 // The maps hold the pixels of the map level inside the frame: ⌈side / 16⌉.
