@@ -15,6 +15,7 @@ endif()
 option(SACCADE_BUILD_PROGRAM "Build the host library and the saccade program, and with them the tests and benchmarks" ON)
 option(SACCADE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SACCADE_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(SACCADE_BUILD_PYTHON "Build the Python package (python/; pybind11 and numpy for SACCADE_PYTHON)" ON)
 # scripts/sanitize builds every target with -DSACCADE_SANITIZE=address,undefined: any report
 # stops the program (no recovery), so that a test with one fails.
 set(SACCADE_SANITIZE "" CACHE STRING "Sanitizers for every target (-fsanitize=LIST), e.g. address,undefined; empty: none")
@@ -56,6 +57,9 @@ if(SACCADE_BUILD_PROGRAM)
     add_subdirectory(tests)
   endif()
   add_subdirectory(bench)  # `saccade bench`'s measurements always; the Google Benchmark programs with SACCADE_BUILD_BENCH
+  if(SACCADE_BUILD_PYTHON)
+    add_subdirectory(python)
+  endif()
 endif()
 
 # find_package(saccade) after `cmake --install`, and from this build folder as it is

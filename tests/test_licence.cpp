@@ -29,9 +29,9 @@ TEST(Licence, LicenseFileIsApache2) {
 
 TEST(Licence, EverySourceFileCarriesAnSpdxLine) {
     const fs::path root(SACCADE_SOURCE_DIR);
-    const std::set<std::string> extensions{".cpp", ".hpp", ".h", ".comp", ".glsl", ".cmake", ".in"};
+    const std::set<std::string> extensions{".cpp", ".hpp", ".h", ".comp", ".glsl", ".cmake", ".in", ".py", ".pyi"};
     int checked = 0;
-    for (const char* folder : {"src", "include", "host", "tests", "bench", "fuzz", "shaders", "examples", "cmake", "scripts"})
+    for (const char* folder : {"src", "include", "host", "tests", "bench", "fuzz", "shaders", "examples", "cmake", "scripts", "python"})
         for (const fs::directory_entry& entry : fs::recursive_directory_iterator(root / folder)) {
             const fs::path& file = entry.path();
             const bool source = entry.is_regular_file() && (extensions.contains(file.extension().string()) ||

@@ -86,8 +86,9 @@ struct FixationsConfig {
     float ior_radius = 1.0f / 6.0f;
 };
 
-// The bottom-up model that Pipeline runs: Itti, Koch & Niebur's saliency with the main paper's
-// surprise (the default), or Gonçalves' multi-resolution fovea with task-weighted saliency.
+// The bottom-up model: Itti, Koch & Niebur's saliency with the main paper's surprise (the
+// default; saccade::Pipeline), or Gonçalves' multi-resolution fovea with task-weighted saliency
+// (saccade::FoveaPipeline).
 enum class Model { itti, goncalves };
 
 // The weights w of Gonçalves' eq. 7, S = w_D·D + w_I0·I^(0) + w_I1·I^(1) + w_I2·I^(2) + w_M·M
@@ -119,7 +120,7 @@ struct GoncalvesConfig {
     // the compared patch, in cells of a level.
     int disparity_range = 2;
     int disparity_patch = 1;
-    Profile profile = Profile::monitor;  // the task profile that Pipeline::process(frame) weights S with
+    Profile profile = Profile::monitor;  // the task profile that FoveaPipeline weights S with by default
     Profiles profiles;
 
     int radius() const;  // of the Gaussian-derivative kernels: ceil(4σ)
