@@ -44,6 +44,7 @@ add_library(saccade_run STATIC
   app/report/frame_json.cpp
 )
 target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(saccade_run PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the Python module links it
 target_link_libraries(saccade_run PUBLIC saccade_core saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_run PRIVATE ${saccade_host_warnings})
 

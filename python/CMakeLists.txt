@@ -12,7 +12,8 @@ find_package(pybind11 CONFIG REQUIRED)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/saccade)
 pybind11_add_module(saccade_python MODULE NO_EXTRAS module.cpp)
 set_target_properties(saccade_python PROPERTIES OUTPUT_NAME _saccade LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-target_link_libraries(saccade_python PRIVATE saccade_core)
+# The controller's decisions as timeline.jsonl lines: saccade_run's frame_json, built for a module.
+target_link_libraries(saccade_python PRIVATE saccade_core saccade_attention saccade_run)
 target_compile_options(saccade_python PRIVATE -Wall -Wextra -Wpedantic)
 
 file(GLOB package_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/saccade/*.py ${CMAKE_CURRENT_SOURCE_DIR}/saccade/*.pyi

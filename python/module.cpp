@@ -14,6 +14,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "app/report/frame_json.hpp"
+#include "saccade/attention/attention_controller.hpp"
+#include "saccade/attention/frame_record.hpp"
+#include "saccade/attention/task_file.hpp"
 #include "saccade/saccade.hpp"
 
 namespace py = pybind11;
@@ -149,6 +153,30 @@ TaskWeights as_weights(const py::dict& weights) {
     return w;
 }
 
+// The attention controller of a task file on its own pipeline; each step gives the decision as a
+// timeline.jsonl line gives it (app/report/frame_json.hpp), parsed by Python's json.
+class Controller {
+public:
+    Controller(const std::string& task_path, const Config& config, Backend backend)
+        : task_(load_task(task_path)), controller_(task_.host, make_task(task_, task_path), Pipeline(config, backend)) {}
+
+    std::string step(const cv::Mat& frame, bool view_moved, bool operation_done) {
+        FrameContext context;
+        context.view_moved = view_moved;
+        context.operation_done = operation_done;
+        const Decision decision = controller_.step(frame, context);
+        FrameRecord record = to_record(decision, context, frame_++, controller_);
+        record.ms = decision.ms;
+        return to_json(record).dump();
+    }
+    const std::string notice() const { return controller_.pipeline_notice(); }
+
+private:
+    TaskFile task_;
+    AttentionController controller_;
+    long frame_ = 0;
+};
+
 }  // namespace
 }  // namespace saccade
 
@@ -213,6 +241,26 @@ PYBIND11_MODULE(_saccade, m) {
         .def_property_readonly("backend", [](const Pipeline& self) { return to_string(self.backend()); })
         .def_property_readonly("notice", &Pipeline::notice)
         .def_property_readonly("device_memory_bytes", &Pipeline::device_memory_bytes);
+
+    py::class_<Controller>(m, "Controller")
+        .def(py::init([](const std::string& task, const py::object& config, const std::string& backend) {
+                 return std::make_unique<Controller>(task, make_config(config), parse_backend(backend));
+             }),
+             py::arg("task"), py::arg("config") = py::none(), py::arg("backend") = "cpu")
+        .def(
+            "step",
+            [](Controller& self, const py::array& image, bool view_moved, bool operation_done) {
+                py::array keep;
+                const cv::Mat frame = as_frame(image, keep, "image");
+                std::string line;
+                {
+                    py::gil_scoped_release release;
+                    line = self.step(frame, view_moved, operation_done);
+                }
+                return line;
+            },
+            py::arg("image"), py::kw_only(), py::arg("view_moved") = false, py::arg("operation_done") = false)
+        .def_property_readonly("notice", &Controller::notice);
 
     py::class_<FoveaPipeline>(m, "FoveaPipeline")
         .def(py::init([](const py::object& config, const std::string& backend, int device) {

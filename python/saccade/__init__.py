@@ -11,6 +11,7 @@ released while a frame is processed, so pipelines in several threads run side by
 """
 from __future__ import annotations
 
+import json
 import os
 from typing import Any, Mapping, Optional, Union
 
@@ -19,7 +20,7 @@ import numpy as np
 from . import _saccade
 from ._saccade import DeviceLost, Error, devices, git_commit, version
 
-__all__ = ["Pipeline", "Maps", "FoveaPipeline", "FoveaMaps", "saliency", "devices", "version", "git_commit",
+__all__ = ["Pipeline", "Maps", "FoveaPipeline", "FoveaMaps", "Controller", "saliency", "devices", "version", "git_commit",
            "Error", "DeviceLost"]
 
 ConfigSource = Union[None, Mapping[str, Any], str, os.PathLike]
@@ -129,6 +130,26 @@ class FoveaPipeline:
     @property
     def notice(self) -> str:
         return self._pipeline.notice
+
+
+class Controller:
+    """The attention controller of the main paper for a task file (docs/host.md): per frame it picks
+    the focus of attention, looks for the task's current target there, tracks it and switches
+    between bottom-up and top-down attention, on its own Itti pipeline."""
+
+    def __init__(self, task: Union[str, os.PathLike], config: ConfigSource = None, backend: str = "cpu"):
+        self._controller = _saccade.Controller(os.fspath(task), config, backend)
+
+    def step(self, image: np.ndarray, *, view_moved: bool = False, operation_done: bool = False) -> dict:
+        """The decision for the next frame as `saccade run` writes it to timeline.jsonl: frame,
+        mode, state, foa {x, y, w, h} or None, target, detections, uncertainty_bits, estimate,
+        view_moved, transitions, ms. view_moved: the camera moved since the last frame;
+        operation_done: the operation on the current target is finished (TD_o)."""
+        return json.loads(self._controller.step(image, view_moved=view_moved, operation_done=operation_done))
+
+    @property
+    def notice(self) -> str:
+        return self._controller.notice
 
 
 def saliency(image: np.ndarray, size: str = "input", config: ConfigSource = None, backend: str = "cpu") -> np.ndarray:

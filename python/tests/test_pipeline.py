@@ -1,5 +1,6 @@
 # SPDX-FileCopyrightText: 2026 The saccade authors
 # SPDX-License-Identifier: Apache-2.0
+import json
 import os
 import subprocess
 import sys
@@ -159,3 +160,31 @@ def test_the_heat_map_example(tmp_path):
     assert picture is not None and picture.shape == cv2.imread(str(image)).shape
     failed = subprocess.run([sys.executable, str(example), str(tmp_path / "none.jpg")], capture_output=True, text=True)
     assert failed.returncode == 2 and "not an image" in failed.stderr
+
+
+def test_the_controller_decides_as_saccade_run_does(tmp_path):
+    """The task file's controller on the first frames of vtest.avi: each decision is the line
+    `saccade run` writes to timeline.jsonl for that frame, but for the stages' times (and the
+    program's decoding, which the caller does here)."""
+    import cv2
+
+    root = Path(__file__).resolve().parents[2]
+    video, task = Path(os.environ["SACCADE_DATA"]) / "vtest.avi", root / "examples" / "tasks" / "vtest_people.yaml"
+    frames = 12  # fewer than the task's operation_frames: saccade run declares no operation done
+    subprocess.run([os.environ["SACCADE_PROGRAM"], "run", "--input", str(video), "--task", str(task), "--out", str(tmp_path),
+                    "--max-frames", str(frames), "--quiet"], check=True, capture_output=True)
+    expected = [json.loads(line) for line in (tmp_path / "timeline.jsonl").read_text().splitlines()]
+    controller = saccade.Controller(task)
+    capture = cv2.VideoCapture(str(video))
+    decisions = []
+    for _ in range(frames):
+        ok, image = capture.read()
+        assert ok
+        decisions.append(controller.step(image))
+    for decision, line in zip(decisions, expected, strict=True):
+        assert set(decision["ms"]) == set(line["ms"]) - {"decode"}
+        decision.pop("ms"), line.pop("ms")
+        assert decision == line
+    assert decisions[0]["state"] == "BU_s" and any(d["detections"] for d in decisions)
+    with pytest.raises(saccade.Error, match="missing.yaml"):
+        saccade.Controller(tmp_path / "missing.yaml")
