@@ -15,6 +15,7 @@
 #include <pybind11/stl.h>
 
 #include "app/report/frame_json.hpp"
+#include "app/selftest_results.hpp"
 #include "saccade/attention/attention_controller.hpp"
 #include "saccade/attention/frame_record.hpp"
 #include "saccade/attention/task_file.hpp"
@@ -217,6 +218,15 @@ PYBIND11_MODULE(_saccade, m) {
         }
         return out;
     });
+
+    m.def(
+        "selftest",
+        [](int device, double tolerance_scale) {
+            const DeviceInfo chosen = vulkan_device(device);
+            py::gil_scoped_release release;
+            return cli::selftest_report(chosen, tolerance_scale).dump();
+        },
+        py::arg("device") = -1, py::arg("tolerance_scale") = 1.0);
 
     py::class_<Pipeline>(m, "Pipeline")
         .def(py::init([](const py::object& config, const std::string& backend, int device, bool keep_features) {

@@ -153,5 +153,6 @@ if(SACCADE_BUILD_PROGRAM)
   add_library(saccade_pass_runner STATIC pass_runner.cpp conformance.cpp)
   target_include_directories(saccade_pass_runner PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR})
   target_link_libraries(saccade_pass_runner PUBLIC saccade_core Vulkan::Headers glm::glm)
+  set_target_properties(saccade_pass_runner PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the Python module links it
   target_compile_options(saccade_pass_runner PRIVATE -Wall -Wextra -Wpedantic)
 endif()

@@ -20,7 +20,7 @@ import numpy as np
 from . import _saccade
 from ._saccade import DeviceLost, Error, devices, git_commit, version
 
-__all__ = ["Pipeline", "Maps", "FoveaPipeline", "FoveaMaps", "Controller", "saliency", "devices", "version", "git_commit",
+__all__ = ["Pipeline", "Maps", "FoveaPipeline", "FoveaMaps", "Controller", "saliency", "selftest", "devices", "version", "git_commit",
            "Error", "DeviceLost"]
 
 ConfigSource = Union[None, Mapping[str, Any], str, os.PathLike]
@@ -159,3 +159,12 @@ def saliency(image: np.ndarray, size: str = "input", config: ConfigSource = None
         raise ValueError(f"size: 'input' or 'map' expected, got {size!r}")
     maps = Pipeline(config, backend).process(image)
     return maps.to_input_size() if size == "input" else maps.saliency
+
+
+def selftest(device: int = -1, tolerance_scale: float = 1.0) -> dict:
+    """Every pass of both models on synthetic frames, on the Vulkan device (an index of devices(),
+    -1 for the default) against the CPU reference: the report `saccade selftest --json` writes,
+    {"saccade", "device", "tolerance_scale", "passed", "validation_messages", "results": [{"model",
+    "case", "size", "pass", "difference", "tolerance", "passed", "outputs", "worst"}, ...]}.
+    Raises saccade.Error when no Vulkan device is usable."""
+    return json.loads(_saccade.selftest(device, tolerance_scale))

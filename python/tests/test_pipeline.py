@@ -188,3 +188,20 @@ def test_the_controller_decides_as_saccade_run_does(tmp_path):
     assert decisions[0]["state"] == "BU_s" and any(d["detections"] for d in decisions)
     with pytest.raises(saccade.Error, match="missing.yaml"):
         saccade.Controller(tmp_path / "missing.yaml")
+
+
+def test_selftest_gives_the_programs_report(tmp_path):
+    """saccade.selftest() and `saccade selftest --json` on the same device: the same rows."""
+    try:
+        report = saccade.selftest()
+    except saccade.Error as error:  # no usable Vulkan device here: the program says so too
+        assert subprocess.run([os.environ["SACCADE_PROGRAM"], "selftest"], capture_output=True).returncode == 2
+        pytest.skip(f"no Vulkan device: {error}")
+    subprocess.run([os.environ["SACCADE_PROGRAM"], "selftest", "--json", str(tmp_path / "selftest.json")], check=True,
+                   capture_output=True)
+    program = json.loads((tmp_path / "selftest.json").read_text())
+    assert report["passed"] and program["passed"]
+    assert report["device"] == program["device"]
+    rows = lambda r: [(x["model"], x["case"], x["size"], x["pass"], x["passed"]) for x in r["results"]]
+    assert rows(report) == rows(program) and len(rows(report)) > 40
+    assert {"fovea_saliency", "surprise", "normalize"} <= {x["pass"] for x in report["results"]}
