@@ -53,7 +53,27 @@ class Maps:
         return _saccade.to_input_size(self.saliency if map is None else map, self.input_size, self.map_level)
 
 
-class Pipeline:
+class _Stream:
+    """What both pipelines share: the backend that runs and why, and forgetting the past frames."""
+
+    def reset(self) -> None:
+        """Forget the frames before: the next one is a first frame (Itti: LS = 0; goncalves: no
+        frame difference)."""
+        self._pipeline.reset()
+
+    @property
+    def backend(self) -> str:
+        """The backend that runs: "cpu" or "vulkan"."""
+        return self._pipeline.backend
+
+    @property
+    def notice(self) -> str:
+        """Why "auto" runs on the CPU (no usable device, or the device was lost), in one line;
+        empty when it does not."""
+        return self._pipeline.notice
+
+
+class Pipeline(_Stream):
     """The Itti model for one camera stream, with the surprise beliefs kept from frame to frame.
 
     config: None (the defaults), a dict with the keys of docs/configuration.md, or the path of a
@@ -67,20 +87,6 @@ class Pipeline:
     def process(self, image: np.ndarray) -> Maps:
         """The maps of the next frame of the stream."""
         return Maps(self._pipeline.process(image), self._pipeline.ior_radius)
-
-    def reset(self) -> None:
-        """Forget the surprise beliefs: the next frame is a first frame (LS = 0)."""
-        self._pipeline.reset()
-
-    @property
-    def backend(self) -> str:
-        """The backend that runs: "cpu" or "vulkan"."""
-        return self._pipeline.backend
-
-    @property
-    def notice(self) -> str:
-        """Why "auto" runs on the CPU, in one line; empty when it does not."""
-        return self._pipeline.notice
 
 
 class FoveaMaps:
@@ -104,7 +110,7 @@ class FoveaMaps:
         return map[k * self.size:(k + 1) * self.size]
 
 
-class FoveaPipeline:
+class FoveaPipeline(_Stream):
     """Goncalves' model for one camera stream (a configuration with model: goncalves)."""
 
     def __init__(self, config: ConfigSource, backend: str = "cpu", device: int = -1):
@@ -118,18 +124,6 @@ class FoveaPipeline:
         I2, M, E, P, T, H) and the right image of a stereo pair."""
         return FoveaMaps(self._pipeline.process(image, centre=centre, T=T, E=E, H=H,
                                                 weights=None if weights is None else dict(weights), right=right))
-
-    def reset(self) -> None:
-        """Forget the previous frame: the next one has no frame difference."""
-        self._pipeline.reset()
-
-    @property
-    def backend(self) -> str:
-        return self._pipeline.backend
-
-    @property
-    def notice(self) -> str:
-        return self._pipeline.notice
 
 
 class Controller:
