@@ -4,6 +4,7 @@
 // Frames come in as numpy arrays viewed as cv::Mat without a copy where they are C-contiguous
 // uint8 or uint16; maps go out as float32 arrays copied from the pipeline's buffers, which the next
 // frame overwrites. The GIL is released while a frame is processed.
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -55,11 +56,18 @@ py::array_t<float> to_array(const cv::Mat& map) {
     return out;
 }
 
-// A float32 H×W region map of the fovea inputs, as a CV_32F Mat that owns a copy.
+// A float32 H×W region map of the fovea inputs as a CV_32F header on the array, which the caller
+// holds while the frame is processed.
 cv::Mat as_region_map(const std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>>& map) {
     if (!map) return {};
     if (map->ndim() != 2) throw py::value_error("fovea region maps are 2-D arrays");
-    return cv::Mat(static_cast<int>(map->shape(0)), static_cast<int>(map->shape(1)), CV_32F, const_cast<float*>(map->data())).clone();
+    return cv::Mat(static_cast<int>(map->shape(0)), static_cast<int>(map->shape(1)), CV_32F, const_cast<float*>(map->data()));
+}
+
+py::dict pass_times_of(const std::vector<PassTime>& times) {
+    py::dict out;
+    for (const PassTime& t : times) out[py::str(t.pass)] = t.ms;
+    return out;
 }
 
 Config make_config(const py::object& source) {
@@ -91,9 +99,7 @@ py::dict describe(const Maps& maps) {
     out["input_size"] = py::make_tuple(maps.input_size.width, maps.input_size.height);
     out["map_level"] = maps.map_level;
     out["frame_index"] = maps.frame_index;
-    py::dict times;
-    for (const PassTime& t : maps.pass_times) times[py::str(t.pass)] = t.ms;
-    out["pass_times"] = times;
+    out["pass_times"] = pass_times_of(maps.pass_times);
     return out;
 }
 
@@ -134,22 +140,18 @@ py::dict describe(const FoveaMaps& f) {
     out["size"] = f.size;
     out["input_size"] = py::make_tuple(f.input_size.width, f.input_size.height);
     out["frame_index"] = f.frame_index;
-    py::dict times;
-    for (const PassTime& t : f.pass_times) times[py::str(t.pass)] = t.ms;
-    out["pass_times"] = times;
+    out["pass_times"] = pass_times_of(f.pass_times);
     return out;
 }
 
 TaskWeights as_weights(const py::dict& weights) {
     TaskWeights w;
-    const std::vector<std::pair<const char*, float*>> fields{{"D", &w.D}, {"I0", &w.I0}, {"I1", &w.I1}, {"I2", &w.I2}, {"M", &w.M},
-                                                             {"E", &w.E}, {"P", &w.P}, {"T", &w.T}, {"H", &w.H}};
     for (const auto& [key, value] : weights) {
         const auto name = py::str(key).cast<std::string>();
-        bool known = false;
-        for (const auto& [field, target] : fields)
-            if (name == field) *target = value.cast<float>(), known = true;
-        if (!known) throw py::key_error("fovea weights: unknown weight " + name + " (D, I0, I1, I2, M, E, P, T, H)");
+        const auto known = std::ranges::find(task_weight_names, name, [](const auto& entry) { return entry.first; });
+        if (known == task_weight_names.end())
+            throw py::key_error("fovea weights: unknown weight " + name + " (D, I0, I1, I2, M, E, P, T, H)");
+        w.*(known->second) = value.cast<float>();
     }
     return w;
 }
@@ -170,7 +172,7 @@ public:
         record.ms = decision.ms;
         return to_json(record).dump();
     }
-    const std::string notice() const { return controller_.pipeline_notice(); }
+    std::string notice() const { return controller_.pipeline_notice(); }
 
 private:
     TaskFile task_;

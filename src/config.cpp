@@ -149,9 +149,8 @@ void validate_goncalves(const GoncalvesConfig& g, const Checker& check) {
     for (const Profile profile : all_profiles) {
         const TaskWeights& w = g.profiles[profile];
         const std::string prefix = "goncalves.profiles." + to_string(profile) + ".";
-        for (const auto& [name, value] : {std::pair{"D", w.D}, {"I0", w.I0}, {"I1", w.I1}, {"I2", w.I2}, {"M", w.M},
-                                          {"E", w.E}, {"P", w.P}, {"T", w.T}, {"H", w.H}})
-            check(prefix + name, value, value >= 0, "a weight >= 0");
+        for (const auto& [name, member] : task_weight_names)
+            check(prefix + std::string(name), w.*member, w.*member >= 0, "a weight >= 0");
     }
 }
 
@@ -186,11 +185,10 @@ yaml::Field<Part> field(std::string_view name, Access access) {
 }
 
 std::vector<yaml::Field<TaskWeights>> weight_fields() {
-    return {field<TaskWeights>("D", [](auto& w) -> auto& { return w.D; }),   field<TaskWeights>("I0", [](auto& w) -> auto& { return w.I0; }),
-            field<TaskWeights>("I1", [](auto& w) -> auto& { return w.I1; }), field<TaskWeights>("I2", [](auto& w) -> auto& { return w.I2; }),
-            field<TaskWeights>("M", [](auto& w) -> auto& { return w.M; }),   field<TaskWeights>("E", [](auto& w) -> auto& { return w.E; }),
-            field<TaskWeights>("P", [](auto& w) -> auto& { return w.P; }),   field<TaskWeights>("T", [](auto& w) -> auto& { return w.T; }),
-            field<TaskWeights>("H", [](auto& w) -> auto& { return w.H; })};
+    std::vector<yaml::Field<TaskWeights>> fields;
+    for (const auto& [name, member] : task_weight_names)
+        fields.push_back(field<TaskWeights>(name, [member](TaskWeights& w) -> float& { return w.*member; }));
+    return fields;
 }
 
 yaml::Field<GoncalvesConfig> profiles_section() {

@@ -7,7 +7,6 @@
 #include <memory>
 #include <new>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>

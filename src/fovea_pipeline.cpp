@@ -51,11 +51,14 @@ FoveaPipeline& FoveaPipeline::operator=(FoveaPipeline&&) noexcept = default;
 const FoveaMaps& FoveaPipeline::process(const cv::Mat& frame, const FoveaInputs& inputs) {
     Implementation& p = *impl_;
     const cv::Mat& bgr = as_bgr8(frame, p.config, p.converted);
-    if (inputs.right.empty()) return naming_out_of_memory(bgr, [&]() -> const FoveaMaps& { return p.process(bgr, inputs); });
-    check_right(inputs.right, frame);
-    p.stereo = inputs;
-    p.stereo.right = as_bgr8(inputs.right, p.config, p.converted_right);
-    return naming_out_of_memory(bgr, [&]() -> const FoveaMaps& { return p.process(bgr, p.stereo); });
+    const FoveaInputs* used = &inputs;
+    if (!inputs.right.empty()) {
+        check_right(inputs.right, frame);
+        p.stereo = inputs;
+        p.stereo.right = as_bgr8(inputs.right, p.config, p.converted_right);
+        used = &p.stereo;
+    }
+    return naming_out_of_memory(bgr, [&]() -> const FoveaMaps& { return p.process(bgr, *used); });
 }
 
 void FoveaPipeline::reset() { impl_->chosen.engine->reset(); }

@@ -4,6 +4,8 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "saccade/export.hpp"
@@ -96,6 +98,10 @@ enum class Model { itti, goncalves };
 struct TaskWeights {
     float D = 0, I0 = 0, I1 = 0, I2 = 0, M = 0, E = 0, P = 0, T = 0, H = 0;
 };
+// Each weight's name (its key in the configuration and in saved policies) and member.
+inline constexpr std::array<std::pair<std::string_view, float TaskWeights::*>, 9> task_weight_names{{
+    {"D", &TaskWeights::D}, {"I0", &TaskWeights::I0}, {"I1", &TaskWeights::I1}, {"I2", &TaskWeights::I2}, {"M", &TaskWeights::M},
+    {"E", &TaskWeights::E}, {"P", &TaskWeights::P}, {"T", &TaskWeights::T}, {"H", &TaskWeights::H}}};
 
 // The task profiles of the paper's Fig. 5. The OCR text of the table lost most of it; the
 // defaults and which of them are readings or choices are in docs/configuration.md.

@@ -75,7 +75,7 @@ std::vector<Kernel> Kernels::create(std::span<const Kernel> kernels) {
 VkPipeline Kernels::pipeline(Kernel kernel) const {
     if (!created(kernel))
         throw Error("the Vulkan kernel " + std::string(kernel_names[static_cast<std::size_t>(kernel)]) +
-                    " was dispatched before it was prepared (its engine's kernel list lacks it)");
+                    " was dispatched before it was prepared (its pass unit does not list it)");
     return pipelines_[static_cast<std::size_t>(kernel)];
 }
 

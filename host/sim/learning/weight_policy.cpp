@@ -19,15 +19,17 @@ namespace {
 using json = nlohmann::ordered_json;
 
 json to_json(const TaskWeights& w) {
-    return {{"D", w.D}, {"I0", w.I0}, {"I1", w.I1}, {"I2", w.I2}, {"M", w.M}, {"E", w.E}, {"P", w.P}, {"T", w.T}, {"H", w.H}};
+    json j;
+    for (const auto& [name, member] : task_weight_names) j[std::string(name)] = w.*member;
+    return j;
 }
 
 TaskWeights weights_from(const json& j) {
     TaskWeights w;
-    for (auto& [name, field] : std::initializer_list<std::pair<const char*, float*>>{
-             {"D", &w.D}, {"I0", &w.I0}, {"I1", &w.I1}, {"I2", &w.I2}, {"M", &w.M}, {"E", &w.E}, {"P", &w.P}, {"T", &w.T}, {"H", &w.H}}) {
-        *field = j.at(name).get<float>();
-        if (!(*field >= 0)) throw Error(std::string("weight ") + name + " is negative");
+    for (const auto& [name, member] : task_weight_names) {
+        const std::string key(name);
+        w.*member = j.at(key).get<float>();
+        if (!(w.*member >= 0)) throw Error("weight " + key + " is negative");
     }
     return w;
 }
