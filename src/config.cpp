@@ -186,8 +186,8 @@ yaml::Field<Part> field(std::string_view name, Access access) {
 
 std::vector<yaml::Field<TaskWeights>> weight_fields() {
     std::vector<yaml::Field<TaskWeights>> fields;
-    for (const auto& [name, member] : task_weight_names)
-        fields.push_back(field<TaskWeights>(name, [member](TaskWeights& w) -> float& { return w.*member; }));
+    for (const auto& weight : task_weight_names)  // not a structured binding: Clang 14 cannot capture one
+        fields.push_back(field<TaskWeights>(weight.first, [member = weight.second](TaskWeights& w) -> float& { return w.*member; }));
     return fields;
 }
 
