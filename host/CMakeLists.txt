@@ -39,13 +39,16 @@ add_library(saccade_run STATIC
   app/run_outputs.cpp
   app/run_session.cpp
   app/selftest_results.cpp
+  app/saliency_run.cpp
+  app/heatmap.cpp
+  app/fovea_outputs.cpp
   app/report/plot_axes.cpp
   app/report/annotate.cpp
   app/report/frame_json.cpp
 )
 target_include_directories(saccade_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_target_properties(saccade_run PROPERTIES POSITION_INDEPENDENT_CODE ON)  # the Python module links it
-target_link_libraries(saccade_run PUBLIC saccade_core saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(saccade_run PUBLIC saccade_core saccade_attention saccade_pass_runner opencv_videoio CLI11::CLI11 PRIVATE opencv_imgcodecs opencv_saliency nlohmann_json::nlohmann_json spdlog::spdlog)
 target_compile_options(saccade_run PRIVATE ${saccade_host_warnings})
 
 # The `saccade` program.
@@ -56,8 +59,6 @@ add_executable(saccade_cli
   app/saliency_command.cpp
   app/eval_command.cpp
   app/devices_command.cpp
-  app/heatmap.cpp
-  app/fovea_outputs.cpp
   app/bench_command.cpp
   app/selftest_command.cpp
 )

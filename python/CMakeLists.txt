@@ -10,10 +10,10 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/saccade)
-pybind11_add_module(saccade_python MODULE NO_EXTRAS module.cpp)
+pybind11_add_module(saccade_python MODULE NO_EXTRAS module.cpp saliency_batch.cpp)
 set_target_properties(saccade_python PROPERTIES OUTPUT_NAME _saccade LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-# The controller's decisions as timeline.jsonl lines and selftest's report: saccade_run's, built
-# position-independent for a module.
+# The controller's decisions as timeline.jsonl lines, selftest's report and the saliency command's
+# run: saccade_run's, built position-independent for a module.
 target_link_libraries(saccade_python PRIVATE saccade_core saccade_attention saccade_run)
 target_compile_options(saccade_python PRIVATE -Wall -Wextra -Wpedantic)
 

@@ -21,6 +21,7 @@
 #include "saccade/attention/frame_record.hpp"
 #include "saccade/attention/task_file.hpp"
 #include "saccade/saccade.hpp"
+#include "saliency_batch.hpp"
 
 namespace py = pybind11;
 
@@ -229,6 +230,7 @@ PYBIND11_MODULE(_saccade, m) {
             return cli::selftest_report(chosen, tolerance_scale).dump();
         },
         py::arg("device") = -1, py::arg("tolerance_scale") = 1.0);
+    bind_saliency_batch(m);
 
     py::class_<Pipeline>(m, "Pipeline")
         .def(py::init([](const py::object& config, const std::string& backend, int device, bool keep_features) {

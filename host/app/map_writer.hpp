@@ -30,9 +30,11 @@ public:
     // Creates the output folder; throws saccade::Error when it cannot.
     MapWriter(const std::filesystem::path& out, const MapOutputOptions& options);
 
-    // Starts the files of an input: its folder (not with --flat), made if missing; an input whose
-    // stem another input of this run already has is refused, since their files would overwrite
-    // each other.
+    // Counts an input among this run's: one whose stem another input of the run already has is
+    // refused, since their files would overwrite each other, and so is a stem that would name a
+    // file outside the folder.
+    void claim(const std::filesystem::path& input);
+    // Starts the files of an input: claims it, and makes its folder (not with --flat) if missing.
     void begin(const std::filesystem::path& input);
     // The input's folder for files other than maps (heatmap.png); not with --flat.
     std::filesystem::path folder() const { return folder_; }
