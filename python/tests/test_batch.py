@@ -67,7 +67,8 @@ def test_a_batch_writes_byte_for_byte_what_saccade_saliency_writes(client, tmp_p
     assert result == batch.BatchResult(inputs=4)
     written = files_of(tmp_path / "batch")
     assert len(written) == (3 + 30 if options else 3 * 5 + 30 * 2)
-    assert written == files_of(tmp_path / "sequential")  # and nothing left of the staging folder
+    assert written == files_of(tmp_path / "sequential")
+    assert not (tmp_path / "batch" / batch.STAGING).exists()
     assert len(lines) == 3 + 30
     assert sorted(lines) == sorted(expected)
 
@@ -112,6 +113,7 @@ def test_a_worker_killed_mid_task_loses_nothing_and_writes_each_file_once(tmp_pa
     assert outcome["result"] == batch.BatchResult(inputs=4)
     expected = saccade_saliency([*inputs, "--out", str(tmp_path / "sequential"), "--quiet"])
     assert files_of(out) == files_of(tmp_path / "sequential")
+    assert not (out / batch.STAGING).exists()
     assert sorted(lines) == sorted(expected)  # the killed attempt's lines are not among them
     assert len(lines) == 600 + 3
 
