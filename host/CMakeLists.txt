@@ -36,6 +36,7 @@ add_library(saccade_run STATIC
   app/map_writer.cpp
   app/fixation_data.cpp
   app/frame_source.cpp
+  app/output_files.cpp
   app/run_outputs.cpp
   app/run_session.cpp
   app/selftest_results.cpp

@@ -6,10 +6,10 @@
 #include <map>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "app/build_info.hpp"
 #include "app/cli_support.hpp"
+#include "app/output_files.hpp"
 #include "app/report/annotate.hpp"
 #include "app/report/frame_json.hpp"
 #include "saccade/error.hpp"
@@ -21,10 +21,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t contact_sheet_frames = 12;
-
-void write_image(const fs::path& file, const cv::Mat& image) {
-    if (!cv::imwrite(file.string(), image)) throw Error("cannot write " + file.string());
-}
 
 nlohmann::ordered_json summary(const std::vector<FrameRecord>& records, const std::vector<std::string>& targets_reached) {
     std::map<std::string, long> per_state{{"BU_e", 0}, {"BU_s", 0}, {"TD_s", 0}, {"TD_o", 0}};
@@ -49,30 +45,13 @@ nlohmann::ordered_json summary(const std::vector<FrameRecord>& records, const st
 }  // namespace
 
 RunOutputs::RunOutputs(const fs::path& folder, double threshold_bits, double fps)
-    : folder_(folder), threshold_bits_(threshold_bits), fps_(fps > 0 ? fps : 25.0) {
-    std::error_code error;
-    fs::create_directories(folder, error);
-    if (error) throw Error("cannot create the output folder " + folder.string() + ": " + error.message());
-    timeline_.open(output_path(folder, "timeline.jsonl"));
-    if (!timeline_) throw Error("cannot write " + (folder / "timeline.jsonl").string());
-}
-
-// MP4 where the OpenCV build writes it, else Motion-JPEG AVI, which every build writes.
-void RunOutputs::open_video(cv::Size size) {
-    video_path_ = output_path(folder_, "annotated.mp4");
-    if (video_.open(video_path_.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps_, size)) return;
-    video_path_ = output_path(folder_, "annotated.avi");
-    if (!video_.open(video_path_.string(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps_, size))
-        throw Error("cannot write the annotated video " + video_path_.string());
-}
+    : folder_(make_output_folder(folder)), threshold_bits_(threshold_bits), timeline_(folder, "timeline.jsonl"),
+      video_(folder, fps) {}
 
 void RunOutputs::add(const FrameRecord& record, const cv::Mat& frame) {
-    timeline_ << to_json(record).dump() << '\n';
-    timeline_.flush();  // a run that is killed still leaves every finished frame
-    if (!timeline_) throw Error("cannot write " + (folder_ / "timeline.jsonl").string());
+    timeline_.add(to_json(record));
     frame.copyTo(annotated_);
     annotate(annotated_, record);
-    if (!video_.isOpened()) open_video(annotated_.size());
     video_.write(annotated_);
     // The frames where the state changed: tt keeps the state.
     const bool changed = std::ranges::any_of(record.transitions, [](const auto& t) { return t.name != "tt"; });
@@ -90,11 +69,9 @@ void RunOutputs::finish(const std::vector<std::string>& targets_reached) {
     finished_ = true;
     video_.release();
     timeline_.close();
-    std::ofstream summary_file(output_path(folder_, "summary.json"));
-    summary_file << summary(records_, targets_reached).dump(2) << '\n';
-    if (!summary_file) throw Error("cannot write " + (folder_ / "summary.json").string());
-    write_image(output_path(folder_, "timeline.png"), plot_timeline(records_, threshold_bits_));
-    write_image(output_path(folder_, "contact_sheet.png"), contact_sheet(transition_frames_, transition_captions_));
+    write_json(output_path(folder_, "summary.json"), summary(records_, targets_reached));
+    write_picture(output_path(folder_, "timeline.png"), plot_timeline(records_, threshold_bits_));
+    write_picture(output_path(folder_, "contact_sheet.png"), contact_sheet(transition_frames_, transition_captions_));
 }
 
 }  // namespace saccade::cli

@@ -6,12 +6,10 @@
 // contact_sheet.png (the frames where the state changed, as in Figs. 6–7). finish() is also
 // called when a run stops on an error, so that what was written is complete and readable.
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
-#include <opencv2/videoio.hpp>
-
+#include "app/output_files.hpp"
 #include "saccade/attention/frame_record.hpp"
 
 namespace saccade::cli {
@@ -36,16 +34,13 @@ public:
         }
         finish(reached());
     }
-    const std::filesystem::path& video_path() const { return video_path_; }
+    const std::filesystem::path& video_path() const { return video_.path(); }
 
 private:
-    void open_video(cv::Size size);
-
     std::filesystem::path folder_;
-    double threshold_bits_, fps_;
-    std::ofstream timeline_;
-    cv::VideoWriter video_;
-    std::filesystem::path video_path_;
+    double threshold_bits_;
+    JsonLines timeline_;
+    AnnotatedVideo video_;
     std::vector<FrameRecord> records_;
     std::vector<cv::Mat> transition_frames_;
     std::vector<std::string> transition_captions_;

@@ -8,7 +8,6 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/saliency.hpp>
 #include <opencv2/videoio.hpp>
 #include <spdlog/spdlog.h>
@@ -17,6 +16,7 @@
 #include "app/frame_source.hpp"
 #include "app/heatmap.hpp"
 #include "app/input_file.hpp"
+#include "app/output_files.hpp"
 #include "saccade/attention/fovea_attention.hpp"
 #include "saccade/saccade.hpp"
 
@@ -59,10 +59,6 @@ Json describe_frame(const std::string& input, long frame, const Maps& maps, cons
             {"map_height", maps.saliency.rows},
             {"fixations", describe_fixations(fixations)},
             {"surprise_peak", surprise_peak}};
-}
-
-void write_image(const fs::path& file, const cv::Mat& image) {
-    if (!cv::imwrite(file.string(), image)) throw Error("cannot write " + file.string());
 }
 
 // What `read` makes of the right image or video of a stereo pair, its errors naming it.
@@ -222,7 +218,7 @@ private:
     }
 
     void write_heatmap(const MapWriter& writer, const cv::Mat& image, const cv::Mat& map, const std::vector<Fixation>& fixations) const {
-        if (!options_.flat) write_image(output_path(writer.folder(), "heatmap.png"), render_heatmap(image, map, fixations));
+        if (!options_.flat) write_picture(output_path(writer.folder(), "heatmap.png"), render_heatmap(image, map, fixations));
     }
 
     static cv::Mat unchanged(const cv::Mat& map) { return map; }
