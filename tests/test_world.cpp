@@ -50,14 +50,29 @@ TEST(RobotCamera, LooksAlongHeadingPlusPanWithALevelRightAxis) {
     EXPECT_NEAR(glm::length(back - p), 0, 1e-12);
 }
 
-// The robot at its start, its head turned to a sign.
-RobotState looking_at(const Sign& sign) {
+// The robot at its start, its head turned to a point.
+RobotState looking_at(const glm::dvec3& point) {
     RobotState robot;
-    const glm::dvec3 camera(robot.x, robot.y, robot.camera_height);
-    const glm::dvec3 d = sign.centre - camera;
-    robot.pan = std::atan2(d.y, d.x) - robot.heading;
-    robot.tilt = std::atan2(d.z, std::hypot(d.x, d.y));
+    std::tie(robot.pan, robot.tilt) = head_angles_along(robot, point - robot.camera().centre);
     return robot;
+}
+RobotState looking_at(const Sign& sign) { return looking_at(sign.centre); }
+
+TEST(SimulatedWorld, APixelNamesThePanelItsRayMeetsFirst) {
+    SimulatedWorld world;
+    const PinholeCamera camera;
+    const cv::Point2d centre(camera.cx, camera.cy);
+    for (std::size_t i = 0; i < world.signs().size(); ++i) {
+        const CameraPose pose = looking_at(world.signs()[i]).camera();
+        EXPECT_EQ(panel_at(world.scene_at(0), pose, camera, centre), i);
+        EXPECT_EQ(world.panel_name(i), "sign " + std::to_string(world.signs()[i].marker_id));
+        EXPECT_EQ(panel_at(world.scene_at(0), pose, camera, {camera.cx, camera.size.height - 1.0}), std::nullopt)
+            << "below the sign: the floor";
+    }
+    const CameraPose at_person = looking_at(world.person_position(0)).camera();
+    const std::optional<std::size_t> person = panel_at(world.scene_at(0), at_person, camera, centre);
+    ASSERT_TRUE(person.has_value());
+    EXPECT_EQ(world.panel_name(*person), "person");
 }
 
 TEST(SimulatedWorld, EverySignShowsItsMarkerWhereTheGeometrySaysWithItsPose) {

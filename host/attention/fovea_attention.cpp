@@ -30,26 +30,25 @@ FoveaInputs FoveaAttention::inputs(const TaskWeights& weights) const {
     return in;
 }
 
-FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
-    if (maps.empty() || maps.size != size_)
-        throw Error("FoveaAttention: fovea maps of size " + std::to_string(size_) + " expected, got " +
-                    (maps.empty() ? std::string("none") : std::to_string(maps.size)));
+FoveaFixation region_of_interest(const FoveaMaps& maps) {
+    if (maps.empty()) throw Error("region_of_interest: no fovea maps");
+    const int size = maps.size;
     // Coarse to fine (Sec. 4: "starting at the coarsest resolution level"): the winning region on
     // level 0, which covers the image, then on each finer level that covers it the winning cell
     // inside the cell chosen on the level above.
     FoveaFixation best;
     double hi = 0;
     cv::Point cell;
-    cv::minMaxLoc(maps.S.rowRange(0, size_), nullptr, &hi, nullptr, &cell);
+    cv::minMaxLoc(maps.S.rowRange(0, size), nullptr, &hi, nullptr, &cell);
     best.region = cell;
-    const int levels = maps.S.rows / size_;
+    const int levels = maps.S.rows / size;
     for (int k = 1; k < levels; ++k) {
         std::optional<cv::Point> finer;
         double finer_hi = 0;
-        for (int y = 0; y < size_; ++y)
-            for (int x = 0; x < size_; ++x) {
-                const float v = maps.S.at<float>(k * size_ + y, x);
-                if (cell_holding(maps.windows, size_, k, {x, y}, k - 1) == cell && (!finer || v > finer_hi)) finer = cv::Point(x, y), finer_hi = v;
+        for (int y = 0; y < size; ++y)
+            for (int x = 0; x < size; ++x) {
+                const float v = maps.S.at<float>(k * size + y, x);
+                if (cell_holding(maps.windows, size, k, {x, y}, k - 1) == cell && (!finer || v > finer_hi)) finer = cv::Point(x, y), finer_hi = v;
             }
         if (!finer) break;
         cell = *finer;
@@ -57,8 +56,15 @@ FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
         best.level = k;
     }
     best.saliency = static_cast<float>(hi);
-    best.position = cell_centre(maps.windows, size_, best.level, cell);
+    best.position = cell_centre(maps.windows, size, best.level, cell);
+    return best;
+}
 
+FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
+    if (maps.empty() || maps.size != size_)
+        throw Error("FoveaAttention: fovea maps of size " + std::to_string(size_) + " expected, got " +
+                    (maps.empty() ? std::string("none") : std::to_string(maps.size)));
+    const FoveaFixation best = region_of_interest(maps);
     ++fixations_;
     const int regions = size_ * size_;
     last_visit_[best.region.y * size_ + best.region.x] = fixations_;

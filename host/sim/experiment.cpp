@@ -75,20 +75,15 @@ Experiment::Experiment(const ExperimentConfig& config)
       controller_(signs_host_config(config.host), signs_task(world_, camera_, config.experiment)),
       noise_random_(config.seed) {}
 
-glm::dvec3 Experiment::direction_of(cv::Point2d pixel) const {
-    const CameraPose pose = robot_.camera();
-    return pose.to_world({(pixel.x - camera_.cx) / camera_.fx, (pixel.y - camera_.cy) / camera_.fy, 1.0}) - pose.centre;
-}
+glm::dvec3 Experiment::direction_of(cv::Point2d pixel) const { return direction_through(robot_.camera(), camera_, pixel); }
 
 glm::dvec3 Experiment::in_world(const cv::Vec3d& camera_point) const {
     return robot_.camera().to_world({camera_point[0], camera_point[1], camera_point[2]});
 }
 
-std::pair<double, double> Experiment::head_angles_along(const glm::dvec3& d) const {
-    return {std::atan2(d.y, d.x) - robot_.heading, std::atan2(d.z, std::hypot(d.x, d.y))};
+std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const {
+    return head_angles_along(robot_, direction_of(pixel));
 }
-
-std::pair<double, double> Experiment::head_angles_towards(cv::Point2d pixel) const { return head_angles_along(direction_of(pixel)); }
 
 void Experiment::inspected_here(const cv::Rect& foa) {
     inspected_.push_back({glm::normalize(direction_of((foa.tl() + foa.br()) * 0.5)), frame_index_});
@@ -214,7 +209,7 @@ void Experiment::occlude(const Detection& detection) {
 void Experiment::search(const Decision& decision) {
     if (decision.detection || moved_) return;
     if (lost_ && frame_index_ - lost_->frame <= look_back_frames) {
-        const auto [pan, tilt] = head_angles_along(lost_->where - robot_.camera().centre);
+        const auto [pan, tilt] = head_angles_along(robot_, lost_->where - robot_.camera().centre);
         head_.look_at(std::remainder(pan, 2 * pi), tilt);
         return;
     }

@@ -71,9 +71,6 @@ private:
     glm::dvec3 direction_of(cv::Point2d pixel) const;
     // A point in camera coordinates (a detection's position) in the world.
     glm::dvec3 in_world(const cv::Vec3d& camera_point) const;
-    // (pan, tilt) of the robot's head that points the camera along a world direction; the pan is
-    // the bearing less the base's heading, not wrapped.
-    std::pair<double, double> head_angles_along(const glm::dvec3& direction) const;
     // Where the camera would look to centre an image point.
     std::pair<double, double> head_angles_towards(cv::Point2d pixel) const;
     void inspected_here(const cv::Rect& foa);

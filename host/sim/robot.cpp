@@ -24,4 +24,12 @@ CameraPose RobotState::camera() const {
     return {{x, y, camera_height}, right, glm::cross(forward, right), forward};
 }
 
+glm::dvec3 direction_through(const CameraPose& pose, const PinholeCamera& camera, cv::Point2d pixel) {
+    return pose.to_world({(pixel.x - camera.cx) / camera.fx, (pixel.y - camera.cy) / camera.fy, 1.0}) - pose.centre;
+}
+
+std::pair<double, double> head_angles_along(const RobotState& robot, const glm::dvec3& d) {
+    return {std::atan2(d.y, d.x) - robot.heading, std::atan2(d.z, std::hypot(d.x, d.y))};
+}
+
 }  // namespace saccade

@@ -1,7 +1,12 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
+#include <utility>
+
 #include <glm/vec3.hpp>
+#include <opencv2/core.hpp>
+
+#include "saccade/attention/pinhole_camera.hpp"
 
 namespace saccade {
 
@@ -21,5 +26,11 @@ struct RobotState {
     double camera_height = 1.2;
     CameraPose camera() const;
 };
+
+// The world direction from the camera through an image point (not normalised).
+glm::dvec3 direction_through(const CameraPose& pose, const PinholeCamera& camera, cv::Point2d pixel);
+// (pan, tilt) of the robot's head that points the camera along a world direction; the pan is the
+// bearing less the base's heading, not wrapped.
+std::pair<double, double> head_angles_along(const RobotState& robot, const glm::dvec3& direction);
 
 }  // namespace saccade

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <glm/geometric.hpp>
 #include <opencv2/core/utility.hpp>
@@ -80,6 +81,29 @@ bool panel_hit(const Panel& panel, const glm::dvec3& from, const glm::dvec3& dir
     return true;
 }
 
+struct Hit {
+    double t = no_hit;
+    cv::Vec3b colour{0, 0, 0};
+    std::optional<std::size_t> panel;  // none: a face of the room, or nothing
+};
+
+// What the ray from `from` along `dir` meets first: a face of the room or an opaque panel.
+Hit nearest_hit(const Scene& scene, const glm::dvec3& from, const glm::dvec3& dir) {
+    Hit hit;
+    hit.t = room_distance(scene.room, from, dir);
+    if (hit.t < no_hit) hit.colour = room_colour(scene.room, from + hit.t * dir);
+    for (std::size_t i = 0; i < scene.panels.size(); ++i) {
+        double t;
+        cv::Vec3b c;
+        if (panel_hit(scene.panels[i], from, dir, t, c) && t < hit.t) hit = {t, c, i};
+    }
+    return hit;
+}
+
+glm::dvec3 ray(const CameraPose& pose, const PinholeCamera& camera, double u, double v) {
+    return pose.to_world({(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0}) - pose.centre;
+}
+
 }  // namespace
 
 Panel upright_panel(const glm::dvec3& centre, double yaw, double width, double height, cv::Mat texture) {
@@ -93,19 +117,13 @@ void render(const Scene& scene, const CameraPose& pose, const PinholeCamera& cam
     cv::parallel_for_(cv::Range(0, camera.size.height), [&](const cv::Range& rows) {
         for (int v = rows.start; v < rows.end; ++v) {
             auto* out = image.ptr<cv::Vec3b>(v);
-            for (int u = 0; u < camera.size.width; ++u) {
-                const glm::dvec3 dir = pose.to_world({(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0}) - pose.centre;
-                double nearest = room_distance(scene.room, pose.centre, dir);
-                cv::Vec3b colour = nearest < no_hit ? room_colour(scene.room, pose.centre + nearest * dir) : cv::Vec3b(0, 0, 0);
-                for (const Panel& panel : scene.panels) {
-                    double t;
-                    cv::Vec3b c;
-                    if (panel_hit(panel, pose.centre, dir, t, c) && t < nearest) nearest = t, colour = c;
-                }
-                out[u] = colour;
-            }
+            for (int u = 0; u < camera.size.width; ++u) out[u] = nearest_hit(scene, pose.centre, ray(pose, camera, u, v)).colour;
         }
     });
+}
+
+std::optional<std::size_t> panel_at(const Scene& scene, const CameraPose& pose, const PinholeCamera& camera, cv::Point2d pixel) {
+    return nearest_hit(scene, pose.centre, ray(pose, camera, pixel.x, pixel.y)).panel;
 }
 
 bool project(const CameraPose& pose, const PinholeCamera& camera, const glm::dvec3& world, cv::Point2d& pixel) {

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -37,6 +38,10 @@ struct Scene {
 // Renders the scene as the camera sees it, by casting one ray a pixel: the nearest of the room's
 // six faces and the panels. Deterministic; `image` is reused (CV_8UC3, camera.size).
 void render(const Scene& scene, const CameraPose& pose, const PinholeCamera& camera, cv::Mat& image);
+
+// The panel (its index in scene.panels) that the ray through an image point meets first; none
+// where it meets a face of the room first.
+std::optional<std::size_t> panel_at(const Scene& scene, const CameraPose& pose, const PinholeCamera& camera, cv::Point2d pixel);
 
 // Where a world point falls in the image (pixels), and whether it is in front of the camera.
 bool project(const CameraPose& pose, const PinholeCamera& camera, const glm::dvec3& world, cv::Point2d& pixel);

@@ -68,6 +68,11 @@ glm::dvec3 SimulatedWorld::person_position(double time) const {
     return {walk_x, y, person_height / 2};
 }
 
+std::string SimulatedWorld::panel_name(std::size_t panel) const {
+    if (panel < signs_.size()) return "sign " + std::to_string(signs_[panel].marker_id);  // the signs come first
+    return panel == person_panel_ ? "person" : "spot";
+}
+
 const Scene& SimulatedWorld::scene_at(double time) {
     scene_.panels[person_panel_] =
         upright_panel(person_position(time), std::numbers::pi, person_width, person_height, scene_.panels[person_panel_].texture);

@@ -39,6 +39,8 @@ public:
     // forth across the room: an occlusion scripted by an experiment.
     void walk_person(const glm::dvec3& from, const glm::dvec3& via, const glm::dvec3& to, double start_time, double pause);
     const Scene& scene_at(double time);  // the person moved to where it is at `time` (seconds)
+    // What a panel of the scene is: "sign N" (its marker id), "spot" or "person".
+    std::string panel_name(std::size_t panel) const;
 
 private:
     WorldConfig config_;

@@ -23,6 +23,11 @@ struct FoveaFixation {
     float saliency = 0;
 };
 
+// The region of interest of maps.S: the maximum on level 0, then on each finer level that covers
+// it the maximum inside the cell chosen on the level above; the fixation is the finest cell's
+// centre. Throws saccade::Error for empty maps.
+FoveaFixation region_of_interest(const FoveaMaps& maps);
+
 class FoveaAttention {
 public:
     explicit FoveaAttention(const GoncalvesConfig& config);
@@ -31,10 +36,10 @@ public:
     // last fixation (none before the first: the image centre), H as set_haptic() left it, and
     // `weights`.
     FoveaInputs inputs(const TaskWeights& weights) const;
-    // The region of interest of maps.S (the maximum on level 0; on each finer level that covers
-    // it, the maximum inside the cell chosen above; the fixation is the finest cell's centre), visited now: T = 0 there (T starts again at 1 for every
-    // other region once all have been visited) and E = 0 there; E of a region grows back
-    // linearly over as many fixations as there are regions, to 1 for a region never visited.
+    // The region of interest of maps.S (region_of_interest), visited now: T = 0 there (T starts
+    // again at 1 for every other region once all have been visited) and E = 0 there; E of a
+    // region grows back linearly over as many fixations as there are regions, to 1 for a region
+    // never visited.
     // Throws saccade::Error for maps of another fovea size or without S.
     FoveaFixation attend(const FoveaMaps& maps);
     // The haptic map H for the next inputs: size × size CV_32F of 0 and 1 (checked by the pipeline).
