@@ -18,6 +18,8 @@ add_library(saccade_sim STATIC
   sim/world.cpp
   sim/motion.cpp
   sim/experiment.cpp
+  sim/visited_directions.cpp
+  sim/fovea_demo.cpp
   sim/learning/sign_views.cpp
   sim/learning/weight_policy.cpp
 )
@@ -57,6 +59,7 @@ add_executable(saccade_cli
   app/main.cpp
   app/run_command.cpp
   app/demo_command.cpp
+  app/fovea_demo_outputs.cpp
   app/saliency_command.cpp
   app/eval_command.cpp
   app/devices_command.cpp

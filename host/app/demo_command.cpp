@@ -8,15 +8,20 @@
 #include <fmt/format.h>
 
 #include "app/cli_support.hpp"
+#include "app/fovea_demo_outputs.hpp"
 #include "app/run_outputs.hpp"
 #include "saccade/saccade.hpp"
 #include "sim/experiment.hpp"
+#include "sim/fovea_demo.hpp"
 
 namespace saccade::cli {
 
 namespace {
 
 struct DemoOptions {
+    std::string model = "itti";
+    std::string behaviour = "monitor";  // model goncalves
+    int sign = 1;                       // model goncalves, behaviour search
     int experiment = 2;
     std::string out = "saccade-out";
     BackendOptions backend;
@@ -24,6 +29,24 @@ struct DemoOptions {
     int frames = 600;
     bool quiet = false;
 };
+
+// The second paper's control loop: the fovea moves the head, the behaviour sets the weights.
+void run_fovea_demo(const DemoOptions& options) {
+    FoveaDemo demo({.behaviour = parse_profile(options.behaviour), .seed = options.seed, .max_frames = options.frames,
+                    .target_sign = options.sign, .backend = options.backend.parsed(),
+                    .pipeline_options = options.backend.pipeline_options()});
+    NoticeLine notice;
+    notice.show(demo.pipeline_notice());
+    FoveaDemoOutputs outputs(options.out, demo.fps(), FoveaDemoConfig{}.baseline);
+    ProgressLine progress(options.behaviour, options.frames, options.quiet);
+    outputs.record([&] {
+        while (demo.step()) {
+            notice.show(demo.pipeline_notice());
+            outputs.add(demo.record(), demo.maps(), demo.frame());
+            progress.show(demo.record().frame + 1, demo.record().fixation ? demo.record().fixated : "");
+        }
+    });
+}
 
 void run_demo(const DemoOptions& options) {
     Experiment experiment({.experiment = options.experiment, .seed = options.seed, .max_frames = options.frames,
@@ -48,13 +71,29 @@ void run_demo(const DemoOptions& options) {
 
 void add_demo_command(CLI::App& app) {
     auto options = std::make_shared<DemoOptions>();
-    CLI::App* command = app.add_subcommand("demo", "Run the main paper's experiment 1 or 2 in the built-in simulated world");
+    CLI::App* command = app.add_subcommand(
+        "demo", "Run the main paper's experiment 1 or 2, or the second paper's fovea (--model goncalves), in the built-in simulated world");
     command->footer(
         "Experiment 1: find sign 2, approach it to 1 m, then explore (turn 180 degrees and drive back). "
         "Experiment 2: signs 1, 2 and 3 one after another, the head turned away to search after each, a person "
         "walking in front of sign 2. Writes the outputs of `saccade run` to DIR: timeline.jsonl, summary.json, "
-        "timeline.png, the annotated video and contact_sheet.png. The same seed gives the same timeline.");
-    command->add_option("--experiment", options->experiment, "1 or 2")->check(CLI::IsMember({1, 2}))->capture_default_str();
+        "timeline.png, the annotated video and contact_sheet.png. The same seed gives the same timeline.\n"
+        "--model goncalves: the goncalves model's fovea on a stereo head (the right camera 0.12 m to the left "
+        "one's right) chooses a region of interest, the head turns to bring it to the fovea centre and stays still for "
+        "two frames (the difference fovea M needs two frames of one view), and the next region is chosen; T and E are "
+        "kept in world directions, and --behaviour's profile sets the weights (search: weighted by a model of sign "
+        "--sign, from a view of it). Writes timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "
+        "summary.json, the annotated video (the fovea's windows drawn) and contact_sheet.png.");
+    command->add_option("--model", options->model, "itti (the main paper's experiments) or goncalves (the fovea)")
+        ->check(CLI::IsMember({"itti", "goncalves"}))
+        ->capture_default_str();
+    command->add_option("--behaviour", options->behaviour, "model goncalves: monitor, search, reach or avoid")
+        ->check(CLI::IsMember({"monitor", "search", "reach", "avoid"}))
+        ->capture_default_str();
+    command->add_option("--sign", options->sign, "model goncalves, --behaviour search: the sign (1, 2 or 3) whose model the search uses")
+        ->check(CLI::IsMember({1, 2, 3}))
+        ->capture_default_str();
+    command->add_option("--experiment", options->experiment, "model itti: 1 or 2")->check(CLI::IsMember({1, 2}))->capture_default_str();
     command->add_option("--out", options->out, "the folder to write into (created if missing)")
         ->type_name("DIR")
         ->capture_default_str();
@@ -65,7 +104,15 @@ void add_demo_command(CLI::App& app) {
         ->check(at_least(1))
         ->capture_default_str();
     command->add_flag("--quiet", options->quiet, "no progress line on stderr");
-    command->callback([options] { run_demo(*options); });
+    command->callback([options, command] {
+        const bool goncalves = options->model == "goncalves";
+        if (goncalves && command->count("--experiment"))
+            throw CLI::ValidationError("--experiment", "is for model itti; model goncalves runs --behaviour");
+        if (!goncalves && (command->count("--behaviour") || command->count("--sign")))
+            throw CLI::ValidationError("--behaviour/--sign", "are for --model goncalves");
+        if (goncalves) run_fovea_demo(*options);
+        else run_demo(*options);
+    });
 }
 
 }  // namespace saccade::cli

@@ -1,0 +1,117 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
+#include "sim/fovea_demo.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "saccade/error.hpp"
+
+namespace saccade {
+
+namespace {
+
+FoveaDemoConfig checked(FoveaDemoConfig config) {
+    if (config.max_frames < 1) throw Error("the fovea demo needs max_frames >= 1");
+    if (!(config.fps > 0)) throw Error("the fovea demo needs fps > 0");
+    if (!(config.baseline > 0)) throw Error("the fovea demo needs a stereo baseline > 0 metres");
+    if (config.still_frames < 1) throw Error("the fovea demo needs still_frames >= 1");
+    if (config.visit_memory < 0) throw Error("the fovea demo needs visit_memory >= 0 fixations (0: size²)");
+    if (config.visit_memory == 0) config.visit_memory = config.goncalves.size * config.goncalves.size;
+    return config;
+}
+
+Config goncalves_config(const GoncalvesConfig& goncalves) {
+    Config config;
+    config.model = Model::goncalves;
+    config.goncalves = goncalves;
+    return config;
+}
+
+}  // namespace
+
+FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
+    : config_(checked(config)),
+      world_(WorldConfig{.seed = config.seed}),
+      pipeline_(goncalves_config(config_.goncalves), config_.backend, config_.pipeline_options),
+      visits_(config_.goncalves.size, config_.visit_memory),
+      weights_(config_.goncalves.profiles[config_.behaviour]) {
+    if (config_.behaviour == Profile::search) weights_ = search_weights_of_sign();
+}
+
+TaskWeights FoveaDemo::search_weights_of_sign() {
+    const auto& signs = world_.signs();
+    const auto sign = std::ranges::find(signs, config_.target_sign, &Sign::marker_id);
+    if (sign == signs.end()) throw Error("the fovea demo's target_sign " + std::to_string(config_.target_sign) + " is not a sign of the world");
+    RobotState looking = robot_;
+    std::tie(looking.pan, looking.tilt) = head_angles_along(looking, sign->centre - looking.camera().centre);
+    const CameraPose pose = looking.camera();
+    const Scene& scene = world_.scene_at(0);
+    const Panel& panel = scene.panels[static_cast<std::size_t>(sign - signs.begin())];  // the signs' panels come first
+    std::vector<cv::Point2f> corners;
+    for (const glm::dvec3& corner : {panel.origin, panel.origin + panel.u, panel.origin + panel.v, panel.origin + panel.u + panel.v}) {
+        cv::Point2d pixel;
+        if (project(pose, camera_, corner, pixel)) corners.emplace_back(pixel);
+    }
+    cv::Mat view;
+    render(scene, pose, camera_, view);
+    const FeatureModel model = feature_model(pipeline_.process(view, {.weights = weights_}), cv::boundingRect(corners));
+    pipeline_.reset();
+    return search_weights(weights_, model);
+}
+
+bool FoveaDemo::step() {
+    if (frame_index_ >= config_.max_frames) return false;
+    const double time = frame_index_ / config_.fps;
+    const Scene& scene = world_.scene_at(time);
+    const CameraPose left = robot_.camera();
+    CameraPose right = left;
+    right.centre += config_.baseline * left.right;
+    render(scene, left, camera_, frame_);
+    render(scene, right, camera_, right_);
+    if (head_moved_) pipeline_.reset();  // the difference fovea would compare two views
+    still_ = head_moved_ ? 1 : still_ + 1;
+
+    FoveaInputs inputs;
+    inputs.centre = cv::Point2f(static_cast<float>(camera_.cx), static_cast<float>(camera_.cy));
+    std::tie(inputs.T, inputs.E) = visits_.maps(left, camera_);
+    inputs.weights = weights_;
+    inputs.right = right_;
+    maps_ = &pipeline_.process(frame_, inputs);
+
+    record_ = {.frame = frame_index_,
+               .time = time,
+               .behaviour = config_.behaviour,
+               .pan = robot_.pan,
+               .tilt = robot_.tilt,
+               .head_still = !head_moved_,
+               .fovea_centre = maps_->centre,
+               .weights = weights_};
+    if (still_ >= config_.still_frames) fixate(*maps_, left);
+    head_moved_ = head_.step(robot_, 1.0 / config_.fps, config_.limits);
+    ++frame_index_;
+    return true;
+}
+
+// The region of interest, visited now; the head turns to bring it to the fovea centre.
+void FoveaDemo::fixate(const FoveaMaps& maps, const CameraPose& pose) {
+    const FoveaFixation fixation = region_of_interest(maps);
+    const glm::dvec3 direction = direction_through(pose, camera_, fixation.position);
+    visits_.visit(direction);
+    const std::optional<std::size_t> panel = panel_at(world_.scene_at(record_.time), pose, camera_, fixation.position);
+    record_.fixation = fixation;
+    record_.fixated = panel ? world_.panel_name(*panel) : "room";
+    record_.fixated_direction = glm::normalize(direction);
+    const auto [pan, tilt] = head_angles_along(robot_, direction);
+    head_.look_at(std::clamp(std::remainder(pan, 2 * std::numbers::pi), -config_.pan_limit, config_.pan_limit),
+                  std::clamp(tilt, -config_.tilt_limit, config_.tilt_limit));
+    still_ = 0;
+}
+
+}  // namespace saccade

@@ -1,0 +1,96 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// The second paper's control loop in the simulated world (Gonçalves, Sec. 4 and 6): the
+// goncalves model's fovea, on a stereo head, chooses a region of interest; the head turns so that
+// the region lands on the fovea centre (the image centre), stays still there for the difference
+// fovea (M compares two frames of one view only), and the next region is chosen; the visited and
+// interest maps T and E are kept in world directions, and the behaviour's profile sets the
+// weights of S.
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "saccade/attention/fovea_attention.hpp"
+#include "saccade/fovea_pipeline.hpp"
+#include "sim/motion.hpp"
+#include "sim/robot.hpp"
+#include "sim/visited_directions.hpp"
+#include "sim/world.hpp"
+
+namespace saccade {
+
+struct FoveaDemoConfig {
+    Profile behaviour = Profile::monitor;
+    unsigned seed = 1;        // the world's
+    int max_frames = 300;
+    double fps = 10;          // simulated frames per second
+    double baseline = 0.12;   // metres from the left camera to the right one, along the left camera's x axis
+    // Frames with the head still before a region is chosen: the first after a move has no
+    // difference fovea (M = 0), the second has one.
+    int still_frames = 2;
+    // The fixations a visit is remembered for in T and E; 0: as many as there are regions of
+    // level 0 (goncalves.size²), as FoveaAttention does.
+    int visit_memory = 0;
+    // search: the sign (its marker id) whose view from the start gives the target's model
+    // (feature_model, search_weights): the search looks for a sign.
+    int target_sign = 1;
+    double pan_limit = 1.6;   // radians either side of the base's heading
+    double tilt_limit = 0.5;  // radians up and down
+    Backend backend = Backend::cpu;
+    PipelineOptions pipeline_options;
+    GoncalvesConfig goncalves;
+    MotionLimits limits;
+};
+
+// One frame of the loop.
+struct FoveaDemoRecord {
+    long frame = 0;
+    double time = 0;                  // seconds
+    Profile behaviour = Profile::monitor;
+    double pan = 0, tilt = 0;         // the head's, radians, when the frame was taken
+    bool head_still = true;           // the head did not move since the frame before
+    cv::Point2f fovea_centre;         // input pixels
+    TaskWeights weights;
+    std::optional<FoveaFixation> fixation;  // the region chosen in this frame, if one was
+    std::string fixated;              // what the fixation's ray meets: "sign N", "spot", "person" or "room"
+    glm::dvec3 fixated_direction{0};  // world, unit, from the camera
+};
+
+class FoveaDemo {
+public:
+    explicit FoveaDemo(const FoveaDemoConfig& config);  // throws saccade::Error for a bad config
+    // One frame; false when the run is over (then frame() and record() are the last).
+    bool step();
+    const cv::Mat& frame() const { return frame_; }  // the left camera's
+    const FoveaMaps& maps() const { return *maps_; }
+    const FoveaDemoRecord& record() const { return record_; }
+    const RobotState& robot() const { return robot_; }
+    const SimulatedWorld& world() const { return world_; }
+    const PinholeCamera& camera() const { return camera_; }
+    double fps() const { return config_.fps; }
+    const std::string& pipeline_notice() const { return pipeline_.notice(); }
+
+private:
+    void fixate(const FoveaMaps& maps, const CameraPose& pose);
+    // The search profile weighted by the target sign's model, from a view of it from the start.
+    TaskWeights search_weights_of_sign();
+
+    FoveaDemoConfig config_;
+    SimulatedWorld world_;
+    PinholeCamera camera_;
+    FoveaPipeline pipeline_;
+    VisitedDirections visits_;
+    TaskWeights weights_;
+    RobotState robot_;
+    HeadControl head_;
+    cv::Mat frame_, right_;
+    const FoveaMaps* maps_ = nullptr;
+    FoveaDemoRecord record_;
+    long frame_index_ = 0;
+    bool head_moved_ = false;  // during the last step
+    int still_ = 0;            // frames in a row with the head still
+};
+
+}  // namespace saccade

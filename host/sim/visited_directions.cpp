@@ -1,0 +1,52 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
+#include "sim/visited_directions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
+
+#include "saccade/error.hpp"
+
+namespace saccade {
+
+VisitedDirections::VisitedDirections(int size, int memory) : size_(size), memory_(memory) {
+    if (size < 1) throw Error("VisitedDirections: size >= 1 expected, got " + std::to_string(size));
+    if (memory < 1) throw Error("VisitedDirections: memory >= 1 fixation expected, got " + std::to_string(memory));
+}
+
+void VisitedDirections::visit(const glm::dvec3& direction) {
+    ++fixations_;
+    visits_.push_back({glm::normalize(direction), fixations_});
+    std::erase_if(visits_, [&](const Visit& v) { return fixations_ - v.fixation >= memory_; });
+}
+
+std::pair<cv::Mat, cv::Mat> VisitedDirections::maps(const CameraPose& pose, const PinholeCamera& camera) const {
+    cv::Mat T(size_, size_, CV_32F, cv::Scalar(1)), E(size_, size_, CV_32F, cv::Scalar(1));
+    const double cell_w = static_cast<double>(camera.size.width) / size_, cell_h = static_cast<double>(camera.size.height) / size_;
+    const double radius = 0.5 * std::hypot(cell_w, cell_h);
+    std::vector<long> latest(static_cast<std::size_t>(size_) * size_, 0);
+    for (const Visit& v : visits_) {
+        const glm::dvec3 c = pose.to_camera(pose.centre + v.direction);
+        if (c.z <= 0) continue;  // behind the camera
+        const double u = camera.fx * c.x / c.z + camera.cx, w = camera.fy * c.y / c.z + camera.cy;
+        for (int y = 0; y < size_; ++y)
+            for (int x = 0; x < size_; ++x) {
+                // The distance from the visit's pixel to the region's rectangle (0 inside it).
+                const double dx = std::max({x * cell_w - u, 0.0, u - (x + 1) * cell_w});
+                const double dy = std::max({y * cell_h - w, 0.0, w - (y + 1) * cell_h});
+                long& region = latest[static_cast<std::size_t>(y) * size_ + x];
+                if (std::hypot(dx, dy) < radius) region = std::max(region, v.fixation);
+            }
+    }
+    for (int r = 0; r < size_ * size_; ++r) {
+        if (latest[r] == 0) continue;
+        T.at<float>(r / size_, r % size_) = 0;
+        E.at<float>(r / size_, r % size_) = static_cast<float>(fixations_ - latest[r]) / static_cast<float>(memory_);
+    }
+    return {T, E};
+}
+
+}  // namespace saccade

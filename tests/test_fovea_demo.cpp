@@ -1,0 +1,213 @@
+// SPDX-FileCopyrightText: 2026 The saccade authors
+// SPDX-License-Identifier: Apache-2.0
+// The second paper's control loop in the simulated world (sim/fovea_demo.hpp): the visit memory in
+// world directions, the head that brings each region to the fovea centre, the difference fovea
+// only while the head is still, the stereo pair, and `saccade demo --model goncalves`.
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
+
+#include "program_fixture.hpp"
+#include "vulkan_test_support.hpp"
+#include "saccade/error.hpp"
+#include "sim/fovea_demo.hpp"
+#include "sim/scene.hpp"
+
+namespace saccade {
+namespace {
+
+const PinholeCamera camera;  // 640 × 480: regions of 40 × 30 pixels with size 16
+
+glm::dvec3 direction_at(const RobotState& robot, cv::Point2d pixel) { return direction_through(robot.camera(), camera, pixel); }
+
+TEST(VisitedDirections, AVisitTurnsOffTheRegionsNearItWhereverTheHeadLooks) {
+    VisitedDirections visits(16, 256);
+    RobotState robot;
+    visits.visit(direction_at(robot, {100, 100}));  // in region (2, 3)
+    auto [T, E] = visits.maps(robot.camera(), camera);
+    EXPECT_EQ(T.at<float>(3, 2), 0.0f);
+    EXPECT_EQ(E.at<float>(3, 2), 0.0f) << "visited just now";
+    // Half a region's diagonal is 25 pixels: the visit at (100, 100) lies 20 px from the regions
+    // beside (2, 3) on the left and right, 10 px from the one above, 20 px from the one below,
+    // 22.4 px from the two above those beside, 28.3 px from the two below them.
+    for (const cv::Point region : {cv::Point(1, 3), cv::Point(3, 3), cv::Point(2, 2), cv::Point(2, 4), cv::Point(1, 2), cv::Point(3, 2)})
+        EXPECT_EQ(T.at<float>(region), 0.0f) << region;
+    EXPECT_EQ(T.at<float>(cv::Point(1, 4)), 1.0f);
+    EXPECT_EQ(cv::countNonZero(T == 0), 7);
+
+    // The head turns left: the same direction lies further right in the image, and so does the
+    // visited region.
+    robot.pan = 0.2;
+    cv::Point2d moved;
+    ASSERT_TRUE(project(robot.camera(), camera, robot.camera().centre + direction_at(RobotState{}, {100, 100}), moved));
+    std::tie(T, E) = visits.maps(robot.camera(), camera);
+    ASSERT_GT(moved.x, 200.0);
+    EXPECT_EQ(T.at<float>(static_cast<int>(moved.y / 30), static_cast<int>(moved.x / 40)), 0.0f);
+    EXPECT_EQ(T.at<float>(3, 2), 1.0f) << "the region the visit left";
+
+    // E grows back linearly over the memory, and a visit older than the memory is forgotten.
+    for (int k = 0; k < 128; ++k) visits.visit(direction_at(RobotState{}, {600, 450}));
+    std::tie(T, E) = visits.maps(RobotState{}.camera(), camera);
+    EXPECT_FLOAT_EQ(E.at<float>(3, 2), 128.0f / 256.0f);
+    for (int k = 0; k < 128; ++k) visits.visit(direction_at(RobotState{}, {600, 450}));
+    std::tie(T, E) = visits.maps(RobotState{}.camera(), camera);
+    EXPECT_EQ(T.at<float>(3, 2), 1.0f);
+    EXPECT_EQ(E.at<float>(3, 2), 1.0f);
+    EXPECT_EQ(T.at<float>(15, 15), 0.0f);
+
+    robot = RobotState{};
+    robot.pan = std::numbers::pi;  // the visits are behind the camera now
+    std::tie(T, E) = visits.maps(robot.camera(), camera);
+    EXPECT_EQ(cv::countNonZero(T == 0), 0);
+
+    EXPECT_THROW(VisitedDirections(16, 0), Error);
+    EXPECT_THROW(VisitedDirections(0, 10), Error);
+}
+
+struct Fixated {
+    long frame;
+    glm::dvec3 direction;
+    std::string what;
+};
+
+// The fixations of a run, and checks on every frame of it.
+std::vector<Fixated> run_demo(const FoveaDemoConfig& config, const std::function<void(const FoveaDemo&)>& check = {}) {
+    FoveaDemo demo(config);
+    std::vector<Fixated> fixations;
+    while (demo.step()) {
+        if (check) check(demo);
+        if (demo.record().fixation) fixations.push_back({demo.record().frame, demo.record().fixated_direction, demo.record().fixated});
+    }
+    return fixations;
+}
+
+TEST(FoveaDemo, TheHeadBringsEachRegionToTheFoveaCentreAndStaysStillThereTwoFrames) {
+    std::optional<glm::dvec3> last;
+    long still_since = 0;
+    int centred = 0;
+    const std::vector<Fixated> fixations = run_demo({.max_frames = 120}, [&](const FoveaDemo& demo) {
+        const FoveaDemoRecord& r = demo.record();
+        still_since = r.head_still ? still_since : r.frame;
+        EXPECT_EQ(r.fovea_centre, cv::Point2f(319.5f, 239.5f)) << "frame " << r.frame;
+        if (r.fixation) {
+            EXPECT_GE(r.frame - still_since, 1) << "a region is chosen on the second frame with the head still";
+            // Where the last region lies now that the head has turned to it, unless a limit stopped it.
+            if (last && std::abs(r.tilt) < 0.49 && std::abs(r.pan) < 1.59) {
+                RobotState at_frame = demo.robot();  // which has begun the next turn since
+                at_frame.pan = r.pan, at_frame.tilt = r.tilt;
+                cv::Point2d pixel;
+                ASSERT_TRUE(project(at_frame.camera(), camera, at_frame.camera().centre + *last, pixel));
+                EXPECT_LT(cv::norm(pixel - cv::Point2d(camera.cx, camera.cy)), 1.0) << "frame " << r.frame;
+                ++centred;
+            }
+            last = r.fixated_direction;
+        }
+    });
+    EXPECT_GE(fixations.size(), 20u);
+    EXPECT_GE(centred, 10);
+}
+
+TEST(FoveaDemo, MotionComesOnlyFromFramesOfOneViewAndDisparityFromTheSecondCamera) {
+    int moving = 0, with_motion = 0, with_disparity = 0;
+    run_demo({.max_frames = 80}, [&](const FoveaDemo& demo) {
+        double motion = 0, disparity = 0;
+        cv::minMaxLoc(demo.maps().M, nullptr, &motion);
+        cv::minMaxLoc(demo.maps().D, nullptr, &disparity);
+        if (!demo.record().head_still) {
+            ++moving;
+            EXPECT_EQ(motion, 0.0) << "frame " << demo.record().frame << ": the head turned since the frame before";
+        }
+        with_motion += motion > 0;
+        with_disparity += disparity > 0;
+    });
+    EXPECT_GE(moving, 10);
+    EXPECT_GE(with_motion, 5) << "the walking person, seen from a still head";
+    EXPECT_EQ(with_disparity, 80) << "the right camera sees the room 0.12 m to the right";
+}
+
+// Monitor (the paper's Sec. 6: "a region is never visited twice in a row"; with T and E in world
+// directions, not within the memory at all): every fixation lies at least half a region's
+// diagonal (25 pixels at the image centre, 2.7 degrees) from every earlier one.
+TEST(FoveaDemo, MonitorNeverFixatesADirectionItVisitedBefore) {
+    const double apart = std::atan(25.0 / camera.fx);
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const std::vector<Fixated> fixations = run_demo({.behaviour = Profile::monitor, .seed = seed, .max_frames = 200});
+        ASSERT_GE(fixations.size(), 50u) << "seed " << seed;
+        for (std::size_t i = 1; i < fixations.size(); ++i)
+            for (std::size_t j = 0; j < i; ++j)
+                EXPECT_GT(std::acos(std::min(1.0, glm::dot(fixations[i].direction, fixations[j].direction))), 0.99 * apart)
+                    << "seed " << seed << ": frame " << fixations[i].frame << " fixates where frame " << fixations[j].frame << " did";
+    }
+}
+
+TEST(FoveaDemo, TheSameSeedGivesTheSameRunAndABadConfigurationIsRefused) {
+    const auto a = run_demo({.seed = 4, .max_frames = 40}), b = run_demo({.seed = 4, .max_frames = 40});
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].direction, b[i].direction) << i;
+    EXPECT_THROW(FoveaDemo({.max_frames = 0}), Error);
+    EXPECT_THROW(FoveaDemo({.baseline = 0}), Error);
+    EXPECT_THROW(FoveaDemo({.still_frames = 0}), Error);
+    EXPECT_THROW(FoveaDemo({.behaviour = Profile::search, .target_sign = 7}), Error);
+}
+
+// The loop on the Vulkan backend makes the CPU's choices: its maps are conformant, and the
+// regions' winners are not ties.
+class VulkanFoveaDemo : public test::VulkanTest {};
+
+TEST_F(VulkanFoveaDemo, FixatesWhereTheCpuRunFixates) {
+    const auto cpu = run_demo({.max_frames = 40}), gpu = run_demo({.max_frames = 40, .backend = Backend::vulkan});
+    ASSERT_GE(cpu.size(), 8u);
+    ASSERT_EQ(gpu.size(), cpu.size());
+    for (std::size_t i = 0; i < cpu.size(); ++i) {
+        EXPECT_EQ(gpu[i].frame, cpu[i].frame) << i;
+        EXPECT_LT(glm::length(gpu[i].direction - cpu[i].direction), 1e-9) << "fixation " << i;
+    }
+}
+
+class FoveaDemoProgram : public test::ProgramFixture {};
+
+TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {
+    const test::ProgramResult result = run("demo --model goncalves --behaviour monitor --frames 30 --quiet --out " + test::quoted(out()));
+    ASSERT_EQ(result.status, 0) << result.err;
+    const std::vector<test::json> lines = test::json_lines(test::read_text(out() / "timeline.jsonl"));
+    ASSERT_EQ(lines.size(), 30u);
+    std::map<std::string, long> fixated;
+    long fixations = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const test::json& line = lines[i];
+        EXPECT_EQ(line["frame"], static_cast<long>(i));
+        EXPECT_EQ(line["behaviour"], "monitor");
+        EXPECT_EQ(line["weights"]["E"], 3.0) << "the monitor profile";
+        if (line["fixation"].is_null()) continue;
+        ++fixations;
+        ++fixated[line["fixation"]["fixated"].get<std::string>()];
+        EXPECT_GE(line["fixation"]["level"].get<int>(), 0);
+    }
+    const test::json summary = test::json::parse(test::read_text(out() / "summary.json"));
+    EXPECT_EQ(summary["model"], "goncalves");
+    EXPECT_EQ(summary["frames"], 30);
+    EXPECT_EQ(summary["fixations"], fixations);
+    EXPECT_GE(fixations, 5);
+    for (const auto& [what, count] : fixated) EXPECT_EQ(summary["fixated"][what], count) << what;
+    EXPECT_TRUE(std::filesystem::exists(out() / "contact_sheet.png"));
+    const std::filesystem::path video = std::filesystem::exists(out() / "annotated.mp4") ? out() / "annotated.mp4" : out() / "annotated.avi";
+    cv::VideoCapture annotated(video.string());
+    int frames = 0;
+    for (cv::Mat frame; annotated.read(frame);) ++frames;
+    EXPECT_EQ(frames, 30);
+
+    const test::ProgramResult itti_option = run("demo --model goncalves --experiment 1 --out " + test::quoted(out()));
+    EXPECT_EQ(itti_option.status, test::failure_status);
+    EXPECT_NE(itti_option.err.find("--experiment"), std::string::npos) << itti_option.err;
+    const test::ProgramResult fovea_option = run("demo --behaviour search --out " + test::quoted(out()));
+    EXPECT_EQ(fovea_option.status, test::failure_status);
+    EXPECT_NE(fovea_option.err.find("--model goncalves"), std::string::npos) << fovea_option.err;
+}
+
+}  // namespace
+}  // namespace saccade
