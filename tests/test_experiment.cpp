@@ -12,6 +12,7 @@
 
 #include "app/report/frame_json.hpp"
 #include "program_fixture.hpp"
+#include "run_output_checks.hpp"
 #include "saccade/error.hpp"
 #include "sim/experiment.hpp"
 
@@ -177,12 +178,7 @@ TEST_F(DemoTest, WritesAVideoWithTheTimelinesFramesAndASummaryThatAgrees) {
     std::map<std::string, long> per_state;
     for (const auto& line : lines) ++per_state[line["state"].get<std::string>()];
     for (const auto& [state, count] : per_state) EXPECT_EQ(summary["frames_per_state"][state], count) << state;
-    const std::filesystem::path video = std::filesystem::exists(out() / "annotated.mp4") ? out() / "annotated.mp4" : out() / "annotated.avi";
-    cv::VideoCapture annotated(video.string());
-    ASSERT_TRUE(annotated.isOpened());
-    int frames = 0;
-    for (cv::Mat frame; annotated.read(frame);) ++frames;
-    EXPECT_EQ(frames, 40);
+    EXPECT_EQ(test::annotated_video_frames(out()), 40);
     const test::ProgramResult refused = run("demo --experiment 3 --out " + test::quoted(out()));
     EXPECT_EQ(refused.status, test::failure_status);
     EXPECT_NE(refused.err.find("--experiment"), std::string::npos) << refused.err;

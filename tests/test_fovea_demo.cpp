@@ -10,9 +10,10 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
-#include <opencv2/videoio.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "program_fixture.hpp"
+#include "run_output_checks.hpp"
 #include "vulkan_test_support.hpp"
 #include "saccade/error.hpp"
 #include "sim/fovea_demo.hpp"
@@ -194,12 +195,8 @@ TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {
     EXPECT_EQ(summary["fixations"], fixations);
     EXPECT_GE(fixations, 5);
     for (const auto& [what, count] : fixated) EXPECT_EQ(summary["fixated"][what], count) << what;
-    EXPECT_TRUE(std::filesystem::exists(out() / "contact_sheet.png"));
-    const std::filesystem::path video = std::filesystem::exists(out() / "annotated.mp4") ? out() / "annotated.mp4" : out() / "annotated.avi";
-    cv::VideoCapture annotated(video.string());
-    int frames = 0;
-    for (cv::Mat frame; annotated.read(frame);) ++frames;
-    EXPECT_EQ(frames, 30);
+    EXPECT_FALSE(cv::imread((out() / "contact_sheet.png").string()).empty());
+    EXPECT_EQ(test::annotated_video_frames(out()), 30);
 
     const test::ProgramResult itti_option = run("demo --model goncalves --experiment 1 --out " + test::quoted(out()));
     EXPECT_EQ(itti_option.status, test::failure_status);

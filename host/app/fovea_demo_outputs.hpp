@@ -36,13 +36,7 @@ public:
     // Runs `frames` (which adds the frames) and then finish(), also when `frames` throws.
     template <class Frames>
     void record(Frames frames) {
-        try {
-            frames();
-        } catch (...) {
-            finish();
-            throw;
-        }
-        finish();
+        run_then_finish(frames, [&] { finish(); });
     }
     const std::filesystem::path& video_path() const { return video_.path(); }
 

@@ -21,6 +21,19 @@ std::filesystem::path make_output_folder(const std::filesystem::path& folder);
 void write_picture(const std::filesystem::path& file, const cv::Mat& image);
 void write_json(const std::filesystem::path& file, const nlohmann::ordered_json& json);
 
+// Runs `frames` and then `finish`, also when `frames` throws: what was written is then complete
+// and readable, and the error goes on.
+template <class Frames, class Finish>
+void run_then_finish(Frames frames, Finish finish) {
+    try {
+        frames();
+    } catch (...) {
+        finish();
+        throw;
+    }
+    finish();
+}
+
 // FOLDER/NAME, one JSON object a line, each flushed: a run that is killed still leaves every
 // finished line.
 class JsonLines {

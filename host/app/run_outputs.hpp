@@ -26,13 +26,7 @@ public:
     // what was written is then complete and readable, and the error goes on.
     template <class Frames, class Reached>
     void record(Frames frames, Reached reached) {
-        try {
-            frames();
-        } catch (...) {
-            finish(reached());
-            throw;
-        }
-        finish(reached());
+        run_then_finish(frames, [&] { finish(reached()); });
     }
     const std::filesystem::path& video_path() const { return video_.path(); }
 
