@@ -39,6 +39,8 @@ add_library(saccade_run STATIC
   app/fixation_data.cpp
   app/frame_source.cpp
   app/output_files.cpp
+  app/fovea_run_outputs.cpp
+  app/fovea_run_session.cpp
   app/run_outputs.cpp
   app/run_session.cpp
   app/selftest_results.cpp
@@ -59,7 +61,6 @@ add_executable(saccade_cli
   app/main.cpp
   app/run_command.cpp
   app/demo_command.cpp
-  app/fovea_demo_outputs.cpp
   app/saliency_command.cpp
   app/eval_command.cpp
   app/devices_command.cpp

@@ -12,6 +12,7 @@
 
 #include "program_fixture.hpp"
 #include "program_video.hpp"
+#include "run_output_checks.hpp"
 #include "saccade/saccade.hpp"
 #include "test_data.hpp"
 
@@ -145,6 +146,35 @@ TEST_F(ProgramGoncalves, RefusesARightImageThatDoesNotFit) {
                    "--right names 2 files for 1 inputs");
     const ProgramResult itti = run("saliency " + quoted(fruits) + " --out " + quoted(out()) + " --right " + quoted(temp("right.png")));
     expect_failure(itti, "--right: a stereo pair's right image is for model goncalves");
+}
+
+// `saccade run` with model goncalves: the fovea follows its own fixations, with the outputs of
+// the Itti run; the task file is the Itti controller's and is refused here, required there.
+TEST_F(ProgramGoncalves, RunFollowsItsOwnFixationsWithTheOutputsOfARun) {
+    const fs::path video = temp("short.avi");
+    const cv::Size size = write_test_video(video, 12);
+    const ProgramResult result =
+        run("run --input " + quoted(video) + " --config " + quoted(temp("goncalves.yaml")) + " --out " + quoted(out()) + " --quiet");
+    ASSERT_EQ(result.status, 0) << result.err;
+    expect_complete_outputs(out(), 12);
+    const std::vector<json> lines = json_lines(read_text(out() / "timeline.jsonl"));
+    EXPECT_EQ(lines[0]["fovea"]["x"], size.width / 2.0) << "the first fovea at the image centre";
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        ASSERT_FALSE(lines[i]["fixation"].is_null()) << "a region of interest every frame";
+        EXPECT_EQ(lines[i]["behaviour"], "monitor") << "goncalves.profile's default";
+        EXPECT_GT(lines[i]["ms"]["fovea"].get<double>(), 0.0);
+        if (i == 0) continue;
+        EXPECT_EQ(lines[i]["fovea"]["x"], lines[i - 1]["fixation"]["x"]) << "frame " << i << ": the fovea follows the last fixation";
+        EXPECT_EQ(lines[i]["fovea"]["y"], lines[i - 1]["fixation"]["y"]) << "frame " << i;
+    }
+    const json summary = json::parse(read_text(out() / "summary.json"));
+    EXPECT_EQ(summary["model"], "goncalves");
+    EXPECT_EQ(summary["fixations"], 12);
+
+    expect_failure(run("run --input " + quoted(video) + " --config " + quoted(temp("goncalves.yaml")) + " --task " +
+                       quoted(fs::path(SACCADE_SOURCE_DIR) / "examples" / "tasks" / "vtest_people.yaml") + " --out " + quoted(out())),
+                   "model goncalves runs the fovea");
+    expect_failure(run("run --input " + quoted(video) + " --out " + quoted(out())), "--task is required for model itti");
 }
 
 }  // namespace

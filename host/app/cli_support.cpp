@@ -100,15 +100,6 @@ void NoticeLine::show(const std::string& notice) {
     if (!notice.empty()) spdlog::warn("{}", notice);
 }
 
-Config load_itti_config(const std::string& file, const std::string& command) {
-    if (file.empty()) return Config{};
-    const Config config = load_config(file);
-    if (config.model != Model::itti)
-        throw Error(file + ": model " + to_string(config.model) + ": `saccade " + command +
-                    "` works on the Itti model's maps (S, LS, conspicuity); model itti expected");
-    return config;
-}
-
 std::string one_line(std::string message) {
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
     std::ranges::replace(message, '\n', ' ');

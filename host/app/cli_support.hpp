@@ -43,10 +43,6 @@ cv::VideoCapture open_video(const std::string& path);
 // Throws saccade::Error ("camera N cannot be opened") when no backend opens it.
 cv::VideoCapture open_camera(int index);
 
-// --config FILE (the defaults without one) for a subcommand that works on the Itti model's maps;
-// a file that selects model goncalves is an error naming the file and the command.
-Config load_itti_config(const std::string& file, const std::string& command);
-
 // An integer option's lower bound, without CLI11's INT_MAX upper bound in the help.
 CLI::Validator at_least(int minimum);
 

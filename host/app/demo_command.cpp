@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "app/cli_support.hpp"
-#include "app/fovea_demo_outputs.hpp"
+#include "app/fovea_run_outputs.hpp"
 #include "app/run_outputs.hpp"
 #include "saccade/saccade.hpp"
 #include "sim/experiment.hpp"
@@ -30,19 +30,33 @@ struct DemoOptions {
     bool quiet = false;
 };
 
+// A frame of the simulated world's loop as the fovea's outputs take it: the head and what the
+// fixation met are the world's own.
+FoveaFrameRecord frame_record(const FoveaDemoRecord& r) {
+    FoveaFrameRecord record{.frame = r.frame, .behaviour = r.behaviour, .fovea_centre = r.fovea_centre, .weights = r.weights,
+                            .fixation = r.fixation};
+    record.extra["time"] = r.time;  // simulated seconds
+    record.extra["head"] = {{"pan", r.pan}, {"tilt", r.tilt}, {"still", r.head_still}};
+    if (r.fixation) record.fixated = r.fixated, record.direction = r.fixated_direction;
+    return record;
+}
+
 // The second paper's control loop: the fovea moves the head, the behaviour sets the weights.
 void run_fovea_demo(const DemoOptions& options) {
-    FoveaDemo demo({.behaviour = parse_profile(options.behaviour), .seed = options.seed, .max_frames = options.frames,
-                    .target_sign = options.sign, .backend = options.backend.parsed(),
-                    .pipeline_options = options.backend.pipeline_options()});
+    const FoveaDemoConfig config{.behaviour = parse_profile(options.behaviour), .seed = options.seed, .max_frames = options.frames,
+                                 .target_sign = options.sign, .backend = options.backend.parsed(),
+                                 .pipeline_options = options.backend.pipeline_options()};
+    FoveaDemo demo(config);
     NoticeLine notice;
     notice.show(demo.pipeline_notice());
-    FoveaDemoOutputs outputs(options.out, demo.fps(), FoveaDemoConfig{}.baseline);
+    FoveaRunOutputs outputs(options.out, demo.fps(),
+                            {{"model", "goncalves"}, {"behaviour", options.behaviour}, {"world_seed", options.seed},
+                             {"stereo_baseline_m", config.baseline}});
     ProgressLine progress(options.behaviour, options.frames, options.quiet);
     outputs.record([&] {
         while (demo.step()) {
             notice.show(demo.pipeline_notice());
-            outputs.add(demo.record(), demo.maps(), demo.frame());
+            outputs.add(frame_record(demo.record()), demo.maps().windows, demo.frame());
             progress.show(demo.record().frame + 1, demo.record().fixation ? demo.record().fixated : "");
         }
     });
@@ -83,7 +97,7 @@ void add_demo_command(CLI::App& app) {
         "two frames (the difference fovea M needs two frames of one view), and the next region is chosen; T and E are "
         "kept in world directions, and --behaviour's profile sets the weights (search: weighted by a model of sign "
         "--sign, from a view of it). Writes timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "
-        "summary.json, the annotated video (the fovea's windows drawn) and contact_sheet.png.");
+        "summary.json, timeline.png, the annotated video (the fovea's windows drawn) and contact_sheet.png.");
     command->add_option("--model", options->model, "itti (the main paper's experiments) or goncalves (the fovea)")
         ->check(CLI::IsMember({"itti", "goncalves"}))
         ->capture_default_str();

@@ -8,6 +8,7 @@
 
 #include "saccade/attention/attention_controller.hpp"
 #include "saccade/attention/world_marker.hpp"
+#include "app/fovea_run_session.hpp"
 #include "app/run_outputs.hpp"
 #include "saccade/saccade.hpp"
 #include "saccade/attention/task_file.hpp"
@@ -25,49 +26,34 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 // the view moved, comes from the task's world marker where it has one; else the view never moves.
 class Run {
 public:
-    Run(const RunOptions& options, FrameSource source)
+    Run(const RunOptions& options, FrameSource source, const Config& config)
         : options_(options),
           source_(std::move(source)),
           task_(load_task(options.task)),
           controller_(task_.host, make_task(task_, options.task),
-                      Pipeline(cli::load_itti_config(options.config_file, "run"),
-                               options.backend.parsed(), options.backend.pipeline_options())),
+                      Pipeline(config, options.backend.parsed(), options.backend.pipeline_options())),
           outputs_(options.out, task_.host.switching.uncertainty_threshold, 25.0) {
         if (task_.world_marker) world_marker_.emplace(*task_.world_marker, *task_.camera);
     }
 
     void go() {
         notice_.show(controller_.pipeline_notice());
-        outputs_.record(
-            [&] {
-                loop();
-                if (!stopped_early_) source_.check_complete();
-            },
-            [&] { return reached_; });
+        outputs_.record([&] { for_each_frame(options_, source_, [&](long i, const cv::Mat& frame, double decode_ms) { return step(i, frame, decode_ms); }); },
+                        [&] { return reached_; });
     }
 
 private:
-    void loop() {
-        const long total = options_.max_frames > 0 && (source_.declared_frames() <= 0 || options_.max_frames < source_.declared_frames())
-                               ? options_.max_frames : source_.declared_frames();
-        ProgressLine progress(std::filesystem::path(options_.input).filename().string(), total, options_.quiet);
-        cv::Mat frame;
-        for (long i = 0; options_.max_frames == 0 || i < options_.max_frames; ++i) {
-            auto t = std::chrono::steady_clock::now();
-            if (!source_.read(frame)) break;
-            const double decode_ms = milliseconds_since(t);
-            FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
-            locate_camera(frame, context);
-            const Decision decision = controller_.step(frame, context);
-            notice_.show(controller_.pipeline_notice());
-            FrameRecord record = to_record(decision, context, i, controller_);
-            record.ms = decision.ms;
-            record.ms["decode"] = decode_ms;
-            note_progress(decision, context);
-            outputs_.add(record, frame);
-            progress.show(i + 1, to_string(decision.state));
-        }
-        stopped_early_ = options_.max_frames > 0 && source_.frames_read() >= options_.max_frames;
+    std::string step(long i, const cv::Mat& frame, double decode_ms) {
+        FrameContext context{.operation_done = frames_operating_ >= task_.operation_frames};
+        locate_camera(frame, context);
+        const Decision decision = controller_.step(frame, context);
+        notice_.show(controller_.pipeline_notice());
+        FrameRecord record = to_record(decision, context, i, controller_);
+        record.ms = decision.ms;
+        record.ms["decode"] = decode_ms;
+        note_progress(decision, context);
+        outputs_.add(record, frame);
+        return to_string(decision.state);
     }
 
     // The camera's pose from the world marker, held while the marker is out of view (the camera is
@@ -100,11 +86,28 @@ private:
     std::optional<cv::Rect> still_box_;      // the world marker's box where the view last counted as moved
     std::vector<std::string> reached_;
     int frames_operating_ = 0;
-    bool stopped_early_ = false;
 };
 
 }  // namespace
 
-void run_controller(const RunOptions& options, FrameSource source) { Run(options, std::move(source)).go(); }
+void for_each_frame(const RunOptions& options, FrameSource& source, const FrameStep& step) {
+    const long total = options.max_frames > 0 && (source.declared_frames() <= 0 || options.max_frames < source.declared_frames())
+                           ? options.max_frames : source.declared_frames();
+    ProgressLine progress(std::filesystem::path(options.input).filename().string(), total, options.quiet);
+    cv::Mat frame;
+    for (long i = 0; options.max_frames == 0 || i < options.max_frames; ++i) {
+        const auto t = std::chrono::steady_clock::now();
+        if (!source.read(frame)) break;
+        progress.show(i + 1, step(i, frame, milliseconds_since(t)));
+    }
+    if (!(options.max_frames > 0 && source.frames_read() >= options.max_frames)) source.check_complete();
+}
+
+void run_controller(const RunOptions& options, FrameSource source) {
+    const Config config = options.config_file.empty() ? Config{} : load_config(options.config_file);
+    if (config.model == Model::goncalves) return run_fovea(options, std::move(source), config);
+    if (options.task.empty()) throw Error("run: --task is required for model itti (the attention controller's targets)");
+    Run(options, std::move(source), config).go();
+}
 
 }  // namespace saccade::cli
