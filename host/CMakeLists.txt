@@ -22,6 +22,7 @@ add_library(saccade_sim STATIC
   sim/fovea_demo.cpp
   sim/learning/sign_views.cpp
   sim/learning/weight_policy.cpp
+  sim/learning/finding_stats.cpp
 )
 target_include_directories(saccade_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(saccade_sim PUBLIC saccade_core saccade_attention glm::glm)
@@ -61,6 +62,7 @@ add_executable(saccade_cli
   app/main.cpp
   app/run_command.cpp
   app/demo_command.cpp
+  app/demo_learning.cpp
   app/saliency_command.cpp
   app/eval_command.cpp
   app/devices_command.cpp

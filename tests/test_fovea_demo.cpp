@@ -17,6 +17,7 @@
 #include "vulkan_test_support.hpp"
 #include "saccade/error.hpp"
 #include "sim/fovea_demo.hpp"
+#include "sim/learning/weight_policy.hpp"
 #include "sim/scene.hpp"
 
 namespace saccade {
@@ -204,6 +205,47 @@ TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {
     const test::ProgramResult fovea_option = run("demo --behaviour search --out " + test::quoted(out()));
     EXPECT_EQ(fovea_option.status, test::failure_status);
     EXPECT_NE(fovea_option.err.find("--model goncalves"), std::string::npos) << fovea_option.err;
+}
+
+// --learn trains the behaviour's policy in the world, saves it and runs with its weights, and the
+// summary compares them with uniform weights on held-out worlds; --policy runs a saved one again.
+TEST_F(FoveaDemoProgram, LearnsAPolicyRunsWithItAndComparesItWithUniformWeights) {
+    const std::string learn = "demo --model goncalves --behaviour search --learn 40 --held-out 2 --frames 6 --quiet --out ";
+    const test::ProgramResult learned = run(learn + test::quoted(out()));
+    ASSERT_EQ(learned.status, 0) << learned.err;
+    const WeightPolicy policy = WeightPolicy::load(out() / "policy.json");
+    const TaskWeights& weights = policy.weights(Profile::search, State::BU_s);
+    const test::json summary = test::json::parse(test::read_text(out() / "summary.json"));
+    const test::json& learning = summary["learning"];
+    EXPECT_EQ(learning["episodes"], 40);
+    EXPECT_EQ(learning["action"], policy.actions()[policy.best(Profile::search, State::BU_s)].name);
+    for (const char* which : {"learned", "uniform"}) {
+        const test::json& stats = learning["fixations_to_find"][which];
+        EXPECT_EQ(stats["seeds"], 2) << which;
+        EXPECT_EQ(stats["views_per_seed"], 10) << which;
+        EXPECT_GE(stats["mean"].get<double>(), 1.0) << which;
+        EXPECT_LE(stats["mean"].get<double>(), 7.0) << which << ": a sign not found counts as max_fixations + 1";
+        EXPECT_GE(stats["std"].get<double>(), 0.0) << which;
+    }
+    const auto expect_policy_weights = [&](const std::filesystem::path& out_folder) {
+        for (const test::json& line : test::json_lines(test::read_text(out_folder / "timeline.jsonl")))
+            for (const auto& [name, member] : task_weight_names) EXPECT_EQ(line["weights"][std::string(name)], weights.*member) << name;
+    };
+    expect_policy_weights(out());
+
+    const std::filesystem::path again = out().parent_path() / "again";
+    const test::ProgramResult loaded = run("demo --model goncalves --behaviour search --policy " + test::quoted(out() / "policy.json") +
+                                           " --held-out 2 --frames 4 --quiet --out " + test::quoted(again));
+    ASSERT_EQ(loaded.status, 0) << loaded.err;
+    expect_policy_weights(again);
+    const test::json again_summary = test::json::parse(test::read_text(again / "summary.json"));
+    EXPECT_EQ(again_summary["learning"]["fixations_to_find"], learning["fixations_to_find"]) << "the same policy, the same held-out worlds";
+
+    test::expect_failure(run("demo --learn 5 --out " + test::quoted(again)), "are for --model goncalves");
+    test::expect_failure(run("demo --model goncalves --learn 5 --policy " + test::quoted(out() / "policy.json") + " --out " + test::quoted(again)),
+                         "--learn excludes --policy");
+    test::expect_failure(run("demo --model goncalves --policy " + test::quoted(again / "none.json") + " --out " + test::quoted(again)),
+                         "no such weight policy file");
 }
 
 }  // namespace

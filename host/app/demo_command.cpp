@@ -3,11 +3,13 @@
 #include "app/demo_command.hpp"
 
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "app/cli_support.hpp"
+#include "app/demo_learning.hpp"
 #include "app/fovea_run_outputs.hpp"
 #include "app/run_outputs.hpp"
 #include "saccade/saccade.hpp"
@@ -22,6 +24,7 @@ struct DemoOptions {
     std::string model = "itti";
     std::string behaviour = "monitor";  // model goncalves
     int sign = 1;                       // model goncalves, behaviour search
+    LearningOptions learning;           // model goncalves
     int experiment = 2;
     std::string out = "saccade-out";
     BackendOptions backend;
@@ -43,15 +46,23 @@ FoveaFrameRecord frame_record(const FoveaDemoRecord& r) {
 
 // The second paper's control loop: the fovea moves the head, the behaviour sets the weights.
 void run_fovea_demo(const DemoOptions& options) {
-    const FoveaDemoConfig config{.behaviour = parse_profile(options.behaviour), .seed = options.seed, .max_frames = options.frames,
+    const Profile behaviour = parse_profile(options.behaviour);
+    nlohmann::ordered_json about{{"model", "goncalves"}, {"behaviour", options.behaviour}, {"world_seed", options.seed}};
+    std::optional<TaskWeights> weights;  // the profile's without a policy
+    if (options.learning.episodes > 0 || !options.learning.policy_file.empty()) {
+        const LearnedWeights learned = learned_weights(options.learning, behaviour, options.seed, options.out, options.backend.parsed(),
+                                                       options.backend.pipeline_options());
+        weights = learned.weights;
+        about["learning"] = learned.summary;
+    }
+    const FoveaDemoConfig config{.behaviour = behaviour, .weights = weights, .seed = options.seed, .max_frames = options.frames,
                                  .target_sign = options.sign, .backend = options.backend.parsed(),
                                  .pipeline_options = options.backend.pipeline_options()};
+    about["stereo_baseline_m"] = config.baseline;
     FoveaDemo demo(config);
     NoticeLine notice;
     notice.show(demo.pipeline_notice());
-    FoveaRunOutputs outputs(options.out, demo.fps(),
-                            {{"model", "goncalves"}, {"behaviour", options.behaviour}, {"world_seed", options.seed},
-                             {"stereo_baseline_m", config.baseline}});
+    FoveaRunOutputs outputs(options.out, demo.fps(), about);
     ProgressLine progress(options.behaviour, options.frames, options.quiet);
     outputs.record([&] {
         while (demo.step()) {
@@ -107,6 +118,20 @@ void add_demo_command(CLI::App& app) {
     command->add_option("--sign", options->sign, "model goncalves, --behaviour search: the sign (1, 2 or 3) whose model the search uses")
         ->check(CLI::IsMember({1, 2, 3}))
         ->capture_default_str();
+    command->add_option("--learn", options->learning.episodes,
+                        "model goncalves: learn the behaviour's weights by Q-learning on N views of the world first, save the "
+                        "policy to DIR/policy.json and run with it")
+        ->type_name("N")
+        ->check(at_least(1));
+    command->add_option("--policy", options->learning.policy_file, "model goncalves: run with the weights of a policy that --learn saved")
+        ->type_name("FILE")
+        ->excludes("--learn");
+    command->add_option("--held-out", options->learning.held_out,
+                        "with --learn or --policy: the worlds (seeds S+1 ... S+N, 10 views each) on which the summary compares the "
+                        "policy's fixations to find a sign with those of uniform weights")
+        ->type_name("N")
+        ->check(at_least(1))
+        ->capture_default_str();
     command->add_option("--experiment", options->experiment, "model itti: 1 or 2")->check(CLI::IsMember({1, 2}))->capture_default_str();
     command->add_option("--out", options->out, "the folder to write into (created if missing)")
         ->type_name("DIR")
@@ -122,8 +147,9 @@ void add_demo_command(CLI::App& app) {
         const bool goncalves = options->model == "goncalves";
         if (goncalves && command->count("--experiment"))
             throw CLI::ValidationError("--experiment", "is for model itti; model goncalves runs --behaviour");
-        if (!goncalves && (command->count("--behaviour") || command->count("--sign")))
-            throw CLI::ValidationError("--behaviour/--sign", "are for --model goncalves");
+        if (!goncalves && (command->count("--behaviour") || command->count("--sign") || command->count("--learn") ||
+                           command->count("--policy") || command->count("--held-out")))
+            throw CLI::ValidationError("--behaviour/--sign/--learn/--policy/--held-out", "are for --model goncalves");
         if (goncalves) run_fovea_demo(*options);
         else run_demo(*options);
     });

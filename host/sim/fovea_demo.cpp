@@ -41,8 +41,8 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       world_(WorldConfig{.seed = config.seed}),
       pipeline_(goncalves_config(config_.goncalves), config_.backend, config_.pipeline_options),
       visits_(config_.goncalves.size, config_.visit_memory),
-      weights_(config_.goncalves.profiles[config_.behaviour]) {
-    if (config_.behaviour == Profile::search) weights_ = search_weights_of_sign();
+      weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
+    if (config_.behaviour == Profile::search && !config_.weights) weights_ = search_weights_of_sign();
 }
 
 TaskWeights FoveaDemo::search_weights_of_sign() {

@@ -23,6 +23,8 @@ namespace saccade {
 
 struct FoveaDemoConfig {
     Profile behaviour = Profile::monitor;
+    // The weights of S instead of the behaviour's profile (a learned policy's); none: the profile.
+    std::optional<TaskWeights> weights;
     unsigned seed = 1;        // the world's
     int max_frames = 300;
     double fps = 10;          // simulated frames per second
