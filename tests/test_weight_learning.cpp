@@ -21,8 +21,6 @@ constexpr int training_views = QLearningConfig{}.episodes, test_views = 100, fir
 
 using test::goncalves_config;
 
-// A 320 × 240 camera with the default's 62° field: the views render four times as fast.
-PinholeCamera small_camera() { return {.fx = 262.5, .fy = 262.5, .cx = 159.5, .cy = 119.5, .size = {320, 240}}; }
 
 double mean_fixations(FoveaPipeline& pipeline, SignViews& views, int max_fixations,
                       const std::function<const TaskWeights&(int)>& choose) {
@@ -37,7 +35,7 @@ protected:
     static void SetUpTestSuite() {
         const auto start = std::chrono::steady_clock::now();
         FoveaPipeline pipeline(goncalves_config());
-        SignViews views(1, small_camera());
+        SignViews views(1, learning_camera());
         const QLearningConfig config{.episodes = training_views};
         policy_ = new WeightPolicy(learn_weights(pipeline, views, Profile::search, default_actions(GoncalvesConfig{}), config));
         std::cout << "trained on " << training_views << " views in "
@@ -51,7 +49,7 @@ WeightPolicy* WeightLearning::policy_ = nullptr;
 
 TEST_F(WeightLearning, LearnedWeightsFindTheSignsInFewerFixationsThanUniformWeights) {
     FoveaPipeline pipeline(goncalves_config());
-    SignViews views(1, small_camera());
+    SignViews views(1, learning_camera());
     const int max_fixations = QLearningConfig{}.max_fixations;
     const TaskWeights uniform{1, 1, 1, 1, 1, 1, 1, 1, 1};
     const double learned = mean_fixations(pipeline, views, max_fixations, [&](int f) -> const TaskWeights& {

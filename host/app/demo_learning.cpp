@@ -16,9 +16,6 @@ namespace saccade::cli {
 
 namespace {
 
-// The views render at 320 × 240 with the default's 62° field: four times as fast as 640 × 480.
-PinholeCamera learning_camera() { return {.fx = 262.5, .fy = 262.5, .cx = 159.5, .cy = 119.5, .size = {320, 240}}; }
-
 constexpr int views_per_seed = 10;
 
 nlohmann::ordered_json to_json(const FindingStats& stats) {

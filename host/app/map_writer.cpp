@@ -25,18 +25,18 @@ MapWriter::MapWriter(const fs::path& out, const MapOutputOptions& options) : out
     make_folder(out_);
 }
 
-void MapWriter::claim(const fs::path& input) {
+std::string MapWriter::claim(const fs::path& input) {
     const std::string stem = input.stem().string();
     const auto [at, added] = stems_.emplace(stem, input);
     if (!added && at->second != input)
         throw Error(fmt::format("its stem '{}' is that of {}, whose files it would overwrite (rename one)", stem,
                                 at->second.string()));
     output_path(out_, options_.flat ? stem + extension(options_.format) : stem);  // refuses a name that would leave the folder
+    return stem;
 }
 
 void MapWriter::begin(const fs::path& input) {
-    claim(input);
-    stem_ = input.stem().string();
+    stem_ = claim(input);
     if (options_.flat) return;
     folder_ = output_path(out_, stem_);
     make_folder(folder_);

@@ -32,8 +32,8 @@ public:
 
     // Counts an input among this run's: one whose stem another input of the run already has is
     // refused, since their files would overwrite each other, and so is a stem that would name a
-    // file outside the folder.
-    void claim(const std::filesystem::path& input);
+    // file outside the folder. Gives the input's stem.
+    std::string claim(const std::filesystem::path& input);
     // Starts the files of an input: claims it, and makes its folder (not with --flat) if missing.
     void begin(const std::filesystem::path& input);
     // The input's folder for files other than maps (heatmap.png); not with --flat.

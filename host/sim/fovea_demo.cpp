@@ -93,18 +93,18 @@ bool FoveaDemo::step() {
                .head_still = !head_moved_,
                .fovea_centre = maps_->centre,
                .weights = weights_};
-    if (still_ >= config_.still_frames) fixate(*maps_, left);
+    if (still_ >= config_.still_frames) fixate(*maps_, scene, left);
     head_moved_ = head_.step(robot_, 1.0 / config_.fps, config_.limits);
     ++frame_index_;
     return true;
 }
 
 // The region of interest, visited now; the head turns to bring it to the fovea centre.
-void FoveaDemo::fixate(const FoveaMaps& maps, const CameraPose& pose) {
+void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
     const FoveaFixation fixation = region_of_interest(maps);
     const glm::dvec3 direction = direction_through(pose, camera_, fixation.position);
     visits_.visit(direction);
-    const std::optional<std::size_t> panel = panel_at(world_.scene_at(record_.time), pose, camera_, fixation.position);
+    const std::optional<std::size_t> panel = panel_at(scene, pose, camera_, fixation.position);
     record_.fixation = fixation;
     record_.fixated = panel ? world_.panel_name(*panel) : "room";
     record_.fixated_direction = glm::normalize(direction);

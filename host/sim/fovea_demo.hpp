@@ -75,7 +75,7 @@ public:
     const std::string& pipeline_notice() const { return pipeline_.notice(); }
 
 private:
-    void fixate(const FoveaMaps& maps, const CameraPose& pose);
+    void fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose);
     // The search profile weighted by the target sign's model, from a view of it from the start.
     TaskWeights search_weights_of_sign();
 

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "saccade/error.hpp"
+#include "sim/scene.hpp"
 
 namespace saccade {
 
@@ -29,9 +30,9 @@ std::pair<cv::Mat, cv::Mat> VisitedDirections::maps(const CameraPose& pose, cons
     const double radius = 0.5 * std::hypot(cell_w, cell_h);
     std::vector<long> latest(static_cast<std::size_t>(size_) * size_, 0);
     for (const Visit& v : visits_) {
-        const glm::dvec3 c = pose.to_camera(pose.centre + v.direction);
-        if (c.z <= 0) continue;  // behind the camera
-        const double u = camera.fx * c.x / c.z + camera.cx, w = camera.fy * c.y / c.z + camera.cy;
+        cv::Point2d pixel;
+        if (!project(pose, camera, pose.centre + v.direction, pixel)) continue;  // behind the camera
+        const double u = pixel.x, w = pixel.y;
         for (int y = 0; y < size_; ++y)
             for (int x = 0; x < size_; ++x) {
                 // The distance from the visit's pixel to the region's rectangle (0 inside it).

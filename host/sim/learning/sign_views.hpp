@@ -20,6 +20,10 @@ struct SignView {
     std::vector<cv::Rect> signs;     // the visible signs' boxes, input pixels
 };
 
+// The camera the learning renders its views with: 320 × 240 with the default camera's 62° field,
+// four times as fast to render as 640 × 480.
+inline PinholeCamera learning_camera() { return {.fx = 262.5, .fy = 262.5, .cx = 159.5, .cy = 119.5, .size = {320, 240}}; }
+
 class SignViews {
 public:
     // Views of a SimulatedWorld of `seed`, rendered through `camera`.
