@@ -3,6 +3,7 @@
 # The library: configuration, the pass table with its CPU reference and Vulkan backends, winner-take-all.
 find_package(Vulkan REQUIRED)  # the headers only: the loader is opened at run time (src/vulkan/loader.cpp)
 find_package(glm REQUIRED)
+find_package(hwy REQUIRED)  # Highway: the CPU kernels in the widest SIMD the machine has, chosen at run time
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # Every shaders/*.comp becomes SPIR-V in a generated C header (array spirv_<name>) that
@@ -71,6 +72,9 @@ add_library(saccade_core STATIC
   model/derivative_kernels.cpp
   model/map_kernels.cpp
   cpu/channels.cpp
+  cpu/channels_row.cpp
+  cpu/local_maxima.cpp
+  cpu/gabor_separable.cpp
   cpu/pyr_down.cpp
   cpu/gabor.cpp
   cpu/interpolate.cpp
@@ -120,12 +124,15 @@ target_include_directories(saccade_core
   PUBLIC ${PROJECT_SOURCE_DIR}/include ${PROJECT_BINARY_DIR}/include
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/shaders ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(saccade_core saccade_shaders saccade_git_commit)
-target_link_libraries(saccade_core PUBLIC opencv_core opencv_imgproc PRIVATE saccade_yaml Vulkan::Headers glm::glm ${CMAKE_DL_LIBS})
+target_link_libraries(saccade_core PUBLIC opencv_core opencv_imgproc PRIVATE saccade_yaml Vulkan::Headers glm::glm hwy::hwy ${CMAKE_DL_LIBS})
 target_compile_features(saccade_core PUBLIC cxx_std_20)
 target_compile_options(saccade_core PRIVATE -Wall -Wextra -Wpedantic)
 # Vulkan's C structs are zero-initialised as `{VK_STRUCTURE_TYPE_…}` and filled field by field.
 file(GLOB vulkan_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*.cpp)
 set_source_files_properties(${vulkan_sources} PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+# The Highway kernels: no multiply–add contracted into an FMA on the targets that have one, so
+# that each target rounds as the others (and the scalar tail) do.
+set_source_files_properties(cpu/channels_row.cpp cpu/local_maxima.cpp cpu/gabor_separable.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The installed library. A source file is needed for a target; the code is all in saccade_core.
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/libsaccade.cpp CONTENT "// The code of libsaccade.so is saccade_core's (src/CMakeLists.txt).\n")

@@ -1,13 +1,14 @@
 # SPDX-FileCopyrightText: 2026 The saccade authors
 # SPDX-License-Identifier: Apache-2.0
 find_package(GTest REQUIRED)
+find_package(hwy REQUIRED)  # CpuSimd picks each SIMD target in turn
 include(GoogleTest)
 
 # Every tests/test_*.cpp is one suite file of the one test binary.
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(saccade_tests ${test_sources})
 target_include_directories(saccade_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(saccade_tests PRIVATE saccade_core saccade_attention saccade_sim saccade_run saccade_pass_runner GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
+target_link_libraries(saccade_tests PRIVATE saccade_core saccade_attention saccade_sim saccade_run saccade_pass_runner hwy::hwy GTest::gtest GTest::gtest_main opencv_imgcodecs opencv_videoio)
 target_compile_definitions(saccade_tests PRIVATE
   SACCADE_DATA_DIR="${SACCADE_DATA_DIR}"
   SACCADE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

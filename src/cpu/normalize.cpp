@@ -5,41 +5,13 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/core/hal/intrin.hpp>
 
+#include "cpu/local_maxima.hpp"
 #include "cpu/passes.hpp"
 
 namespace saccade::cpu {
 
 namespace {
-
-// min and max of a CV_32F map.
-void min_max(const cv::Mat& map, float& lo, float& hi) {
-    lo = std::numeric_limits<float>::infinity();
-    hi = -lo;
-#if CV_SIMD128
-    cv::v_float32x4 vlo = cv::v_setall_f32(lo), vhi = cv::v_setall_f32(hi);
-#endif
-    for (int y = 0; y < map.rows; ++y) {
-        const float* row = map.ptr<float>(y);
-        int x = 0;
-#if CV_SIMD128
-        for (; x + 4 <= map.cols; x += 4) {
-            const cv::v_float32x4 v = cv::v_load(row + x);
-            vlo = cv::v_min(vlo, v);
-            vhi = cv::v_max(vhi, v);
-        }
-#endif
-        for (; x < map.cols; ++x) {
-            lo = std::min(lo, row[x]);
-            hi = std::max(hi, row[x]);
-        }
-    }
-#if CV_SIMD128
-    lo = std::min(lo, cv::v_reduce_min(vlo));
-    hi = std::max(hi, cv::v_reduce_max(vhi));
-#endif
-}
 
 // A local maximum is at least as large as each of its 8 neighbours; outside the map there are
 // none. `padded` holds the map, before scaling, with a one-pixel frame of −∞, so that the border
@@ -49,49 +21,8 @@ void min_max(const cv::Mat& map, float& lo, float& hi) {
 // make two neighbours equal and so add a local maximum, which moved m̄ by several per cent
 // between backends that round the scale apart.
 float mean_of_other_local_maxima(const cv::Mat& padded, float lo, float scale, float threshold) {
-    const int rows = padded.rows - 2, cols = padded.cols - 2;
-    double sum = 0;
-    float largest = 0;
-    int count = 0;
-    for (int y = 1; y <= rows; ++y) {
-        const float* above = padded.ptr<float>(y - 1);
-        const float* row = padded.ptr<float>(y);
-        const float* below = padded.ptr<float>(y + 1);
-        auto add = [&](float v) {
-            const float scaled = (v - lo) * scale;
-            sum += scaled;
-            largest = std::max(largest, scaled);
-            ++count;
-        };
-        auto visit = [&](int x) {
-            const float v = row[x];
-            if ((v - lo) * scale < threshold) return;
-            if (v < row[x - 1] || v < row[x + 1] || v < above[x - 1] || v < above[x] || v < above[x + 1] ||
-                v < below[x - 1] || v < below[x] || v < below[x + 1])
-                return;
-            add(v);
-        };
-        int x = 1;
-#if CV_SIMD128
-        // Four pixels at a time, the same test: the scaled value at or above the threshold, and
-        // v ≥ the largest of its 3×3 neighbourhood (the same as not below any of the 8
-        // neighbours, the maps holding no NaN); the pixels that pass are added in order.
-        const cv::v_float32x4 vthreshold = cv::v_setall_f32(threshold), vlo = cv::v_setall_f32(lo),
-                              vscale = cv::v_setall_f32(scale);
-        auto max3 = [](const float* p) { return cv::v_max(cv::v_max(cv::v_load(p - 1), cv::v_load(p)), cv::v_load(p + 1)); };
-        for (; x + 4 <= cols + 1; x += 4) {
-            const cv::v_float32x4 v = cv::v_load(row + x);
-            const cv::v_float32x4 largest_around = cv::v_max(cv::v_max(max3(above + x), max3(row + x)), max3(below + x));
-            const cv::v_float32x4 fails = ((v - vlo) * vscale < vthreshold) | (v < largest_around);
-            // Bit k set: pixel x + k passes. Branch-free up to here: the maps have many pixels
-            // above the threshold, few local maxima.
-            for (int passing = ~cv::v_signmask(fails) & 0xf; passing != 0; passing &= passing - 1)
-                add(row[x + __builtin_ctz(static_cast<unsigned>(passing))]);
-        }
-#endif
-        for (; x <= cols; ++x) visit(x);
-    }
-    return count > 1 ? static_cast<float>((sum - largest) / (count - 1)) : 0.0f;
+    const LocalMaxima maxima = local_maxima(padded.ptr<float>(), padded.step1(), padded.rows - 2, padded.cols - 2, lo, scale, threshold);
+    return maxima.count > 1 ? static_cast<float>((maxima.sum - maxima.largest) / (maxima.count - 1)) : 0.0f;
 }
 
 // Per worker thread, kept from frame to frame: the padded map, grown to the largest map seen.
@@ -102,7 +33,7 @@ thread_local std::vector<float> padded_storage;
 Normalisation maxima_normalisation(const cv::Mat& src, const NormalizeConfig& config) {
     CV_Assert(src.type() == CV_32F);
     float lo_f = 0, hi_f = 0;
-    min_max(src, lo_f, hi_f);
+    min_max(src.ptr<float>(), src.step1(), src.rows, src.cols, lo_f, hi_f);
     const double lo = lo_f, hi = hi_f;
     if (!(hi > lo) || hi - lo < config.flat_range) return {};
     const int rows = src.rows, cols = src.cols;
