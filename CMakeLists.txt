@@ -11,7 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 # OFF: the library alone, with only what it needs (OpenCV core and imgproc, yaml-cpp, the Vulkan
-# headers, glm, glslang): no host library, program, tests, benchmarks or fuzz targets.
+# headers, glm, Highway, glslang): no host library, program, tests, benchmarks or fuzz targets.
 option(SACCADE_BUILD_PROGRAM "Build the host library and the saccade program, and with them the tests and benchmarks" ON)
 option(SACCADE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SACCADE_BUILD_BENCH "Build the Google Benchmark binaries" ON)

@@ -25,6 +25,14 @@ cv::Mat test_frame() {
     return frame;
 }
 
+// Highway dispatches to `target` alone while this lives.
+struct TargetForTest {
+    explicit TargetForTest(std::int64_t target) { hwy::SetSupportedTargetsForTest(target); }
+    ~TargetForTest() { hwy::SetSupportedTargetsForTest(0); }
+    TargetForTest(const TargetForTest&) = delete;
+    TargetForTest& operator=(const TargetForTest&) = delete;
+};
+
 std::vector<cv::Mat> maps_on_cpu(const cv::Mat& frame) {
     Pipeline pipeline(Config{}, Backend::cpu, PipelineOptions{.keep_features = true});
     pipeline.process(frame);
@@ -41,9 +49,9 @@ TEST(CpuSimd, EveryTargetGivesTheSameMapsBitForBit) {
     const std::vector<std::int64_t> targets = hwy::SupportedAndGeneratedTargets();
     if (targets.size() < 2) GTEST_SKIP() << "one SIMD target on this machine: " << hwy::TargetName(targets.front());
     for (const std::int64_t target : targets) {
-        hwy::SetSupportedTargetsForTest(target);
+        const TargetForTest only(target);
+        ASSERT_EQ(hwy::SupportedTargets(), target);
         const std::vector<cv::Mat> maps = maps_on_cpu(frame);
-        hwy::SetSupportedTargetsForTest(0);
         ASSERT_EQ(maps.size(), best.size());
         for (std::size_t k = 0; k < maps.size(); ++k) {
             ASSERT_EQ(maps[k].size(), best[k].size());

@@ -7,6 +7,8 @@
 #define HWY_TARGET_INCLUDE "cpu/channels_row.cpp"
 #include <hwy/foreach_target.h>  // IWYU pragma: keep
 
+#include <algorithm>
+
 #include <hwy/highway.h>
 
 #include "cpu/channels_row.hpp"
@@ -54,6 +56,22 @@ void ChannelsRow(const std::uint8_t* HWY_RESTRICT bgr, float* HWY_RESTRICT irgby
     for (; x < cols; ++x) opponency(one, bgr + 3 * x, irgby + 3 * x, threshold);
 }
 
+int MaxSumOfRow(const std::uint8_t* HWY_RESTRICT bgr, int cols) {
+    const hn::ScalableTag<std::uint16_t> d16;
+    const hn::Rebind<std::uint8_t, decltype(d16)> d8;
+    const int lanes = static_cast<int>(hn::Lanes(d16));
+    auto best = hn::Zero(d16);
+    int x = 0;
+    for (; x + lanes <= cols; x += lanes) {
+        hn::Vec<decltype(d8)> b, g, r;
+        hn::LoadInterleaved3(d8, bgr + 3 * x, b, g, r);
+        best = hn::Max(best, hn::PromoteTo(d16, b) + hn::PromoteTo(d16, g) + hn::PromoteTo(d16, r));  // ≤ 765: no overflow
+    }
+    int tail = 0;
+    for (; x < cols; ++x) tail = std::max(tail, bgr[3 * x] + bgr[3 * x + 1] + bgr[3 * x + 2]);
+    return std::max(tail, static_cast<int>(hn::GetLane(hn::MaxOfLanes(d16, best))));
+}
+
 }  // namespace saccade::cpu::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
 
@@ -61,10 +79,13 @@ HWY_AFTER_NAMESPACE();
 namespace saccade::cpu {
 
 HWY_EXPORT(ChannelsRow);
+HWY_EXPORT(MaxSumOfRow);
 
 void channels_row(const std::uint8_t* bgr, float* irgby, int cols, float threshold) {
     HWY_DYNAMIC_DISPATCH(ChannelsRow)(bgr, irgby, cols, threshold);
 }
+
+int max_sum_of_row(const std::uint8_t* bgr, int cols) { return HWY_DYNAMIC_DISPATCH(MaxSumOfRow)(bgr, cols); }
 
 }  // namespace saccade::cpu
 #endif

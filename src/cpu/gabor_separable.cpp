@@ -73,15 +73,11 @@ HWY_INLINE void column_filter(D df, const std::array<const float*, 2 * R + 1>& a
     hn::StoreU(im, df, odd + x);
 }
 
-// Per worker thread, kept from frame to frame (grown to the largest level seen): the three
-// row-filtered planes and one padded row.
-thread_local std::vector<float> storage;
-
 // Correlation with reflect-101 borders, as cv::filter2D with the 2-D kernels does: the rows
 // through the row filter into three planes, then the columns.
 template <int R, bool RowSin = true, bool ColSin = true>
 void separable(const cv::Mat& intensity, const model::GaborKernels::Separable& s, const std::vector<float>& envelope,
-                     cv::Mat& even, cv::Mat& odd) {
+               cv::Mat& even, cv::Mat& odd, std::vector<float>& storage) {
     Taps<R> t;
     for (int j = 0; j <= R; ++j) {
         t.row_cos[j] = s.row_cos[j];
@@ -132,26 +128,26 @@ void separable(const cv::Mat& intensity, const model::GaborKernels::Separable& s
 }
 
 bool GaborSeparable(const cv::Mat& intensity, const model::GaborKernels::Separable& s, const std::vector<float>& envelope,
-                    int radius, cv::Mat& even, cv::Mat& odd) {
+                    int radius, cv::Mat& even, cv::Mat& odd, std::vector<float>& storage) {
     const auto nonzero = [](const std::vector<float>& taps) {
         return std::any_of(taps.begin(), taps.end(), [](float v) { return v != 0.0f; });
     };
     switch (radius) {
-        case 1: separable<1>(intensity, s, envelope, even, odd); return true;
-        case 2: separable<2>(intensity, s, envelope, even, odd); return true;
-        case 3: separable<3>(intensity, s, envelope, even, odd); return true;
+        case 1: separable<1>(intensity, s, envelope, even, odd, storage); return true;
+        case 2: separable<2>(intensity, s, envelope, even, odd, storage); return true;
+        case 3: separable<3>(intensity, s, envelope, even, odd, storage); return true;
         case 4: {
             // The default 9×9; at 0° and 90° it has sine taps along one axis only.
             const bool row_sin = nonzero(s.row_sin), col_sin = nonzero(s.col_sin);
-            if (row_sin && col_sin) separable<4, true, true>(intensity, s, envelope, even, odd);
-            else if (row_sin) separable<4, true, false>(intensity, s, envelope, even, odd);
-            else if (col_sin) separable<4, false, true>(intensity, s, envelope, even, odd);
-            else separable<4, false, false>(intensity, s, envelope, even, odd);
+            if (row_sin && col_sin) separable<4, true, true>(intensity, s, envelope, even, odd, storage);
+            else if (row_sin) separable<4, true, false>(intensity, s, envelope, even, odd, storage);
+            else if (col_sin) separable<4, false, true>(intensity, s, envelope, even, odd, storage);
+            else separable<4, false, false>(intensity, s, envelope, even, odd, storage);
             return true;
         }
-        case 5: separable<5>(intensity, s, envelope, even, odd); return true;
-        case 6: separable<6>(intensity, s, envelope, even, odd); return true;
-        case 7: separable<7>(intensity, s, envelope, even, odd); return true;
+        case 5: separable<5>(intensity, s, envelope, even, odd, storage); return true;
+        case 6: separable<6>(intensity, s, envelope, even, odd, storage); return true;
+        case 7: separable<7>(intensity, s, envelope, even, odd, storage); return true;
         default: return false;
     }
 }
@@ -165,8 +161,8 @@ namespace saccade::cpu {
 HWY_EXPORT(GaborSeparable);
 
 bool gabor_separable(const cv::Mat& intensity, const model::GaborKernels::Separable& s, const std::vector<float>& envelope,
-                     int radius, cv::Mat& even, cv::Mat& odd) {
-    return HWY_DYNAMIC_DISPATCH(GaborSeparable)(intensity, s, envelope, radius, even, odd);
+                     int radius, cv::Mat& even, cv::Mat& odd, std::vector<float>& storage) {
+    return HWY_DYNAMIC_DISPATCH(GaborSeparable)(intensity, s, envelope, radius, even, odd, storage);
 }
 
 }  // namespace saccade::cpu

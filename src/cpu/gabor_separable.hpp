@@ -12,8 +12,9 @@ namespace saccade::cpu {
 // The even and odd Gabor responses of a CV_32F intensity plane by the separable form of the
 // kernels (`s`, `envelope`, of radius R), correlation with reflect-101 borders, as cv::filter2D
 // with the 2-D kernels does; in the widest SIMD the CPU has (Highway's dynamic dispatch), the
-// same floats on each. False, and nothing made, for a radius other than 1 … 7.
+// same floats on each. `storage` holds the row-filtered planes (it grows as needed). False, and
+// nothing made, for a radius other than 1 … 7.
 bool gabor_separable(const cv::Mat& intensity, const model::GaborKernels::Separable& s, const std::vector<float>& envelope,
-                     int radius, cv::Mat& even, cv::Mat& odd);
+                     int radius, cv::Mat& even, cv::Mat& odd, std::vector<float>& storage);
 
 }  // namespace saccade::cpu

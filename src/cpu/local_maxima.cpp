@@ -51,7 +51,7 @@ HWY_INLINE std::uint64_t passing(D d, const float* above, const float* row, cons
     const auto v = hn::LoadU(d, row + x);
     const auto largest_around = hn::Max(hn::Max(max3(above + x), max3(row + x)), max3(below + x));
     const auto fails = hn::Or((v - hn::Set(d, lo)) * hn::Set(d, scale) < hn::Set(d, threshold), v < largest_around);
-    std::uint8_t bits[8] = {};
+    std::uint8_t bits[8] = {};  // StoreMaskBits writes up to 8 bytes
     hn::StoreMaskBits(d, hn::Not(fails), bits);
     std::uint64_t mask = 0;
     for (int k = 7; k >= 0; --k) mask = mask << 8 | bits[k];
@@ -60,7 +60,7 @@ HWY_INLINE std::uint64_t passing(D d, const float* above, const float* row, cons
 
 LocalMaxima FindLocalMaxima(const float* HWY_RESTRICT padded, std::size_t stride, int rows, int cols, float lo, float scale,
                             float threshold) {
-    const hn::ScalableTag<float> d;
+    const hn::CappedTag<float, 64> d;   // the passing pixels' bits fit a 64-bit word
     const hn::CappedTag<float, 1> one;  // the row's tail, a pixel at a time, by the same test
     const int lanes = static_cast<int>(hn::Lanes(d));
     LocalMaxima maxima;
