@@ -49,6 +49,21 @@ void expect_same_fixations(const cv::Mat& cpu_map, const cv::Mat& vulkan_map, cv
                                                     << (i + 1 < cpu.size() ? " next " + std::to_string(cpu[i + 1].value) : "");
 }
 
+// A process whose first Vulkan instance ran without the validation layer (so without its
+// debug-utils functions) can make one with it later: the messenger's functions were null.
+TEST(VulkanInstance, WithValidationAfterOneWithout) {
+    const char* before = std::getenv("SACCADE_VK_VALIDATION");
+    const std::string saved = before ? before : "";
+    unsetenv("SACCADE_VK_VALIDATION");
+    { const vulkan::Instance without; }
+    setenv("SACCADE_VK_VALIDATION", "1", 1);
+    const long messages = vulkan::validation_message_count();
+    { const vulkan::Instance with; }
+    EXPECT_EQ(vulkan::validation_message_count(), messages);
+    if (before) setenv("SACCADE_VK_VALIDATION", saved.c_str(), 1);
+    else unsetenv("SACCADE_VK_VALIDATION");
+}
+
 TEST_F(VulkanPipeline, SaliencyAndSurpriseMatchTheCpuBackend) {
     for (const std::string name : {"fruits.jpg", "smarties.png"})
         for (const cv::Size size : {cv::Size(640, 480), cv::Size(641, 479), cv::Size(333, 257)}) {
