@@ -75,6 +75,7 @@ add_library(saccade_core STATIC
   cpu/channels_row.cpp
   cpu/local_maxima.cpp
   cpu/gabor_separable.cpp
+  cpu/contrast_row.cpp
   cpu/pyr_down.cpp
   cpu/gabor.cpp
   cpu/interpolate.cpp
@@ -132,7 +133,7 @@ file(GLOB vulkan_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*.
 set_source_files_properties(${vulkan_sources} PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 # The Highway kernels: no multiply–add contracted into an FMA on the targets that have one, so
 # that each target rounds as the others (and the scalar tail) do.
-set_source_files_properties(cpu/channels_row.cpp cpu/local_maxima.cpp cpu/gabor_separable.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(cpu/channels_row.cpp cpu/local_maxima.cpp cpu/gabor_separable.cpp cpu/contrast_row.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # The installed library. A source file is needed for a target; the code is all in saccade_core.
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/libsaccade.cpp CONTENT "// The code of libsaccade.so is saccade_core's (src/CMakeLists.txt).\n")

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include <opencv2/imgproc.hpp>
 
+#include "cpu/contrast_row.hpp"
 #include "cpu/passes.hpp"
 #include "saccade/error.hpp"
 
@@ -15,15 +16,10 @@ void center_surround(const cv::Mat& center, const cv::Mat& surround, int levels_
 
 void contrast(const cv::Mat& difference, int channel, Contrast contrast, cv::Mat& feature) {
     const int channels = difference.channels();
+    CV_Assert(difference.depth() == CV_32F && (channels == 1 || channels == 3) && channel >= 0 && channel < channels);
     feature.create(difference.size(), CV_32F);
-    for (int y = 0; y < difference.rows; ++y) {
-        const float* d = difference.ptr<float>(y) + channel;
-        float* out = feature.ptr<float>(y);
-        for (int x = 0; x < difference.cols; ++x) {
-            const float v = d[x * channels];
-            out[x] = contrast == Contrast::absolute ? std::abs(v) : std::max(contrast == Contrast::on ? v : -v, 0.0f);
-        }
-    }
+    for (int y = 0; y < difference.rows; ++y)
+        contrast_row(difference.ptr<float>(y), channels, channel, contrast, feature.ptr<float>(y), difference.cols);
 }
 
 void to_map_level(const cv::Mat& map, int level, int map_level, const std::vector<cv::Size>& map_sizes, cv::Mat& out,
