@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include <hwy/highway.h>
 
@@ -43,13 +44,13 @@ void MinMax(const float* HWY_RESTRICT map, std::size_t stride, int rows, int col
 
 // The pixels x … x + Lanes(d) − 1 of a row that pass (scaled value at or above the threshold,
 // and v at or above the largest of its 3 × 3 neighbourhood: the same as not below any of the 8
-// neighbours, the maps holding no NaN), as bits, pixel x lowest.
+// neighbours, the maps holding no NaN), as bits, pixel x lowest. `column_max` holds the largest
+// of each padded column's three rows around the row.
 template <class D>
-HWY_INLINE std::uint64_t passing(D d, const float* above, const float* row, const float* below, int x, float lo, float scale,
-                                 float threshold) {
-    const auto max3 = [d](const float* p) { return hn::Max(hn::Max(hn::LoadU(d, p - 1), hn::LoadU(d, p)), hn::LoadU(d, p + 1)); };
+HWY_INLINE std::uint64_t passing(D d, const float* row, const float* column_max, int x, float lo, float scale, float threshold) {
     const auto v = hn::LoadU(d, row + x);
-    const auto largest_around = hn::Max(hn::Max(max3(above + x), max3(row + x)), max3(below + x));
+    const auto largest_around =
+        hn::Max(hn::Max(hn::LoadU(d, column_max + x - 1), hn::LoadU(d, column_max + x)), hn::LoadU(d, column_max + x + 1));
     const auto fails = hn::Or((v - hn::Set(d, lo)) * hn::Set(d, scale) < hn::Set(d, threshold), v < largest_around);
     std::uint8_t bits[8] = {};  // StoreMaskBits writes up to 8 bytes
     hn::StoreMaskBits(d, hn::Not(fails), bits);
@@ -58,16 +59,29 @@ HWY_INLINE std::uint64_t passing(D d, const float* above, const float* row, cons
     return mask & (hn::Lanes(d) >= 64 ? ~0ull : (1ull << hn::Lanes(d)) - 1);
 }
 
+// column_max[x] = the largest of above[x], row[x], below[x], for x in [0, width).
+template <class D>
+HWY_INLINE void max_of_three_rows(D d, const float* above, const float* row, const float* below, int x, float* column_max) {
+    hn::StoreU(hn::Max(hn::Max(hn::LoadU(d, above + x), hn::LoadU(d, row + x)), hn::LoadU(d, below + x)), d, column_max + x);
+}
+
 LocalMaxima FindLocalMaxima(const float* HWY_RESTRICT padded, std::size_t stride, int rows, int cols, float lo, float scale,
-                            float threshold) {
+                            float threshold, std::vector<float>& scratch) {
     const hn::CappedTag<float, 64> d;   // the passing pixels' bits fit a 64-bit word
-    const hn::CappedTag<float, 1> one;  // the row's tail, a pixel at a time, by the same test
+    const hn::CappedTag<float, 1> one;  // the row's tail, a pixel at a time, by the same operations
     const int lanes = static_cast<int>(hn::Lanes(d));
+    const int width = cols + 2;
+    if (scratch.size() < static_cast<std::size_t>(width)) scratch.resize(width);
+    float* const column_max = scratch.data();
     LocalMaxima maxima;
     for (int y = 1; y <= rows; ++y) {
         const float* above = padded + (y - 1) * stride;
         const float* row = padded + y * stride;
         const float* below = padded + (y + 1) * stride;
+        // The 3 × 3 maximum as the column maxima first, then their maximum along the row.
+        int x = 0;
+        for (; x + lanes <= width; x += lanes) max_of_three_rows(d, above, row, below, x, column_max);
+        for (; x < width; ++x) max_of_three_rows(one, above, row, below, x, column_max);
         // In order along the row: the sum is the same on every target. Branch-free up to the
         // bits: the maps have many pixels above the threshold, few local maxima.
         const auto add = [&](std::uint64_t bits, int x) {
@@ -78,9 +92,9 @@ LocalMaxima FindLocalMaxima(const float* HWY_RESTRICT padded, std::size_t stride
                 ++maxima.count;
             }
         };
-        int x = 1;
-        for (; x + lanes <= cols + 1; x += lanes) add(passing(d, above, row, below, x, lo, scale, threshold), x);
-        for (; x <= cols; ++x) add(passing(one, above, row, below, x, lo, scale, threshold), x);
+        x = 1;
+        for (; x + lanes <= cols + 1; x += lanes) add(passing(d, row, column_max, x, lo, scale, threshold), x);
+        for (; x <= cols; ++x) add(passing(one, row, column_max, x, lo, scale, threshold), x);
     }
     return maxima;
 }
@@ -98,8 +112,9 @@ void min_max(const float* map, std::size_t stride, int rows, int cols, float& lo
     HWY_DYNAMIC_DISPATCH(MinMax)(map, stride, rows, cols, lo, hi);
 }
 
-LocalMaxima local_maxima(const float* padded, std::size_t stride, int rows, int cols, float lo, float scale, float threshold) {
-    return HWY_DYNAMIC_DISPATCH(FindLocalMaxima)(padded, stride, rows, cols, lo, scale, threshold);
+LocalMaxima local_maxima(const float* padded, std::size_t stride, int rows, int cols, float lo, float scale, float threshold,
+                         std::vector<float>& scratch) {
+    return HWY_DYNAMIC_DISPATCH(FindLocalMaxima)(padded, stride, rows, cols, lo, scale, threshold, scratch);
 }
 
 }  // namespace saccade::cpu

@@ -4,6 +4,7 @@
 // The two scans of N(·) over a feature map (src/cpu/normalize.cpp), in the widest SIMD the CPU
 // has (Highway's dynamic dispatch): the same result on each.
 #include <cstddef>
+#include <vector>
 
 namespace saccade::cpu {
 
@@ -18,7 +19,9 @@ struct LocalMaxima {
 
 // The local maxima of the (rows + 2) × (cols + 2) map `padded` (the map in a one-pixel frame of
 // −∞, rows `stride` floats apart): the inside pixels at least as large as each of their 8
-// neighbours whose scaled value (v − lo)·scale is at or above `threshold`.
-LocalMaxima local_maxima(const float* padded, std::size_t stride, int rows, int cols, float lo, float scale, float threshold);
+// neighbours whose scaled value (v − lo)·scale is at or above `threshold`. `scratch` holds a row
+// of column maxima (it grows as needed).
+LocalMaxima local_maxima(const float* padded, std::size_t stride, int rows, int cols, float lo, float scale, float threshold,
+                         std::vector<float>& scratch);
 
 }  // namespace saccade::cpu

@@ -21,7 +21,9 @@ namespace {
 // make two neighbours equal and so add a local maximum, which moved m̄ by several per cent
 // between backends that round the scale apart.
 float mean_of_other_local_maxima(const cv::Mat& padded, float lo, float scale, float threshold) {
-    const LocalMaxima maxima = local_maxima(padded.ptr<float>(), padded.step1(), padded.rows - 2, padded.cols - 2, lo, scale, threshold);
+    thread_local std::vector<float> column_maxima;  // per worker thread, kept from frame to frame
+    const LocalMaxima maxima =
+        local_maxima(padded.ptr<float>(), padded.step1(), padded.rows - 2, padded.cols - 2, lo, scale, threshold, column_maxima);
     return maxima.count > 1 ? static_cast<float>((maxima.sum - maxima.largest) / (maxima.count - 1)) : 0.0f;
 }
 
