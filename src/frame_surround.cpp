@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "frame_surround.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -68,11 +69,17 @@ const cv::Mat& FrameSurround::make(const cv::Mat& bgr, int level) {
     const int P = surround_width(level), step = 1 << level;
     // The surround mirrors the frame's pixels up to P from its borders: it reads the small image's
     // blocks up to P / step + 1 from each border, and only those are made.
+    // Four bands that do not overlap, one job each: the top and bottom rows, then the left and
+    // right columns of the rows between.
     const int depth = std::min({P / step + 2, small_.cols, small_.rows});
-    const cv::Rect all(0, 0, small_.cols, small_.rows);
-    for (const cv::Rect band : {cv::Rect(0, 0, small_.cols, depth), cv::Rect(0, small_.rows - depth, small_.cols, depth),
-                                cv::Rect(0, 0, depth, small_.rows), cv::Rect(small_.cols - depth, 0, depth, small_.rows)})
-        block_means(bgr, step, band & all, small_, sums_);
+    const int bottom = std::max(depth, small_.rows - depth), right = std::max(depth, small_.cols - depth);
+    const std::array<cv::Rect, 4> bands{cv::Rect(0, 0, small_.cols, depth), cv::Rect(0, bottom, small_.cols, small_.rows - bottom),
+                                        cv::Rect(0, depth, depth, bottom - depth),
+                                        cv::Rect(right, depth, small_.cols - right, bottom - depth)};
+    cv::parallel_for_(cv::Range(0, static_cast<int>(bands.size())), [&](const cv::Range& jobs) {
+        for (int band = jobs.start; band < jobs.end; ++band)
+            if (!bands[band].empty()) block_means(bgr, step, bands[band], small_, sums_[band]);
+    });
     // Bilinear: the small image along x at the padded columns the surround reads (every column of
     // the bands' rows, the left and right strips' columns of the others), then along y at each
     // padded pixel of the surround.

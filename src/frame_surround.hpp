@@ -10,6 +10,7 @@
 // (as a plain mirror's are, which lets every level's border pixels vary half as much again as the
 // others and pull the fixations to the borders of a frame of noise).
 #include <algorithm>
+#include <array>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -48,7 +49,7 @@ private:
     cv::Mat across_;                 // small_ interpolated along x to every padded column
     cv::Mat padded_;
     std::vector<Tap> columns_, rows_;  // per padded column, per padded row
-    std::vector<int> sums_;          // block_means' column sums
+    std::array<std::vector<int>, 4> sums_;  // block_means' column sums, per band
 };
 
 }  // namespace saccade
