@@ -100,10 +100,6 @@ Hit nearest_hit(const Scene& scene, const glm::dvec3& from, const glm::dvec3& di
     return hit;
 }
 
-glm::dvec3 ray(const CameraPose& pose, const PinholeCamera& camera, double u, double v) {
-    return pose.to_world({(u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0}) - pose.centre;
-}
-
 }  // namespace
 
 Panel upright_panel(const glm::dvec3& centre, double yaw, double width, double height, cv::Mat texture) {
@@ -117,13 +113,13 @@ void render(const Scene& scene, const CameraPose& pose, const PinholeCamera& cam
     cv::parallel_for_(cv::Range(0, camera.size.height), [&](const cv::Range& rows) {
         for (int v = rows.start; v < rows.end; ++v) {
             auto* out = image.ptr<cv::Vec3b>(v);
-            for (int u = 0; u < camera.size.width; ++u) out[u] = nearest_hit(scene, pose.centre, ray(pose, camera, u, v)).colour;
+            for (int u = 0; u < camera.size.width; ++u) out[u] = nearest_hit(scene, pose.centre, direction_through(pose, camera, cv::Point2d(u, v))).colour;
         }
     });
 }
 
 std::optional<std::size_t> panel_at(const Scene& scene, const CameraPose& pose, const PinholeCamera& camera, cv::Point2d pixel) {
-    return nearest_hit(scene, pose.centre, ray(pose, camera, pixel.x, pixel.y)).panel;
+    return nearest_hit(scene, pose.centre, direction_through(pose, camera, pixel)).panel;
 }
 
 bool project(const CameraPose& pose, const PinholeCamera& camera, const glm::dvec3& world, cv::Point2d& pixel) {

@@ -13,6 +13,10 @@ namespace saccade::cpu {
 
 namespace {
 
+// Per worker thread, kept from frame to frame: the padded map, grown to the largest map seen, and
+// the local-maxima scan's row of column maxima.
+thread_local std::vector<float> padded_storage, column_maxima;
+
 // A local maximum is at least as large as each of its 8 neighbours; outside the map there are
 // none. `padded` holds the map, before scaling, with a one-pixel frame of −∞, so that the border
 // needs no special case. m̄: mean of the scaled values (x − lo)·scale of the local maxima whose
@@ -21,14 +25,10 @@ namespace {
 // make two neighbours equal and so add a local maximum, which moved m̄ by several per cent
 // between backends that round the scale apart.
 float mean_of_other_local_maxima(const cv::Mat& padded, float lo, float scale, float threshold) {
-    thread_local std::vector<float> column_maxima;  // per worker thread, kept from frame to frame
     const LocalMaxima maxima =
         local_maxima(padded.ptr<float>(), padded.step1(), padded.rows - 2, padded.cols - 2, lo, scale, threshold, column_maxima);
     return maxima.count > 1 ? static_cast<float>((maxima.sum - maxima.largest) / (maxima.count - 1)) : 0.0f;
 }
-
-// Per worker thread, kept from frame to frame: the padded map, grown to the largest map seen.
-thread_local std::vector<float> padded_storage;
 
 }  // namespace
 

@@ -31,16 +31,14 @@ void load_global_functions() {
 
 void load_instance_functions(VkInstance instance) {
     const std::lock_guard lock(load_mutex);
+#define SACCADE_VK_LOAD(name) vk.name = reinterpret_cast<PFN_##name>(get_instance_proc_addr(instance, #name));
     // The debug-utils functions exist only for an instance with the validation layer's extension:
     // where the process's first instance had none, a later one with it loads them.
     if (!vk.vkCreateDebugUtilsMessengerEXT) {
-        vk.vkCreateDebugUtilsMessengerEXT =
-            reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(get_instance_proc_addr(instance, "vkCreateDebugUtilsMessengerEXT"));
-        vk.vkDestroyDebugUtilsMessengerEXT =
-            reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(get_instance_proc_addr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+        SACCADE_VK_LOAD(vkCreateDebugUtilsMessengerEXT)
+        SACCADE_VK_LOAD(vkDestroyDebugUtilsMessengerEXT)
     }
     if (vk.vkCreateDevice) return;
-#define SACCADE_VK_LOAD(name) vk.name = reinterpret_cast<PFN_##name>(get_instance_proc_addr(instance, #name));
     SACCADE_VK_INSTANCE_FUNCTIONS(SACCADE_VK_LOAD)
     SACCADE_VK_DEVICE_FUNCTIONS(SACCADE_VK_LOAD)
 #undef SACCADE_VK_LOAD
