@@ -19,6 +19,7 @@ add_library(saccade_sim STATIC
   sim/motion.cpp
   sim/experiment.cpp
   sim/visited_directions.cpp
+  sim/environment_map.cpp
   sim/fovea_demo.cpp
   sim/learning/sign_views.cpp
   sim/learning/weight_policy.cpp

@@ -71,6 +71,63 @@ TEST(VisitedDirections, AVisitTurnsOffTheRegionsNearItWhereverTheHeadLooks) {
     EXPECT_THROW(VisitedDirections(0, 10), Error);
 }
 
+// Level-0 maps of a view whose feature salience is `features` everywhere, with no visits (T = E =
+// 0, so that S is the features alone) and no fovea terms.
+FoveaMaps view_of(float features) {
+    FoveaMaps maps;
+    maps.size = 16;
+    maps.windows = {cv::Rect(0, 0, camera.size.width, camera.size.height)};
+    maps.S = cv::Mat(16, 16, CV_32F, cv::Scalar(features));
+    for (cv::Mat* m : {&maps.E, &maps.T, &maps.P, &maps.H}) *m = cv::Mat::zeros(16, 16, CV_32F);
+    return maps;
+}
+
+RobotState looking(double pan, double tilt) {
+    RobotState robot;
+    robot.pan = pan, robot.tilt = tilt;
+    return robot;
+}
+
+TEST(EnvironmentMap, AnUnseenDirectionFirstThenARememberedRegionThatBeatsTheView) {
+    const TaskWeights monitor = Profiles{}.monitor;  // w_E = 3, w_T = 1
+    EnvironmentMap environment(camera, 16, 1.6, 0.5);
+    VisitedDirections visits(16, 256);
+    ASSERT_EQ(environment.cells(), 42 * 18) << "3.2 by 1 rad in cells of 40/525 by 30/525 rad";
+    FoveaMaps view = view_of(1.0f);
+    view.S.at<float>(8, 2) = 2.0f;  // one region stands out
+    environment.observe(view, monitor, looking(0, 0));
+    EXPECT_GT(environment.seen(), 100);
+    EXPECT_LT(environment.seen(), environment.cells() / 2);
+    // Unseen counts as the most salient seen, 2, with E = T = 1: 2 + 3 + 1 beats 2 in view; of the
+    // unseen cells the nearest: just beside the view, half the field of view (0.55 rad) away.
+    std::optional<EnvironmentLook> look = environment.better_out_of_view(view, monitor, looking(0, 0), visits);
+    ASSERT_TRUE(look);
+    EXPECT_TRUE(look->unseen);
+    EXPECT_FLOAT_EQ(look->saliency, 6.0f);
+    EXPECT_NEAR(std::max(std::abs(look->pan), std::abs(look->tilt) * 0.55 / 0.42), 0.55, 0.1);
+
+    // Every direction seen, the region that stood out is remembered once out of view: it beats a
+    // view of 1s (2 + 3 + 1 against 1), and the head is sent to centre it.
+    for (double pan = -1.6; pan <= 1.6; pan += 0.2)
+        for (double tilt = -0.5; tilt <= 0.5; tilt += 0.2) environment.observe(view_of(1.0f), monitor, looking(pan, tilt));
+    const glm::dvec3 standing_out = direction_through(looking(-1, 0).camera(), camera, {2.5 * 40, 8.5 * 30});
+    environment.observe(view, monitor, looking(-1, 0));
+    ASSERT_EQ(environment.seen(), environment.cells());
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits);
+    ASSERT_TRUE(look);
+    EXPECT_FALSE(look->unseen);
+    EXPECT_FLOAT_EQ(look->saliency, 6.0f);
+    EXPECT_LT(std::acos(glm::dot(looking(look->pan, look->tilt).camera().forward, glm::normalize(standing_out))), 0.05);
+    // Visited, it loses T and E: 2 + 0 + 0 loses to the 1s out of view that were never visited.
+    visits.visit(standing_out);
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits);
+    ASSERT_TRUE(look);
+    EXPECT_FLOAT_EQ(look->saliency, 5.0f);
+    // And nothing out of view beats a view whose best region is as good.
+    EXPECT_FALSE(environment.better_out_of_view(view_of(5.0f), monitor, looking(1, 0), visits));
+    EXPECT_THROW(EnvironmentMap(camera, 0, 1.6, 0.5), Error);
+}
+
 struct Fixated {
     long frame;
     glm::dvec3 direction;
@@ -83,35 +140,46 @@ std::vector<Fixated> run_demo(const FoveaDemoConfig& config, const std::function
     std::vector<Fixated> fixations;
     while (demo.step()) {
         if (check) check(demo);
-        if (demo.record().fixation) fixations.push_back({demo.record().frame, demo.record().fixated_direction, demo.record().fixated});
+        if (demo.record().attended()) fixations.push_back({demo.record().frame, demo.record().fixated_direction, demo.record().fixated});
     }
     return fixations;
+}
+
+// Where the head was sent in a frame: the attended region's direction, or the unseen one looked at.
+std::optional<glm::dvec3> target_of(const FoveaDemoRecord& r) {
+    if (r.attended()) return r.fixated_direction;
+    if (!r.look) return std::nullopt;
+    RobotState looking;
+    looking.pan = r.look->pan, looking.tilt = r.look->tilt;
+    return looking.camera().forward;
 }
 
 TEST(FoveaDemo, TheHeadBringsEachRegionToTheFoveaCentreAndStaysStillThereTwoFrames) {
     std::optional<glm::dvec3> last;
     long still_since = 0;
-    int centred = 0;
-    const std::vector<Fixated> fixations = run_demo({.max_frames = 120}, [&](const FoveaDemo& demo) {
+    int centred = 0, in_view = 0;
+    const std::vector<Fixated> fixations = run_demo({.max_frames = 240}, [&](const FoveaDemo& demo) {
         const FoveaDemoRecord& r = demo.record();
         still_since = r.head_still ? still_since : r.frame;
         EXPECT_EQ(r.fovea_centre, cv::Point2f(319.5f, 239.5f)) << "frame " << r.frame;
-        if (r.fixation) {
-            EXPECT_GE(r.frame - still_since, 1) << "a region is chosen on the second frame with the head still";
-            // Where the last region lies now that the head has turned to it, unless a limit stopped it.
-            if (last && std::abs(r.tilt) < 0.49 && std::abs(r.pan) < 1.59) {
-                RobotState at_frame = demo.robot();  // which has begun the next turn since
-                at_frame.pan = r.pan, at_frame.tilt = r.tilt;
-                cv::Point2d pixel;
-                ASSERT_TRUE(project(at_frame.camera(), camera, at_frame.camera().centre + *last, pixel));
-                EXPECT_LT(cv::norm(pixel - cv::Point2d(camera.cx, camera.cy)), 1.0) << "frame " << r.frame;
-                ++centred;
-            }
-            last = r.fixated_direction;
+        const std::optional<glm::dvec3> target = target_of(r);
+        if (!target) return;
+        EXPECT_GE(r.frame - still_since, 1) << "a region is chosen on the second frame with the head still";
+        // Where the last target lies now that the head has turned to it, unless a limit stopped it.
+        if (last && std::abs(r.tilt) < 0.49 && std::abs(r.pan) < 1.59) {
+            RobotState at_frame = demo.robot();  // which has begun the next turn since
+            at_frame.pan = r.pan, at_frame.tilt = r.tilt;
+            cv::Point2d pixel;
+            ASSERT_TRUE(project(at_frame.camera(), camera, at_frame.camera().centre + *last, pixel));
+            EXPECT_LT(cv::norm(pixel - cv::Point2d(camera.cx, camera.cy)), 1.0) << "frame " << r.frame;
+            ++centred;
         }
+        last = target;
+        in_view += r.fixation.has_value();
     });
     EXPECT_GE(fixations.size(), 20u);
-    EXPECT_GE(centred, 10);
+    EXPECT_GE(in_view, 5);
+    EXPECT_GE(centred, 20);
 }
 
 TEST(FoveaDemo, MotionComesOnlyFromFramesOfOneViewAndDisparityFromTheSecondCamera) {
@@ -132,14 +200,29 @@ TEST(FoveaDemo, MotionComesOnlyFromFramesOfOneViewAndDisparityFromTheSecondCamer
     EXPECT_EQ(with_disparity, 80) << "the right camera sees the room 0.12 m to the right";
 }
 
-// Monitor (the paper's Sec. 6: "a region is never visited twice in a row"; with T and E in world
-// directions, not within the memory at all): every fixation lies at least half a region's
-// diagonal (25 pixels at the image centre, 2.7 degrees) from every earlier one.
-TEST(FoveaDemo, MonitorNeverFixatesADirectionItVisitedBefore) {
+// Monitor (the paper's Sec. 6: the system "keeps visiting all regions of the environment" and
+// "a region is never visited twice in a row"; with T and E in world directions, not within the
+// memory at all). Whole scene: each quarter of the head's pan range and each half of its tilt
+// range (the directions the head can centre, from the base) holds a region it attended. Without
+// repeating itself: every region attended lies at least half a region's diagonal (25 pixels at
+// the image centre, 2.7 degrees) from every earlier one.
+TEST(FoveaDemo, MonitorVisitsTheWholeSceneWithoutRepeatingItself) {
+    const FoveaDemoConfig monitor{.behaviour = Profile::monitor, .max_frames = 300};
     const double apart = std::atan(25.0 / camera.fx);
     for (unsigned seed : {1u, 2u, 3u}) {
-        const std::vector<Fixated> fixations = run_demo({.behaviour = Profile::monitor, .seed = seed, .max_frames = 200});
-        ASSERT_GE(fixations.size(), 50u) << "seed " << seed;
+        FoveaDemoConfig config = monitor;
+        config.seed = seed;
+        const std::vector<Fixated> fixations = run_demo(config);
+        ASSERT_GE(fixations.size(), 30u) << "seed " << seed;
+        std::map<std::pair<int, int>, int> sectors;  // (pan quarter, tilt half)
+        for (const Fixated& f : fixations) {
+            const auto [pan, tilt] = head_angles_along(RobotState{}, f.direction);
+            const int quarter = std::clamp(static_cast<int>(std::floor((pan + monitor.pan_limit) / (monitor.pan_limit / 2))), 0, 3);
+            ++sectors[{quarter, tilt < 0 ? 0 : 1}];
+        }
+        for (int quarter = 0; quarter < 4; ++quarter)
+            for (int half = 0; half < 2; ++half)
+                EXPECT_GE((sectors[{quarter, half}]), 1) << "seed " << seed << ": pan quarter " << quarter << ", tilt half " << half;
         for (std::size_t i = 1; i < fixations.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
                 EXPECT_GT(std::acos(std::min(1.0, glm::dot(fixations[i].direction, fixations[j].direction))), 0.99 * apart)
@@ -162,29 +245,47 @@ TEST(FoveaDemo, TheSameSeedGivesTheSameRunAndABadConfigurationIsRefused) {
 class VulkanFoveaDemo : public test::VulkanTest {};
 
 TEST_F(VulkanFoveaDemo, FixatesWhereTheCpuRunFixates) {
-    const auto cpu = run_demo({.max_frames = 40}), gpu = run_demo({.max_frames = 40, .backend = Backend::vulkan});
-    ASSERT_GE(cpu.size(), 8u);
+    const auto targets = [](Backend backend) {  // every frame's: where the head was sent, if anywhere
+        std::vector<std::pair<long, glm::dvec3>> sent;
+        run_demo({.max_frames = 90, .backend = backend}, [&](const FoveaDemo& demo) {
+            if (const auto target = target_of(demo.record())) sent.emplace_back(demo.record().frame, *target);
+        });
+        return sent;
+    };
+    const auto cpu = targets(Backend::cpu), gpu = targets(Backend::vulkan);
+    ASSERT_GE(cpu.size(), 12u);
     ASSERT_EQ(gpu.size(), cpu.size());
     for (std::size_t i = 0; i < cpu.size(); ++i) {
-        EXPECT_EQ(gpu[i].frame, cpu[i].frame) << i;
-        EXPECT_LT(glm::length(gpu[i].direction - cpu[i].direction), 1e-9) << "fixation " << i;
+        EXPECT_EQ(gpu[i].first, cpu[i].first) << i;
+        EXPECT_LT(glm::length(gpu[i].second - cpu[i].second), 1e-9) << "target " << i;
     }
 }
 
 class FoveaDemoProgram : public test::ProgramFixture {};
 
 TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {
-    const test::ProgramResult result = run("demo --model goncalves --behaviour monitor --frames 30 --quiet --out " + test::quoted(out()));
+    const test::ProgramResult result = run("demo --model goncalves --behaviour monitor --frames 100 --quiet --out " + test::quoted(out()));
     ASSERT_EQ(result.status, 0) << result.err;
     const std::vector<test::json> lines = test::json_lines(test::read_text(out() / "timeline.jsonl"));
-    ASSERT_EQ(lines.size(), 30u);
+    ASSERT_EQ(lines.size(), 100u);
     std::map<std::string, long> fixated;
-    long fixations = 0;
+    long fixations = 0, out_of_view = 0, unseen = 0;
     for (std::size_t i = 0; i < lines.size(); ++i) {
         const test::json& line = lines[i];
         EXPECT_EQ(line["frame"], static_cast<long>(i));
         EXPECT_EQ(line["behaviour"], "monitor");
         EXPECT_EQ(line["weights"]["E"], 3.0) << "the monitor profile";
+        if (line.contains("look")) {
+            EXPECT_TRUE(line["fixation"].is_null()) << "frame " << i << ": a look out of view instead of a fixation";
+            if (line["look"]["unseen"].get<bool>()) {
+                ++unseen;
+                EXPECT_FALSE(line["look"].contains("fixated"));
+            } else {
+                ++out_of_view;
+                ++fixated[line["look"]["fixated"].get<std::string>()];
+            }
+            continue;
+        }
         if (line["fixation"].is_null()) continue;
         ++fixations;
         ++fixated[line["fixation"]["fixated"].get<std::string>()];
@@ -192,12 +293,15 @@ TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {
     }
     const test::json summary = test::json::parse(test::read_text(out() / "summary.json"));
     EXPECT_EQ(summary["model"], "goncalves");
-    EXPECT_EQ(summary["frames"], 30);
+    EXPECT_EQ(summary["frames"], 100);
     EXPECT_EQ(summary["fixations"], fixations);
-    EXPECT_GE(fixations, 5);
+    EXPECT_EQ(summary["visits_out_of_view"], out_of_view);
+    EXPECT_GE(fixations, 2);
+    EXPECT_GE(out_of_view, 2);
+    EXPECT_GE(unseen, 5) << "the head looks over its reach first";
     for (const auto& [what, count] : fixated) EXPECT_EQ(summary["fixated"][what], count) << what;
     EXPECT_FALSE(cv::imread((out() / "contact_sheet.png").string()).empty());
-    EXPECT_EQ(test::annotated_video_frames(out()), 30);
+    EXPECT_EQ(test::annotated_video_frames(out()), 100);
 
     const test::ProgramResult itti_option = run("demo --model goncalves --experiment 1 --out " + test::quoted(out()));
     EXPECT_EQ(itti_option.status, test::failure_status);

@@ -40,7 +40,13 @@ FoveaFrameRecord frame_record(const FoveaDemoRecord& r) {
                             .fixation = r.fixation};
     record.extra["time"] = r.time;  // simulated seconds
     record.extra["head"] = {{"pan", r.pan}, {"tilt", r.tilt}, {"still", r.head_still}};
-    if (r.fixation) record.fixated = r.fixated, record.direction = r.fixated_direction;
+    if (r.attended()) record.fixated = r.fixated, record.direction = r.fixated_direction;
+    record.out_of_view = r.look && !r.look->unseen;
+    if (r.look) {  // the environment map's choice out of view instead of a region in view
+        nlohmann::ordered_json look{{"pan", r.look->pan}, {"tilt", r.look->tilt}, {"unseen", r.look->unseen}, {"saliency", r.look->saliency}};
+        if (!r.look->unseen) look["fixated"] = r.fixated, look["direction"] = {r.fixated_direction.x, r.fixated_direction.y, r.fixated_direction.z};
+        record.extra["look"] = look;
+    }
     return record;
 }
 

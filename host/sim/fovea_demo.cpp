@@ -41,6 +41,7 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       world_(WorldConfig{.seed = config.seed}),
       pipeline_(goncalves_config(config_.goncalves), config_.backend, config_.pipeline_options),
       visits_(config_.goncalves.size, config_.visit_memory),
+      environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
     if (config_.behaviour == Profile::search && !config_.weights) weights_ = search_weights_of_sign();
 }
@@ -84,6 +85,7 @@ bool FoveaDemo::step() {
     inputs.weights = weights_;
     inputs.right = right_;
     maps_ = &pipeline_.process(frame_, inputs);
+    environment_.observe(*maps_, weights_, robot_);
 
     record_ = {.frame = frame_index_,
                .time = time,
@@ -99,19 +101,32 @@ bool FoveaDemo::step() {
     return true;
 }
 
-// The region of interest, visited now; the head turns to bring it to the fovea centre.
+// The region of interest in view, or the environment map's out of view where that beats it.
 void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
+    still_ = 0;
+    if (const std::optional<EnvironmentLook> look = environment_.better_out_of_view(maps, weights_, robot_, visits_)) {
+        record_.look = look;
+        RobotState looking = robot_;
+        looking.pan = look->pan, looking.tilt = look->tilt;
+        if (look->unseen)
+            head_.look_at(look->pan, look->tilt);
+        else
+            visit(looking.camera().forward, scene, looking.camera(), {camera_.cx, camera_.cy});
+        return;
+    }
     const FoveaFixation fixation = region_of_interest(maps);
-    const glm::dvec3 direction = direction_through(pose, camera_, fixation.position);
-    visits_.visit(direction);
-    const std::optional<std::size_t> panel = panel_at(scene, pose, camera_, fixation.position);
     record_.fixation = fixation;
+    visit(direction_through(pose, camera_, fixation.position), scene, pose, fixation.position);
+}
+
+void FoveaDemo::visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel) {
+    visits_.visit(direction);
+    const std::optional<std::size_t> panel = panel_at(scene, pose, camera_, pixel);
     record_.fixated = panel ? world_.panel_name(*panel) : "room";
     record_.fixated_direction = glm::normalize(direction);
     const auto [pan, tilt] = head_angles_along(robot_, direction);
     head_.look_at(std::clamp(std::remainder(pan, 2 * std::numbers::pi), -config_.pan_limit, config_.pan_limit),
                   std::clamp(tilt, -config_.tilt_limit, config_.tilt_limit));
-    still_ = 0;
 }
 
 }  // namespace saccade

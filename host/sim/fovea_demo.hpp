@@ -14,6 +14,7 @@
 
 #include "saccade/attention/fovea_attention.hpp"
 #include "saccade/fovea_pipeline.hpp"
+#include "sim/environment_map.hpp"
 #include "sim/motion.hpp"
 #include "sim/robot.hpp"
 #include "sim/visited_directions.hpp"
@@ -55,8 +56,12 @@ struct FoveaDemoRecord {
     bool head_still = true;           // the head did not move since the frame before
     cv::Point2f fovea_centre;         // input pixels
     TaskWeights weights;
-    std::optional<FoveaFixation> fixation;  // the region chosen in this frame, if one was
-    std::string fixated;              // what the fixation's ray meets: "sign N", "spot", "person" or "room"
+    std::optional<FoveaFixation> fixation;  // the region chosen in this frame in view, if one was
+    // Or the direction out of view that the attentional map of the environment chose instead: a
+    // region seen before is visited as a fixation is; a direction never seen is only looked at.
+    std::optional<EnvironmentLook> look;
+    bool attended() const { return fixation || (look && !look->unseen); }
+    std::string fixated;              // what the attended region's ray meets: "sign N", "spot", "person" or "room"
     glm::dvec3 fixated_direction{0};  // world, unit, from the camera
 };
 
@@ -76,6 +81,9 @@ public:
 
 private:
     void fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose);
+    // The region chosen visited along `direction` (world, from the camera), named by what the
+    // ray through `pixel` of `pose` meets; the head turns to centre it.
+    void visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel);
     // The search profile weighted by the target sign's model, from a view of it from the start.
     TaskWeights search_weights_of_sign();
 
@@ -84,6 +92,7 @@ private:
     PinholeCamera camera_;
     FoveaPipeline pipeline_;
     VisitedDirections visits_;
+    EnvironmentMap environment_;
     TaskWeights weights_;
     RobotState robot_;
     HeadControl head_;

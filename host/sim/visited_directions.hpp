@@ -31,8 +31,14 @@ public:
     // since the latest such visit) / memory; elsewhere T = E = 1. So every cell of a region not
     // visited lies at least that far from every visit.
     std::pair<cv::Mat, cv::Mat> maps(const CameraPose& pose, const PinholeCamera& camera) const;
+    // T and E of one direction (any length) by the same rule, in angle: visited when a visit of
+    // the memory lies less than `radius` radians from it.
+    std::pair<float, float> at(const glm::dvec3& direction, double radius) const;
 
 private:
+    // T and E of a region whose latest visit was fixation `latest` (0: none in the memory).
+    std::pair<float, float> visited(long latest) const;
+
     int size_, memory_;
     struct Visit {
         glm::dvec3 direction;  // unit
