@@ -230,6 +230,54 @@ TEST(FoveaDemo, MonitorVisitsTheWholeSceneWithoutRepeatingItself) {
     }
 }
 
+// Reach (Sec. 6: attention kept on the object "while moving an arm to reach and grasp" it): the
+// head starts on sign 1, which the hand touches (H = 1 on the regions its panel covers). At least
+// 90 % of the fixations land on the sign, and 90 % lie within 60 pixels of the fovea centre (the
+// sign's half diagonal in view is 67).
+TEST(FoveaDemo, ReachKeepsAttentionNearTheFoveaOnTheReachedObject) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+        int fixations = 0, on_sign = 0, near_centre = 0;
+        run_demo({.behaviour = Profile::reach, .seed = seed, .max_frames = 150, .reached_sign = 1}, [&](const FoveaDemo& demo) {
+            const FoveaDemoRecord& r = demo.record();
+            EXPECT_FALSE(r.look) << "reach attends to the view";
+            if (!r.fixation) return;
+            ++fixations;
+            on_sign += r.fixated == "sign 1";
+            near_centre += cv::norm(r.fixation->position - r.fovea_centre) < 60;
+        });
+        ASSERT_GE(fixations, 40) << "seed " << seed;
+        EXPECT_GE(on_sign, 0.9 * fixations) << "seed " << seed;
+        EXPECT_GE(near_centre, 0.9 * fixations) << "seed " << seed;
+    }
+}
+
+// Avoid (Sec. 6: the agent detects the obstacle that comes close, by disparity and motion): the
+// person walks up to the robot and stops 1.5 m in front of it. Of the regions attended while it
+// walks within 3 m of the camera, at least 90 % lie on it (the box of its panel, grown by 0.1 m),
+// and more than monitor's under the same approach.
+TEST(FoveaDemo, AvoidAttendsToWhatComesClose) {
+    const auto share_on_person = [](Profile behaviour, unsigned seed) {
+        int near = 0, on_person = 0;
+        run_demo({.behaviour = behaviour, .seed = seed, .max_frames = 110, .person_stops_at = 1.5}, [&](const FoveaDemo& demo) {
+            const FoveaDemoRecord& r = demo.record();
+            const glm::dvec3 person = demo.world().person_position(r.time), camera_centre = demo.robot().camera().centre;
+            const bool walking = glm::length(person - demo.world().person_position(r.time - 0.1)) > 0;
+            if (!r.attended() || !walking || std::hypot(person.x - camera_centre.x, person.y - camera_centre.y) > 3.0) return;
+            ++near;
+            // Where the ray meets the plane of the person's panel, which faces −X.
+            const glm::dvec3 d = r.fixated_direction, hit = camera_centre + (person.x - camera_centre.x) / d.x * d;
+            on_person += d.x > 0 && std::abs(hit.y - person.y) < 0.3 + 0.1 && std::abs(hit.z - person.z) < 0.85 + 0.1;
+        });
+        EXPECT_GE(near, 4) << to_string(behaviour) << ", seed " << seed;
+        return near > 0 ? static_cast<double>(on_person) / near : 0.0;
+    };
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const double avoid = share_on_person(Profile::avoid, seed), monitor = share_on_person(Profile::monitor, seed);
+        EXPECT_GE(avoid, 0.9) << "seed " << seed;
+        EXPECT_GT(avoid, monitor) << "seed " << seed;
+    }
+}
+
 TEST(FoveaDemo, TheSameSeedGivesTheSameRunAndABadConfigurationIsRefused) {
     const auto a = run_demo({.seed = 4, .max_frames = 40}), b = run_demo({.seed = 4, .max_frames = 40});
     ASSERT_EQ(a.size(), b.size());
@@ -238,6 +286,8 @@ TEST(FoveaDemo, TheSameSeedGivesTheSameRunAndABadConfigurationIsRefused) {
     EXPECT_THROW(FoveaDemo({.baseline = 0}), Error);
     EXPECT_THROW(FoveaDemo({.still_frames = 0}), Error);
     EXPECT_THROW(FoveaDemo({.behaviour = Profile::search, .target_sign = 7}), Error);
+    EXPECT_THROW(FoveaDemo({.behaviour = Profile::reach, .reached_sign = 0}), Error);
+    EXPECT_THROW(FoveaDemo({.person_stops_at = -1}), Error);
 }
 
 // The loop on the Vulkan backend makes the CPU's choices: its maps are conformant, and the

@@ -23,7 +23,7 @@ namespace {
 struct DemoOptions {
     std::string model = "itti";
     std::string behaviour = "monitor";  // model goncalves
-    int sign = 1;                       // model goncalves, behaviour search
+    int sign = 1;                       // model goncalves, behaviour search or reach
     LearningOptions learning;           // model goncalves
     int experiment = 2;
     std::string out = "saccade-out";
@@ -50,6 +50,9 @@ FoveaFrameRecord frame_record(const FoveaDemoRecord& r) {
     return record;
 }
 
+// avoid's obstacle: the person walks up to the robot and stops this far in front of it (metres).
+constexpr double avoided_at = 1.5;
+
 // The second paper's control loop: the fovea moves the head, the behaviour sets the weights.
 void run_fovea_demo(const DemoOptions& options) {
     const Profile behaviour = parse_profile(options.behaviour);
@@ -62,7 +65,8 @@ void run_fovea_demo(const DemoOptions& options) {
         about["learning"] = learned.summary;
     }
     const FoveaDemoConfig config{.behaviour = behaviour, .weights = weights, .seed = options.seed, .max_frames = options.frames,
-                                 .target_sign = options.sign, .backend = options.backend.parsed(),
+                                 .target_sign = options.sign, .reached_sign = options.sign,
+                                 .person_stops_at = behaviour == Profile::avoid ? avoided_at : 0, .backend = options.backend.parsed(),
                                  .pipeline_options = options.backend.pipeline_options()};
     about["stereo_baseline_m"] = config.baseline;
     FoveaDemo demo(config);
@@ -113,7 +117,9 @@ void add_demo_command(CLI::App& app) {
         "one's right) chooses a region of interest, the head turns to bring it to the fovea centre and stays still for "
         "two frames (the difference fovea M needs two frames of one view), and the next region is chosen; T and E are "
         "kept in world directions, and --behaviour's profile sets the weights (search: weighted by a model of sign "
-        "--sign, from a view of it). Writes timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "
+        "--sign, from a view of it). monitor and search keep an attentional map of the environment, so that a region "
+        "out of view competes with the view (the head looks over its reach first); reach starts on sign --sign, which "
+        "the hand touches (H); with avoid, the person walks up to the robot and stops 1.5 m in front of it. Writes timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "
         "summary.json, timeline.png, the annotated video (the fovea's windows drawn) and contact_sheet.png.");
     command->add_option("--model", options->model, "itti (the main paper's experiments) or goncalves (the fovea)")
         ->check(CLI::IsMember({"itti", "goncalves"}))
@@ -121,7 +127,8 @@ void add_demo_command(CLI::App& app) {
     command->add_option("--behaviour", options->behaviour, "model goncalves: monitor, search, reach or avoid")
         ->check(CLI::IsMember({"monitor", "search", "reach", "avoid"}))
         ->capture_default_str();
-    command->add_option("--sign", options->sign, "model goncalves, --behaviour search: the sign (1, 2 or 3) whose model the search uses")
+    command->add_option("--sign", options->sign,
+                        "model goncalves, --behaviour search: the sign (1, 2 or 3) whose model the search uses; reach: the sign reached")
         ->check(CLI::IsMember({1, 2, 3}))
         ->capture_default_str();
     command->add_option("--learn", options->learning.episodes,

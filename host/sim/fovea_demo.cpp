@@ -24,7 +24,18 @@ FoveaDemoConfig checked(FoveaDemoConfig config) {
     if (config.still_frames < 1) throw Error("the fovea demo needs still_frames >= 1");
     if (config.visit_memory < 0) throw Error("the fovea demo needs visit_memory >= 0 fixations (0: size²)");
     if (config.visit_memory == 0) config.visit_memory = config.goncalves.size * config.goncalves.size;
+    if (!(config.person_stops_at >= 0)) throw Error("the fovea demo needs person_stops_at >= 0 metres (0: the person walks across the room)");
     return config;
+}
+
+// The bounding box in the image of a panel's corners in front of the camera; empty for none.
+cv::Rect panel_box(const Panel& panel, const CameraPose& pose, const PinholeCamera& camera) {
+    std::vector<cv::Point2f> corners;
+    for (const glm::dvec3& corner : {panel.origin, panel.origin + panel.u, panel.origin + panel.v, panel.origin + panel.u + panel.v}) {
+        cv::Point2d pixel;
+        if (project(pose, camera, corner, pixel)) corners.emplace_back(pixel);
+    }
+    return corners.empty() ? cv::Rect() : cv::boundingRect(corners);
 }
 
 Config goncalves_config(const GoncalvesConfig& goncalves) {
@@ -44,27 +55,50 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
     if (config_.behaviour == Profile::search && !config_.weights) weights_ = search_weights_of_sign();
+    if (config_.behaviour == Profile::reach) {
+        const Sign& reached = sign(config_.reached_sign, "reached_sign");
+        std::tie(robot_.pan, robot_.tilt) = head_angles_along(robot_, reached.centre - robot_.camera().centre);
+    }
+    if (config_.person_stops_at > 0) {
+        const glm::dvec3 in_front = robot_.camera().centre + config_.person_stops_at * robot_.camera().forward;
+        world_.walk_person(world_.person_position(0), in_front, in_front, 0, 0);
+    }
+}
+
+const Sign& FoveaDemo::sign(int marker_id, const char* key) const {
+    const auto& signs = world_.signs();
+    const auto found = std::ranges::find(signs, marker_id, &Sign::marker_id);
+    if (found == signs.end()) throw Error(std::string("the fovea demo's ") + key + " " + std::to_string(marker_id) + " is not a sign of the world");
+    return *found;
 }
 
 TaskWeights FoveaDemo::search_weights_of_sign() {
-    const auto& signs = world_.signs();
-    const auto sign = std::ranges::find(signs, config_.target_sign, &Sign::marker_id);
-    if (sign == signs.end()) throw Error("the fovea demo's target_sign " + std::to_string(config_.target_sign) + " is not a sign of the world");
+    const Sign& target = sign(config_.target_sign, "target_sign");
     RobotState looking = robot_;
-    std::tie(looking.pan, looking.tilt) = head_angles_along(looking, sign->centre - looking.camera().centre);
+    std::tie(looking.pan, looking.tilt) = head_angles_along(looking, target.centre - looking.camera().centre);
     const CameraPose pose = looking.camera();
     const Scene& scene = world_.scene_at(0);
-    const Panel& panel = scene.panels[static_cast<std::size_t>(sign - signs.begin())];  // the signs' panels come first
-    std::vector<cv::Point2f> corners;
-    for (const glm::dvec3& corner : {panel.origin, panel.origin + panel.u, panel.origin + panel.v, panel.origin + panel.u + panel.v}) {
-        cv::Point2d pixel;
-        if (project(pose, camera_, corner, pixel)) corners.emplace_back(pixel);
-    }
+    const Panel& panel = scene.panels[static_cast<std::size_t>(&target - world_.signs().data())];  // the signs' panels come first
     cv::Mat view;
     render(scene, pose, camera_, view);
-    const FeatureModel model = feature_model(pipeline_.process(view, {.weights = weights_}), cv::boundingRect(corners));
+    const FeatureModel model = feature_model(pipeline_.process(view, {.weights = weights_}), panel_box(panel, pose, camera_));
     pipeline_.reset();
     return search_weights(weights_, model);
+}
+
+cv::Mat FoveaDemo::touched_regions(const Scene& scene, const CameraPose& pose) const {
+    const Sign& reached = sign(config_.reached_sign, "reached_sign");
+    const Panel& panel = scene.panels[static_cast<std::size_t>(&reached - world_.signs().data())];
+    const int size = config_.goncalves.size;
+    const cv::Rect box = panel_box(panel, pose, camera_);
+    cv::Mat H(size, size, CV_32F, cv::Scalar(0));
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const cv::Rect region(x * camera_.size.width / size, y * camera_.size.height / size, camera_.size.width / size,
+                                  camera_.size.height / size);
+            if ((region & box).area() > 0) H.at<float>(y, x) = 1;
+        }
+    return H;
 }
 
 bool FoveaDemo::step() {
@@ -81,9 +115,15 @@ bool FoveaDemo::step() {
 
     FoveaInputs inputs;
     inputs.centre = cv::Point2f(static_cast<float>(camera_.cx), static_cast<float>(camera_.cy));
-    std::tie(inputs.T, inputs.E) = visits_.maps(left, camera_);
+    // What a visit resets (Sec. 6 and Fig. 5): monitor's T and E are "var", reset by each visit;
+    // search's T discards a candidate once seen; reach and avoid leave both at 1.
+    if (config_.behaviour == Profile::monitor || config_.behaviour == Profile::search) {
+        std::tie(inputs.T, inputs.E) = visits_.maps(left, camera_);
+        if (config_.behaviour == Profile::search) inputs.E.release();
+    }
     inputs.weights = weights_;
     inputs.right = right_;
+    if (config_.behaviour == Profile::reach) inputs.H = touched_regions(scene, left);
     maps_ = &pipeline_.process(frame_, inputs);
     environment_.observe(*maps_, weights_, robot_);
 
@@ -104,7 +144,9 @@ bool FoveaDemo::step() {
 // The region of interest in view, or the environment map's out of view where that beats it.
 void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
     still_ = 0;
-    if (const std::optional<EnvironmentLook> look = environment_.better_out_of_view(maps, weights_, robot_, visits_)) {
+    const bool map_kept = config_.behaviour == Profile::monitor || config_.behaviour == Profile::search;
+    if (const std::optional<EnvironmentLook> look =
+            map_kept ? environment_.better_out_of_view(maps, weights_, robot_, visits_) : std::nullopt) {
         record_.look = look;
         RobotState looking = robot_;
         looking.pan = look->pan, looking.tilt = look->tilt;

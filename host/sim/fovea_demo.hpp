@@ -39,6 +39,14 @@ struct FoveaDemoConfig {
     // search: the sign (its marker id) whose view from the start gives the target's model
     // (feature_model, search_weights): the search looks for a sign.
     int target_sign = 1;
+    // reach: the sign (its marker id) that the arm reaches (Sec. 6: the search has found it, then
+    // the arm reaches it): the head starts centred on it, and the haptic map H is 1 on the
+    // regions of level 0 that its panel covers in view, where the hand touches it.
+    int reached_sign = 1;
+    // The person walks from where it starts straight at the robot and stops this far in front of
+    // it (metres), instead of back and forth across the room: something that comes close, as
+    // avoid's obstacle (Sec. 6); 0: it walks across the room.
+    double person_stops_at = 0;
     double pan_limit = 1.6;   // radians either side of the base's heading
     double tilt_limit = 0.5;  // radians up and down
     Backend backend = Backend::cpu;
@@ -86,6 +94,9 @@ private:
     void visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel);
     // The search profile weighted by the target sign's model, from a view of it from the start.
     TaskWeights search_weights_of_sign();
+    const Sign& sign(int marker_id, const char* key) const;  // throws saccade::Error for none
+    // H of the reached sign in the view from `pose`: 1 on the regions its panel's box overlaps.
+    cv::Mat touched_regions(const Scene& scene, const CameraPose& pose) const;
 
     FoveaDemoConfig config_;
     SimulatedWorld world_;
