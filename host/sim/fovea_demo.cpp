@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -37,6 +38,14 @@ cv::Rect panel_box(const Panel& panel, const CameraPose& pose, const PinholeCame
     }
     return corners.empty() ? cv::Rect() : cv::boundingRect(corners);
 }
+
+// Which of the paper's mechanisms a behaviour uses (Sec. 6 and Fig. 5): monitor keeps the
+// attentional map of the environment, and search visits "the most probable positions in the
+// attentional maps"; monitor's T and E are "var", reset by each visit, and search's T discards a
+// candidate once seen (its w_E is 0); reach and avoid attend to the view and leave T = E = 1.
+bool keeps_environment_map(Profile behaviour) { return behaviour == Profile::monitor || behaviour == Profile::search; }
+bool visits_reset_T(Profile behaviour) { return behaviour == Profile::monitor || behaviour == Profile::search; }
+bool visits_reset_E(Profile behaviour) { return behaviour == Profile::monitor; }
 
 Config goncalves_config(const GoncalvesConfig& goncalves) {
     Config config;
@@ -72,13 +81,17 @@ const Sign& FoveaDemo::sign(int marker_id, const char* key) const {
     return *found;
 }
 
+const Panel& FoveaDemo::panel_of(const Sign& sign, const Scene& scene) const {
+    return scene.panels[static_cast<std::size_t>(&sign - world_.signs().data())];  // the signs' panels come first
+}
+
 TaskWeights FoveaDemo::search_weights_of_sign() {
     const Sign& target = sign(config_.target_sign, "target_sign");
     RobotState looking = robot_;
     std::tie(looking.pan, looking.tilt) = head_angles_along(looking, target.centre - looking.camera().centre);
     const CameraPose pose = looking.camera();
     const Scene& scene = world_.scene_at(0);
-    const Panel& panel = scene.panels[static_cast<std::size_t>(&target - world_.signs().data())];  // the signs' panels come first
+    const Panel& panel = panel_of(target, scene);
     cv::Mat view;
     render(scene, pose, camera_, view);
     const FeatureModel model = feature_model(pipeline_.process(view, {.weights = weights_}), panel_box(panel, pose, camera_));
@@ -88,7 +101,7 @@ TaskWeights FoveaDemo::search_weights_of_sign() {
 
 cv::Mat FoveaDemo::touched_regions(const Scene& scene, const CameraPose& pose) const {
     const Sign& reached = sign(config_.reached_sign, "reached_sign");
-    const Panel& panel = scene.panels[static_cast<std::size_t>(&reached - world_.signs().data())];
+    const Panel& panel = panel_of(reached, scene);
     const int size = config_.goncalves.size;
     const cv::Rect box = panel_box(panel, pose, camera_);
     cv::Mat H(size, size, CV_32F, cv::Scalar(0));
@@ -115,17 +128,16 @@ bool FoveaDemo::step() {
 
     FoveaInputs inputs;
     inputs.centre = cv::Point2f(static_cast<float>(camera_.cx), static_cast<float>(camera_.cy));
-    // What a visit resets (Sec. 6 and Fig. 5): monitor's T and E are "var", reset by each visit;
-    // search's T discards a candidate once seen; reach and avoid leave both at 1.
-    if (config_.behaviour == Profile::monitor || config_.behaviour == Profile::search) {
-        std::tie(inputs.T, inputs.E) = visits_.maps(left, camera_);
-        if (config_.behaviour == Profile::search) inputs.E.release();
+    if (visits_reset_T(config_.behaviour) || visits_reset_E(config_.behaviour)) {
+        auto [T, E] = visits_.maps(left, camera_);
+        if (visits_reset_T(config_.behaviour)) inputs.T = T;
+        if (visits_reset_E(config_.behaviour)) inputs.E = E;
     }
     inputs.weights = weights_;
     inputs.right = right_;
     if (config_.behaviour == Profile::reach) inputs.H = touched_regions(scene, left);
     maps_ = &pipeline_.process(frame_, inputs);
-    environment_.observe(*maps_, weights_, robot_);
+    if (keeps_environment_map(config_.behaviour)) environment_.observe(*maps_, weights_, robot_);
 
     record_ = {.frame = frame_index_,
                .time = time,
@@ -144,9 +156,9 @@ bool FoveaDemo::step() {
 // The region of interest in view, or the environment map's out of view where that beats it.
 void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
     still_ = 0;
-    const bool map_kept = config_.behaviour == Profile::monitor || config_.behaviour == Profile::search;
-    if (const std::optional<EnvironmentLook> look =
-            map_kept ? environment_.better_out_of_view(maps, weights_, robot_, visits_) : std::nullopt) {
+    if (const std::optional<EnvironmentLook> look = keeps_environment_map(config_.behaviour)
+                                                        ? environment_.better_out_of_view(maps, weights_, robot_, visits_)
+                                                        : std::nullopt) {
         record_.look = look;
         RobotState looking = robot_;
         looking.pan = look->pan, looking.tilt = look->tilt;

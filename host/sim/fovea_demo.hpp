@@ -95,6 +95,7 @@ private:
     // The search profile weighted by the target sign's model, from a view of it from the start.
     TaskWeights search_weights_of_sign();
     const Sign& sign(int marker_id, const char* key) const;  // throws saccade::Error for none
+    const Panel& panel_of(const Sign& sign, const Scene& scene) const;
     // H of the reached sign in the view from `pose`: 1 on the regions its panel's box overlaps.
     cv::Mat touched_regions(const Scene& scene, const CameraPose& pose) const;
 
