@@ -230,6 +230,36 @@ TEST(FoveaDemo, MonitorVisitsTheWholeSceneWithoutRepeatingItself) {
     }
 }
 
+// The first of the world's things (a sign, a bright spot, the person; not the room's surfaces)
+// that a run attends, and how many regions it attended until then; none in `max_frames`.
+std::optional<std::pair<std::string, int>> first_thing(const FoveaDemoConfig& config) {
+    FoveaDemo demo(config);
+    int attended = 0;
+    while (demo.step()) {
+        if (!demo.record().attended()) continue;
+        ++attended;
+        if (demo.record().fixated != "room") return std::pair{demo.record().fixated, attended};
+    }
+    return std::nullopt;
+}
+
+// Search (Sec. 6: "given a model, the system has to find a similar occurrence"): with the model of
+// sign 1, 2 or 3, the first of the world's things that the search attends is a sign, the named
+// sign's kind (the signs differ only in their markers, which level 0 does not resolve), where
+// monitor's first is the person. The room's surfaces come before it (docs/model-goncalves.md).
+TEST(FoveaDemo, SearchAttendsToASignBeforeTheWorldsOtherThings) {
+    for (unsigned seed : {1u, 2u}) {
+        for (int sign : {1, 2, 3}) {
+            const auto found = first_thing({.behaviour = Profile::search, .seed = seed, .max_frames = 300, .target_sign = sign});
+            ASSERT_TRUE(found) << "seed " << seed << ", sign " << sign;
+            EXPECT_EQ(found->first.rfind("sign ", 0), 0u) << "seed " << seed << ", sign " << sign << ": " << found->first;
+        }
+        const auto monitor_found = first_thing({.behaviour = Profile::monitor, .seed = seed, .max_frames = 300});
+        ASSERT_TRUE(monitor_found) << "seed " << seed;
+        EXPECT_EQ(monitor_found->first, "person") << "seed " << seed;
+    }
+}
+
 // Reach (Sec. 6: attention kept on the object "while moving an arm to reach and grasp" it): the
 // head starts on sign 1, which the hand touches (H = 1 on the regions its panel covers). At least
 // 90 % of the fixations land on the sign, and 90 % lie within 60 pixels of the fovea centre (the
