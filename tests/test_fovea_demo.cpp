@@ -71,8 +71,8 @@ TEST(VisitedDirections, AVisitTurnsOffTheRegionsNearItWhereverTheHeadLooks) {
     EXPECT_THROW(VisitedDirections(0, 10), Error);
 }
 
-// Level-0 maps of a view whose feature salience is `features` everywhere, with no visits (T = E =
-// 0, so that S is the features alone) and no fovea terms.
+// Level-0 maps of a view whose feature salience is `features` everywhere, with T = E = P = H = 0
+// so that S is the features alone.
 FoveaMaps view_of(float features) {
     FoveaMaps maps;
     maps.size = 16;
@@ -94,13 +94,13 @@ TEST(EnvironmentMap, AnUnseenDirectionFirstThenARememberedRegionThatBeatsTheView
     VisitedDirections visits(16, 256);
     ASSERT_EQ(environment.cells(), 42 * 18) << "3.2 by 1 rad in cells of 40/525 by 30/525 rad";
     FoveaMaps view = view_of(1.0f);
-    view.S.at<float>(8, 2) = 2.0f;  // one region stands out
+    view.S.at<float>(8, 8) = 2.0f;  // one region stands out, at the image centre
     environment.observe(view, monitor, looking(0, 0));
     EXPECT_GT(environment.seen(), 100);
     EXPECT_LT(environment.seen(), environment.cells() / 2);
     // Unseen counts as the most salient seen, 2, with E = T = 1: 2 + 3 + 1 beats 2 in view; of the
     // unseen cells the nearest: just beside the view, half the field of view (0.55 rad) away.
-    std::optional<EnvironmentLook> look = environment.better_out_of_view(view, monitor, looking(0, 0), visits);
+    std::optional<EnvironmentLook> look = environment.better_out_of_view(view, monitor, looking(0, 0), visits, {});
     ASSERT_TRUE(look);
     EXPECT_TRUE(look->unseen);
     EXPECT_FLOAT_EQ(look->saliency, 6.0f);
@@ -110,22 +110,29 @@ TEST(EnvironmentMap, AnUnseenDirectionFirstThenARememberedRegionThatBeatsTheView
     // view of 1s (2 + 3 + 1 against 1), and the head is sent to centre it.
     for (double pan = -1.6; pan <= 1.6; pan += 0.2)
         for (double tilt = -0.5; tilt <= 0.5; tilt += 0.2) environment.observe(view_of(1.0f), monitor, looking(pan, tilt));
-    const glm::dvec3 standing_out = direction_through(looking(-1, 0).camera(), camera, {2.5 * 40, 8.5 * 30});
+    const glm::dvec3 standing_out = direction_through(looking(-1, 0).camera(), camera, {8.5 * 40, 8.5 * 30});
     environment.observe(view, monitor, looking(-1, 0));
     ASSERT_EQ(environment.seen(), environment.cells());
-    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits);
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits, {});
     ASSERT_TRUE(look);
     EXPECT_FALSE(look->unseen);
     EXPECT_FLOAT_EQ(look->saliency, 6.0f);
     EXPECT_LT(std::acos(glm::dot(looking(look->pan, look->tilt).camera().forward, glm::normalize(standing_out))), 0.05);
     // Visited, it loses T and E: 2 + 0 + 0 loses to the 1s out of view that were never visited.
     visits.visit(standing_out);
-    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits);
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits, {});
     ASSERT_TRUE(look);
     EXPECT_FLOAT_EQ(look->saliency, 5.0f);
     // And nothing out of view beats a view whose best region is as good.
-    EXPECT_FALSE(environment.better_out_of_view(view_of(5.0f), monitor, looking(1, 0), visits));
+    EXPECT_FALSE(environment.better_out_of_view(view_of(5.0f), monitor, looking(1, 0), visits, {}));
+    // A behaviour whose visits reset neither map weighs the cell with T = E = 1, visited or not.
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits, {.T = false, .E = false});
+    ASSERT_TRUE(look);
+    EXPECT_FLOAT_EQ(look->saliency, 6.0f);
+    EXPECT_THROW(environment.observe(FoveaMaps{}, monitor, looking(0, 0)), Error);
     EXPECT_THROW(EnvironmentMap(camera, 0, 1.6, 0.5), Error);
+    EXPECT_THROW(EnvironmentMap(camera, 16, 0, 0.5), Error);
+    EXPECT_THROW(EnvironmentMap(camera, 16, 1.6, 1.6), Error);
 }
 
 struct Fixated {
@@ -318,6 +325,8 @@ TEST(FoveaDemo, TheSameSeedGivesTheSameRunAndABadConfigurationIsRefused) {
     EXPECT_THROW(FoveaDemo({.behaviour = Profile::search, .target_sign = 7}), Error);
     EXPECT_THROW(FoveaDemo({.behaviour = Profile::reach, .reached_sign = 0}), Error);
     EXPECT_THROW(FoveaDemo({.person_stops_at = -1}), Error);
+    EXPECT_THROW(FoveaDemo({.pan_limit = 0}), Error);
+    EXPECT_THROW(FoveaDemo({.behaviour = Profile::reach, .reached_sign = 2, .pan_limit = 0.2}), Error) << "sign 2 lies 1.2 rad to the left";
 }
 
 // The loop on the Vulkan backend makes the CPU's choices: its maps are conformant, and the

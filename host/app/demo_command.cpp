@@ -41,7 +41,7 @@ FoveaFrameRecord frame_record(const FoveaDemoRecord& r) {
     record.extra["time"] = r.time;  // simulated seconds
     record.extra["head"] = {{"pan", r.pan}, {"tilt", r.tilt}, {"still", r.head_still}};
     if (r.attended()) record.fixated = r.fixated, record.direction = r.fixated_direction;
-    record.out_of_view = r.look && !r.look->unseen;
+    record.visited_out_of_view = r.look && !r.look->unseen;
     if (r.look) {  // the environment map's choice out of view instead of a region in view
         nlohmann::ordered_json look{{"pan", r.look->pan}, {"tilt", r.look->tilt}, {"unseen", r.look->unseen}, {"saliency", r.look->saliency}};
         if (!r.look->unseen) look["fixated"] = r.fixated, look["direction"] = {r.fixated_direction.x, r.fixated_direction.y, r.fixated_direction.z};

@@ -123,7 +123,7 @@ void FoveaRunOutputs::add(const FoveaFrameRecord& record, const std::vector<cv::
     const cv::Mat annotated = annotate_fovea(frame, record, windows);
     video_.write(annotated);
     records_.push_back(record);
-    if (record.direction && (record.fixation || record.out_of_view)) directions_.push_back(*record.direction);
+    if (record.direction && (record.fixation || record.visited_out_of_view)) directions_.push_back(*record.direction);
     if (!record.fixation) return;
     const std::string what = what_of(record);
     const bool changed = what != last_fixated_;
@@ -144,7 +144,7 @@ void FoveaRunOutputs::finish() {
     long fixations = 0, out_of_view = 0;
     for (const FoveaFrameRecord& r : records_) {
         for (const auto& [stage, ms] : r.ms) total_ms[stage] += ms;
-        if (!r.fixation && !r.out_of_view) continue;
+        if (!r.fixation && !r.visited_out_of_view) continue;
         ++(r.fixation ? fixations : out_of_view);
         if (!r.fixated.empty()) ++fixated[r.fixated];
     }
@@ -152,7 +152,7 @@ void FoveaRunOutputs::finish() {
     for (const auto& [key, value] : about_.items()) summary[key] = value;
     summary["frames"] = records_.size();
     summary["fixations"] = fixations;
-    if (out_of_view > 0) summary["visits_out_of_view"] = out_of_view;
+    summary["visits_out_of_view"] = out_of_view;
     if (!fixated.empty()) summary["fixated"] = fixated;
     if (!directions_.empty()) summary["closest_fixations_deg"] = closest_fixations_deg(directions_);
     Json timings = Json::object();  // mean milliseconds per frame of each stage

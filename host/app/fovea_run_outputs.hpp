@@ -35,7 +35,7 @@ struct FoveaFrameRecord {
     std::optional<glm::dvec3> direction;
     // Instead of a fixation: the region attended lies out of view, where the simulated world's
     // attentional map of the environment chose it (fixated and direction are its).
-    bool out_of_view = false;
+    bool visited_out_of_view = false;
     nlohmann::ordered_json extra = nlohmann::ordered_json::object();
     std::map<std::string, double> ms;  // per stage of the frame
 };

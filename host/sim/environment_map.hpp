@@ -28,32 +28,42 @@ struct EnvironmentLook {
     float saliency = 0;        // what it competed with: feature salience + w_E·E + w_T·T
 };
 
+// Which of the visit maps the run's visits reset (the others are 1 everywhere, in view too).
+struct VisitMaps {
+    bool T = true, E = true;
+};
+
 class EnvironmentMap {
 public:
-    // The directions the head can centre, pan ±pan_limit and tilt ±tilt_limit about the base,
-    // in cells of one level-0 region of `camera`'s image centre (`size` regions per side).
+    // The directions the head can centre, pan ±pan_limit (0 < pan_limit ≤ π) and tilt ±tilt_limit
+    // (0 < tilt_limit < π/2) about the base, in cells of about one level-0 region of `camera`'s
+    // image centre (`size` regions per side). Throws saccade::Error for limits or a size out of range.
     EnvironmentMap(const PinholeCamera& camera, int size, double pan_limit, double tilt_limit);
 
-    // The feature salience of the view's level-0 regions, S less its w_E·E + w_T·T + w_P·P + w_H·H
-    // (those of the visits and the fovea, not of the scene), into the cells their centres fall in.
+    // Each cell in view takes the feature salience of the level-0 region that holds its centre:
+    // S less its w_E·E + w_T·T + w_P·P + w_H·H (those of the visits and the fovea, not of the scene).
     void observe(const FoveaMaps& maps, const TaskWeights& w, const RobotState& robot);
     // The cell out of view (of `robot`'s camera) that beats the best level-0 region in view
-    // (maps.S), with E and T of the cell's direction from `visits` (P = H = 0 there), if one does;
-    // of the cells that tie, the one the head reaches soonest.
+    // (maps.S), with E and T of the cell's direction from `visits` where `reset` says the visits
+    // reset them (1 otherwise; P = H = 0 there), if one does; of the cells that tie, the one the
+    // head reaches soonest.
     std::optional<EnvironmentLook> better_out_of_view(const FoveaMaps& maps, const TaskWeights& w, const RobotState& robot,
-                                                      const VisitedDirections& visits) const;
+                                                      const VisitedDirections& visits, VisitMaps reset) const;
     int cells() const { return pans_ * tilts_; }
     int seen() const;
 
 private:
     std::pair<double, double> head_angles_of(int cell) const;  // (pan, tilt) centring the cell
+    // The level-0 region whose pixels hold the cell's centre in `robot`'s view; none out of view.
+    std::optional<cv::Point> region_holding(int cell, const RobotState& robot) const;
+    void check(const FoveaMaps& maps) const;
 
     PinholeCamera camera_;
     int size_;
     double pan_limit_, tilt_limit_, cell_pan_, cell_tilt_;
     int pans_, tilts_;
     std::vector<float> salience_;  // per cell, pan-major rows of tilt; NaN: never seen
-    float most_salient_ = 0;       // of every observation so far
+    std::optional<float> most_salient_;  // of every observation so far
 };
 
 }  // namespace saccade

@@ -26,10 +26,14 @@ FoveaDemoConfig checked(FoveaDemoConfig config) {
     if (config.visit_memory < 0) throw Error("the fovea demo needs visit_memory >= 0 fixations (0: size²)");
     if (config.visit_memory == 0) config.visit_memory = config.goncalves.size * config.goncalves.size;
     if (!(config.person_stops_at >= 0)) throw Error("the fovea demo needs person_stops_at >= 0 metres (0: the person walks across the room)");
+    if (!(config.pan_limit > 0 && config.pan_limit <= std::numbers::pi)) throw Error("the fovea demo needs a pan_limit in (0, pi] radians");
+    if (!(config.tilt_limit > 0 && config.tilt_limit < std::numbers::pi / 2)) throw Error("the fovea demo needs a tilt_limit in (0, pi/2) radians");
     return config;
 }
 
-// The bounding box in the image of a panel's corners in front of the camera; empty for none.
+// The bounding box in the image of a panel's corners in front of the camera; empty for none. (A
+// panel across the camera's plane would get the box of its corners in front only: none stands so
+// near in this world.)
 cv::Rect panel_box(const Panel& panel, const CameraPose& pose, const PinholeCamera& camera) {
     std::vector<cv::Point2f> corners;
     for (const glm::dvec3& corner : {panel.origin, panel.origin + panel.u, panel.origin + panel.v, panel.origin + panel.u + panel.v}) {
@@ -44,8 +48,9 @@ cv::Rect panel_box(const Panel& panel, const CameraPose& pose, const PinholeCame
 // attentional maps"; monitor's T and E are "var", reset by each visit, and search's T discards a
 // candidate once seen (its w_E is 0); reach and avoid attend to the view and leave T = E = 1.
 bool keeps_environment_map(Profile behaviour) { return behaviour == Profile::monitor || behaviour == Profile::search; }
-bool visits_reset_T(Profile behaviour) { return behaviour == Profile::monitor || behaviour == Profile::search; }
-bool visits_reset_E(Profile behaviour) { return behaviour == Profile::monitor; }
+VisitMaps visits_reset(Profile behaviour) {
+    return {.T = behaviour == Profile::monitor || behaviour == Profile::search, .E = behaviour == Profile::monitor};
+}
 
 Config goncalves_config(const GoncalvesConfig& goncalves) {
     Config config;
@@ -66,10 +71,14 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
     if (config_.behaviour == Profile::search && !config_.weights) weights_ = search_weights_of_sign();
     if (config_.behaviour == Profile::reach) {
         const Sign& reached = sign(config_.reached_sign, "reached_sign");
-        std::tie(robot_.pan, robot_.tilt) = head_angles_along(robot_, reached.centre - robot_.camera().centre);
+        const auto [pan, tilt] = head_angles_along(robot_, reached.centre - robot_.camera().centre);
+        if (std::abs(std::remainder(pan, 2 * std::numbers::pi)) > config_.pan_limit || std::abs(tilt) > config_.tilt_limit)
+            throw Error("the fovea demo's reached_sign " + std::to_string(config_.reached_sign) + " is beyond the head's pan or tilt limit");
+        robot_.pan = std::remainder(pan, 2 * std::numbers::pi), robot_.tilt = tilt;
     }
-    if (config_.person_stops_at > 0) {
-        const glm::dvec3 in_front = robot_.camera().centre + config_.person_stops_at * robot_.camera().forward;
+    if (config_.person_stops_at > 0) {  // in front of the base, whichever way the head looks
+        const glm::dvec3 ahead(std::cos(robot_.heading), std::sin(robot_.heading), 0);
+        const glm::dvec3 in_front = robot_.camera().centre + config_.person_stops_at * ahead;
         world_.walk_person(world_.person_position(0), in_front, in_front, 0, 0);
     }
 }
@@ -106,11 +115,8 @@ cv::Mat FoveaDemo::touched_regions(const Scene& scene, const CameraPose& pose) c
     const cv::Rect box = panel_box(panel, pose, camera_);
     cv::Mat H(size, size, CV_32F, cv::Scalar(0));
     for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            const cv::Rect region(x * camera_.size.width / size, y * camera_.size.height / size, camera_.size.width / size,
-                                  camera_.size.height / size);
-            if ((region & box).area() > 0) H.at<float>(y, x) = 1;
-        }
+        for (int x = 0; x < size; ++x)
+            if ((cell_rect(cv::Rect({}, camera_.size), size, {x, y}) & box).area() > 0) H.at<float>(y, x) = 1;
     return H;
 }
 
@@ -128,10 +134,10 @@ bool FoveaDemo::step() {
 
     FoveaInputs inputs;
     inputs.centre = cv::Point2f(static_cast<float>(camera_.cx), static_cast<float>(camera_.cy));
-    if (visits_reset_T(config_.behaviour) || visits_reset_E(config_.behaviour)) {
+    if (const VisitMaps reset = visits_reset(config_.behaviour); reset.T || reset.E) {
         auto [T, E] = visits_.maps(left, camera_);
-        if (visits_reset_T(config_.behaviour)) inputs.T = T;
-        if (visits_reset_E(config_.behaviour)) inputs.E = E;
+        if (reset.T) inputs.T = T;
+        if (reset.E) inputs.E = E;
     }
     inputs.weights = weights_;
     inputs.right = right_;
@@ -157,7 +163,7 @@ bool FoveaDemo::step() {
 void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
     still_ = 0;
     if (const std::optional<EnvironmentLook> look = keeps_environment_map(config_.behaviour)
-                                                        ? environment_.better_out_of_view(maps, weights_, robot_, visits_)
+                                                        ? environment_.better_out_of_view(maps, weights_, robot_, visits_, visits_reset(config_.behaviour))
                                                         : std::nullopt) {
         record_.look = look;
         RobotState looking = robot_;

@@ -43,19 +43,18 @@ std::pair<cv::Mat, cv::Mat> VisitedDirections::maps(const CameraPose& pose, cons
                 if (std::hypot(dx, dy) < radius) region = std::max(region, v.fixation);
             }
     }
-    for (int r = 0; r < size_ * size_; ++r) std::tie(T.at<float>(r / size_, r % size_), E.at<float>(r / size_, r % size_)) = visited(latest[r]);
+    for (int r = 0; r < size_ * size_; ++r) std::tie(T.at<float>(r / size_, r % size_), E.at<float>(r / size_, r % size_)) = maps_of(latest[r]);
     return {T, E};
 }
 
-std::pair<float, float> VisitedDirections::at(const glm::dvec3& direction, double radius) const {
-    const glm::dvec3 d = glm::normalize(direction);
+std::pair<float, float> VisitedDirections::at(const std::function<bool(const glm::dvec3&)>& near) const {
     long latest = 0;
     for (const Visit& v : visits_)
-        if (std::acos(std::min(1.0, glm::dot(d, v.direction))) < radius) latest = std::max(latest, v.fixation);
-    return visited(latest);
+        if (near(v.direction)) latest = std::max(latest, v.fixation);
+    return maps_of(latest);
 }
 
-std::pair<float, float> VisitedDirections::visited(long latest) const {
+std::pair<float, float> VisitedDirections::maps_of(long latest) const {
     if (latest == 0) return {1.0f, 1.0f};
     return {0.0f, static_cast<float>(fixations_ - latest) / static_cast<float>(memory_)};
 }

@@ -4,6 +4,7 @@
 // Gonçalves' visited map T and interest map E (Sec. 6: a region is "turned off" by resetting T
 // and E after each attentional visit) kept over directions in the world instead of the image's
 // regions, so that a region seen again from another head pose still counts as visited.
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -31,13 +32,13 @@ public:
     // since the latest such visit) / memory; elsewhere T = E = 1. So every cell of a region not
     // visited lies at least that far from every visit.
     std::pair<cv::Mat, cv::Mat> maps(const CameraPose& pose, const PinholeCamera& camera) const;
-    // T and E of one direction (any length) by the same rule, in angle: visited when a visit of
-    // the memory lies less than `radius` radians from it.
-    std::pair<float, float> at(const glm::dvec3& direction, double radius) const;
+    // T and E of a place outside the image by the same rule, where `near` says which visits of the
+    // memory (their unit directions) fall near it.
+    std::pair<float, float> at(const std::function<bool(const glm::dvec3&)>& near) const;
 
 private:
     // T and E of a region whose latest visit was fixation `latest` (0: none in the memory).
-    std::pair<float, float> visited(long latest) const;
+    std::pair<float, float> maps_of(long latest) const;
 
     int size_, memory_;
     struct Visit {
