@@ -30,9 +30,6 @@ int cell_middle(int window_start, int window_side, int size, int i) {
     return (cell_start(window_start, window_side, size, i) + cell_start(window_start, window_side, size, i + 1) - 1) / 2;
 }
 
-// The cell i of a window with ⌊i·side/size⌋ <= pixel (from the window's start) < ⌊(i+1)·side/size⌋.
-int cell_index(int pixel, int side, int size) { return ((pixel + 1) * size + side - 1) / side - 1; }
-
 void check_region_map(const cv::Mat& map, const char* name, int size, bool binary) {
     if (map.empty()) return;
     if (map.type() != CV_32F || map.rows != size || map.cols != size)
@@ -51,6 +48,8 @@ void check_region_map(const cv::Mat& map, const char* name, int size, bool binar
 }  // namespace
 
 int cell_start(int window_start, int window_side, int size, int i) { return window_start + i * window_side / size; }
+
+int cell_index(int pixel, int side, int size) { return ((pixel + 1) * size + side - 1) / side - 1; }
 
 cv::Rect cell_rect(const cv::Rect& window, int size, cv::Point cell) {
     const int x0 = cell_start(window.x, window.width, size, cell.x), y0 = cell_start(window.y, window.height, size, cell.y);

@@ -100,7 +100,7 @@ TEST(EnvironmentMap, AnUnseenDirectionFirstThenARememberedRegionThatBeatsTheView
     EXPECT_LT(environment.seen(), environment.cells() / 2);
     // Unseen counts as the most salient seen, 2, with E = T = 1: 2 + 3 + 1 beats 2 in view; of the
     // unseen cells the nearest: just beside the view, half the field of view (0.55 rad) away.
-    std::optional<EnvironmentLook> look = environment.better_out_of_view(view, monitor, looking(0, 0), visits, {});
+    std::optional<EnvironmentLook> look = environment.better_out_of_view(view, monitor, looking(0, 0), visits);
     ASSERT_TRUE(look);
     EXPECT_TRUE(look->unseen);
     EXPECT_FLOAT_EQ(look->saliency, 6.0f);
@@ -113,20 +113,22 @@ TEST(EnvironmentMap, AnUnseenDirectionFirstThenARememberedRegionThatBeatsTheView
     const glm::dvec3 standing_out = direction_through(looking(-1, 0).camera(), camera, {8.5 * 40, 8.5 * 30});
     environment.observe(view, monitor, looking(-1, 0));
     ASSERT_EQ(environment.seen(), environment.cells());
-    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits, {});
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits);
     ASSERT_TRUE(look);
     EXPECT_FALSE(look->unseen);
     EXPECT_FLOAT_EQ(look->saliency, 6.0f);
     EXPECT_LT(std::acos(glm::dot(looking(look->pan, look->tilt).camera().forward, glm::normalize(standing_out))), 0.05);
     // Visited, it loses T and E: 2 + 0 + 0 loses to the 1s out of view that were never visited.
     visits.visit(standing_out);
-    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits, {});
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits);
     ASSERT_TRUE(look);
     EXPECT_FLOAT_EQ(look->saliency, 5.0f);
     // And nothing out of view beats a view whose best region is as good.
-    EXPECT_FALSE(environment.better_out_of_view(view_of(5.0f), monitor, looking(1, 0), visits, {}));
+    EXPECT_FALSE(environment.better_out_of_view(view_of(5.0f), monitor, looking(1, 0), visits));
     // A behaviour whose visits reset neither map weighs the cell with T = E = 1, visited or not.
-    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), visits, {.T = false, .E = false});
+    VisitedDirections kept(16, 256, {.T = false, .E = false});
+    kept.visit(standing_out);
+    look = environment.better_out_of_view(view_of(1.0f), monitor, looking(1, 0), kept);
     ASSERT_TRUE(look);
     EXPECT_FLOAT_EQ(look->saliency, 6.0f);
     EXPECT_THROW(environment.observe(FoveaMaps{}, monitor, looking(0, 0)), Error);

@@ -119,7 +119,8 @@ void add_demo_command(CLI::App& app) {
         "kept in world directions, and --behaviour's profile sets the weights (search: weighted by a model of sign "
         "--sign, from a view of it). monitor and search keep an attentional map of the environment, so that a region "
         "out of view competes with the view (the head looks over its reach first); reach starts on sign --sign, which "
-        "the hand touches (H); with avoid, the person walks up to the robot and stops 1.5 m in front of it. Writes timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "
+        "the hand touches (H); with avoid, the person walks up to the robot and stops 1.5 m in front of it. Writes "
+        "timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "
         "summary.json, timeline.png, the annotated video (the fovea's windows drawn) and contact_sheet.png.");
     command->add_option("--model", options->model, "itti (the main paper's experiments) or goncalves (the fovea)")
         ->check(CLI::IsMember({"itti", "goncalves"}))

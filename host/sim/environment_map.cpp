@@ -22,14 +22,6 @@ constexpr float never_seen = std::numeric_limits<float>::quiet_NaN();
 // counted as that number.
 int cells_along(double side, double region) { return std::max(1, static_cast<int>(std::ceil(side / region - 1e-9))); }
 
-// The cell of a window along one side that holds pixel p (inside it), by cell_start's bounds.
-int cell_along(int window_start, int window_side, int size, double p) {
-    int i = std::clamp(static_cast<int>((p - window_start) * size / window_side), 0, size - 1);
-    while (i > 0 && cell_start(window_start, window_side, size, i) > p) --i;
-    while (i < size - 1 && cell_start(window_start, window_side, size, i + 1) <= p) ++i;
-    return i;
-}
-
 }  // namespace
 
 EnvironmentMap::EnvironmentMap(const PinholeCamera& camera, int size, double pan_limit, double tilt_limit)
@@ -62,7 +54,7 @@ std::optional<cv::Point> EnvironmentMap::region_holding(int cell, const RobotSta
     if (!project(pose, camera_, pose.centre + looking.camera().forward, pixel)) return std::nullopt;
     const cv::Rect image({}, camera_.size);
     if (pixel.x < 0 || pixel.y < 0 || pixel.x >= image.width || pixel.y >= image.height) return std::nullopt;
-    return cv::Point(cell_along(0, image.width, size_, pixel.x), cell_along(0, image.height, size_, pixel.y));
+    return cv::Point(cell_index(static_cast<int>(pixel.x), image.width, size_), cell_index(static_cast<int>(pixel.y), image.height, size_));
 }
 
 void EnvironmentMap::check(const FoveaMaps& maps) const {
@@ -83,7 +75,7 @@ void EnvironmentMap::observe(const FoveaMaps& maps, const TaskWeights& w, const 
 }
 
 std::optional<EnvironmentLook> EnvironmentMap::better_out_of_view(const FoveaMaps& maps, const TaskWeights& w, const RobotState& robot,
-                                                                  const VisitedDirections& visits, VisitMaps reset) const {
+                                                                  const VisitedDirections& visits) const {
     check(maps);
     if (!most_salient_) return std::nullopt;  // nothing observed to weigh the cells by
     double in_view = 0;
@@ -101,10 +93,10 @@ std::optional<EnvironmentLook> EnvironmentMap::better_out_of_view(const FoveaMap
             return std::hypot(std::max(across - 0.5 * cell_pan_ * std::cos(tilt), 0.0),
                               std::max(std::abs(visit_tilt - tilt) - 0.5 * cell_tilt_, 0.0)) < radius;
         };
-        const auto [T, E] = reset.T || reset.E ? visits.at(near) : std::pair{1.0f, 1.0f};
+        const auto [T, E] = visits.at(near);
         const float salience = salience_[static_cast<std::size_t>(c)];
         const bool unseen = std::isnan(salience);
-        const float value = (unseen ? *most_salient_ : salience) + w.E * (reset.E ? E : 1.0f) + w.T * (reset.T ? T : 1.0f);
+        const float value = (unseen ? *most_salient_ : salience) + w.E * E + w.T * T;
         const double turn = std::max(std::abs(pan - robot.pan), std::abs(tilt - robot.tilt));  // pan and tilt turn at once
         if (!best || value > best->saliency || (value == best->saliency && turn < best_turn))
             best = EnvironmentLook{.pan = pan, .tilt = tilt, .unseen = unseen, .saliency = value}, best_turn = turn;

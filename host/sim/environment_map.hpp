@@ -28,11 +28,6 @@ struct EnvironmentLook {
     float saliency = 0;        // what it competed with: feature salience + w_E·E + w_T·T
 };
 
-// Which of the visit maps the run's visits reset (the others are 1 everywhere, in view too).
-struct VisitMaps {
-    bool T = true, E = true;
-};
-
 class EnvironmentMap {
 public:
     // The directions the head can centre, pan ±pan_limit (0 < pan_limit ≤ π) and tilt ±tilt_limit
@@ -44,11 +39,10 @@ public:
     // S less its w_E·E + w_T·T + w_P·P + w_H·H (those of the visits and the fovea, not of the scene).
     void observe(const FoveaMaps& maps, const TaskWeights& w, const RobotState& robot);
     // The cell out of view (of `robot`'s camera) that beats the best level-0 region in view
-    // (maps.S), with E and T of the cell's direction from `visits` where `reset` says the visits
-    // reset them (1 otherwise; P = H = 0 there), if one does; of the cells that tie, the one the
-    // head reaches soonest.
+    // (maps.S), with E and T of the cell's direction from `visits` (P = H = 0 there), if one does;
+    // of the cells that tie, the one the head reaches soonest.
     std::optional<EnvironmentLook> better_out_of_view(const FoveaMaps& maps, const TaskWeights& w, const RobotState& robot,
-                                                      const VisitedDirections& visits, VisitMaps reset) const;
+                                                      const VisitedDirections& visits) const;
     int cells() const { return pans_ * tilts_; }
     int seen() const;
 

@@ -46,7 +46,7 @@ cv::Rect panel_box(const Panel& panel, const CameraPose& pose, const PinholeCame
 // Which of the paper's mechanisms a behaviour uses (Sec. 6 and Fig. 5): monitor keeps the
 // attentional map of the environment, and search visits "the most probable positions in the
 // attentional maps"; monitor's T and E are "var", reset by each visit, and search's T discards a
-// candidate once seen (its w_E is 0); reach and avoid attend to the view and leave T = E = 1.
+// candidate once seen (its w_E is 0); reach and avoid attend to the view and keep T = E = 1.
 bool keeps_environment_map(Profile behaviour) { return behaviour == Profile::monitor || behaviour == Profile::search; }
 VisitMaps visits_reset(Profile behaviour) {
     return {.T = behaviour == Profile::monitor || behaviour == Profile::search, .E = behaviour == Profile::monitor};
@@ -65,7 +65,7 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
     : config_(checked(config)),
       world_(WorldConfig{.seed = config.seed}),
       pipeline_(goncalves_config(config_.goncalves), config_.backend, config_.pipeline_options),
-      visits_(config_.goncalves.size, config_.visit_memory),
+      visits_(config_.goncalves.size, config_.visit_memory, visits_reset(config_.behaviour)),
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
     if (config_.behaviour == Profile::search && !config_.weights) weights_ = search_weights_of_sign();
@@ -134,11 +134,7 @@ bool FoveaDemo::step() {
 
     FoveaInputs inputs;
     inputs.centre = cv::Point2f(static_cast<float>(camera_.cx), static_cast<float>(camera_.cy));
-    if (const VisitMaps reset = visits_reset(config_.behaviour); reset.T || reset.E) {
-        auto [T, E] = visits_.maps(left, camera_);
-        if (reset.T) inputs.T = T;
-        if (reset.E) inputs.E = E;
-    }
+    std::tie(inputs.T, inputs.E) = visits_.maps(left, camera_);
     inputs.weights = weights_;
     inputs.right = right_;
     if (config_.behaviour == Profile::reach) inputs.H = touched_regions(scene, left);
@@ -162,9 +158,9 @@ bool FoveaDemo::step() {
 // The region of interest in view, or the environment map's out of view where that beats it.
 void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
     still_ = 0;
-    if (const std::optional<EnvironmentLook> look = keeps_environment_map(config_.behaviour)
-                                                        ? environment_.better_out_of_view(maps, weights_, robot_, visits_, visits_reset(config_.behaviour))
-                                                        : std::nullopt) {
+    const std::optional<EnvironmentLook> look =
+        keeps_environment_map(config_.behaviour) ? environment_.better_out_of_view(maps, weights_, robot_, visits_) : std::nullopt;
+    if (look) {
         record_.look = look;
         RobotState looking = robot_;
         looking.pan = look->pan, looking.tilt = look->tilt;

@@ -14,7 +14,7 @@
 
 namespace saccade {
 
-VisitedDirections::VisitedDirections(int size, int memory) : size_(size), memory_(memory) {
+VisitedDirections::VisitedDirections(int size, int memory, VisitMaps resets) : size_(size), memory_(memory), resets_(resets) {
     if (size < 1) throw Error("VisitedDirections: size >= 1 expected, got " + std::to_string(size));
     if (memory < 1) throw Error("VisitedDirections: memory >= 1 fixation expected, got " + std::to_string(memory));
 }
@@ -56,7 +56,7 @@ std::pair<float, float> VisitedDirections::at(const std::function<bool(const glm
 
 std::pair<float, float> VisitedDirections::maps_of(long latest) const {
     if (latest == 0) return {1.0f, 1.0f};
-    return {0.0f, static_cast<float>(fixations_ - latest) / static_cast<float>(memory_)};
+    return {resets_.T ? 0.0f : 1.0f, resets_.E ? static_cast<float>(fixations_ - latest) / static_cast<float>(memory_) : 1.0f};
 }
 
 }  // namespace saccade

@@ -23,6 +23,9 @@ namespace saccade SACCADE_EXPORT {
 std::vector<cv::Rect> fovea_windows(cv::Size input, cv::Point2f centre, const GoncalvesConfig& config);
 // Cell i of a window along one side: its first pixel (i = size gives the end).
 int cell_start(int window_start, int window_side, int size, int i);
+// The cell i of a window along one side that holds `pixel` (from the window's start, in
+// [0, side)): ⌊i·side/size⌋ <= pixel < ⌊(i+1)·side/size⌋.
+int cell_index(int pixel, int side, int size);
 // The pixels of cell (i, j) of a window.
 cv::Rect cell_rect(const cv::Rect& window, int size, cv::Point cell);
 // The cell of level `coarser` (<= level; the windows nest) that holds the centre of cell (i, j)
