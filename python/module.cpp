@@ -132,7 +132,7 @@ py::dict describe(const FoveaMaps& f) {
     py::dict out;
     for (const auto& [name, map] : {std::pair{"S", &f.S}, {"F", &f.F}, {"difference", &f.difference}, {"I0", &f.I0},
                                     {"I1", &f.I1}, {"I2", &f.I2}, {"M", &f.M}, {"D", &f.D}, {"P", &f.P}, {"T", &f.T},
-                                    {"E", &f.E}, {"H", &f.H}})
+                                    {"E", &f.E}, {"H", &f.H}, {"W", &f.W}})
         out[name] = to_array(*map);
     py::list windows;
     for (const cv::Rect& w : f.windows) windows.append(py::make_tuple(w.x, w.y, w.width, w.height));
@@ -286,7 +286,8 @@ PYBIND11_MODULE(_saccade, m) {
             [](FoveaPipeline& self, const py::array& image, std::optional<std::pair<float, float>> centre,
                std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> T,
                std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> E,
-               std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> H, std::optional<py::dict> weights,
+               std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> H,
+               std::optional<py::array_t<float, py::array::c_style | py::array::forcecast>> W, std::optional<py::dict> weights,
                std::optional<py::array> right) {
                 py::array keep, keep_right;
                 FoveaInputs inputs;
@@ -294,6 +295,7 @@ PYBIND11_MODULE(_saccade, m) {
                 inputs.T = as_region_map(T);
                 inputs.E = as_region_map(E);
                 inputs.H = as_region_map(H);
+                inputs.W = as_region_map(W);
                 if (weights) inputs.weights = as_weights(*weights);
                 if (right) inputs.right = as_frame(*right, keep_right, "right");
                 const cv::Mat frame = as_frame(image, keep, "image");
@@ -305,7 +307,7 @@ PYBIND11_MODULE(_saccade, m) {
                 return describe(*maps);
             },
             py::arg("image"), py::kw_only(), py::arg("centre") = py::none(), py::arg("T") = py::none(), py::arg("E") = py::none(),
-            py::arg("H") = py::none(), py::arg("weights") = py::none(), py::arg("right") = py::none())
+            py::arg("H") = py::none(), py::arg("W") = py::none(), py::arg("weights") = py::none(), py::arg("right") = py::none())
         .def("reset", &FoveaPipeline::reset)
         .def_property_readonly("backend", [](const FoveaPipeline& self) { return to_string(self.backend()); })
         .def_property_readonly("notice", &FoveaPipeline::notice);

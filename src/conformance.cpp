@@ -105,6 +105,7 @@ FoveaConformance::FoveaConformance(const Config& config, const cv::Mat& image, i
     inputs_.T = region_map(n, 1, false);
     inputs_.E = region_map(n, 2, false);
     inputs_.H = region_map(n, 3, true);
+    inputs_.W = region_map(n, 4, false);
     inputs_.weights = TaskWeights{1.5f, 1, 2, 0.5f, 3, 0.25f, 1.5f, 0.75f, 2};
     pipeline_ = std::make_unique<FoveaPipeline>(config_, Backend::vulkan, PipelineOptions{.device = device});
     inputs_.right = right_of(image);
@@ -144,7 +145,7 @@ std::vector<PassCheck> FoveaConformance::check(Pass pass) const {
     }
     case Pass::fovea_saliency: {
         cv::Mat S;
-        cpu::fovea_saliency({v.I0, v.I1, v.I2, v.M}, v.D, v.E, v.P, v.T, v.H, *inputs_.weights, S);
+        cpu::fovea_saliency({v.I0, v.I1, v.I2, v.M}, v.D, v.E, v.P, v.T, v.H, v.W, *inputs_.weights, S);
         return {relative("S", S, v.S, fovea_saliency_tolerance)};
     }
     default: throw Error("FoveaConformance: " + std::string(pass_name(pass)) + " is no pass of the goncalves model");

@@ -103,6 +103,7 @@ void check_inputs(const FoveaInputs& inputs, int size) {
     check_region_map(inputs.T, "T", size, false);
     check_region_map(inputs.E, "E", size, false);
     check_region_map(inputs.H, "H", size, true);
+    check_region_map(inputs.W, "W", size, false);
     if (!inputs.weights) return;
     const TaskWeights& w = *inputs.weights;
     for (const float v : {w.D, w.I0, w.I1, w.I2, w.M, w.E, w.P, w.T, w.H})
@@ -143,6 +144,7 @@ void prepare_fovea(const FoveaInputs& inputs, const GoncalvesConfig& config, cv:
     expand_regions(inputs.T, 1.0f, maps.windows, config.size, maps.T);
     expand_regions(inputs.E, 1.0f, maps.windows, config.size, maps.E);
     expand_regions(inputs.H, 0.0f, maps.windows, config.size, maps.H);
+    expand_regions(inputs.W, 1.0f, maps.windows, config.size, maps.W);
 }
 
 }  // namespace saccade

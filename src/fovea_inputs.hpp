@@ -3,7 +3,7 @@
 #pragma once
 // What both backends of the goncalves model do on the host before the passes: check the
 // caller's inputs, place the windows, and make the per-cell maps that are parameters of the
-// saliency pass (P from the geometry; T, E, H from the caller's region maps).
+// saliency pass (P from the geometry; T, E, H, W from the caller's region maps).
 #include "saccade/fovea.hpp"
 
 namespace saccade {
@@ -20,7 +20,7 @@ cv::Point2f fovea_centre(const FoveaInputs& inputs, cv::Size input);
 void expand_regions(const cv::Mat& regions, float fallback, const std::vector<cv::Rect>& windows, int size, cv::Mat& cells);
 // P = 1 − |cell centre − fovea centre| / the largest such distance in the image.
 void proximity(const std::vector<cv::Rect>& windows, int size, cv::Point2f centre, cv::Mat& P);
-// All of the above into maps: size, centre, windows, P, T, E, H.
+// All of the above into maps: size, centre, windows, P, T, E, H, W.
 void prepare_fovea(const FoveaInputs& inputs, const GoncalvesConfig& config, cv::Size input, FoveaMaps& maps);
 
 }  // namespace saccade

@@ -203,6 +203,41 @@ TEST(FoveaPipeline, ReportsTheWallTimeOfEveryPassAndTheFrame) {
     EXPECT_EQ(pipeline.process(frame).frame_index, 0);
 }
 
+// Sec. 5's low-level weights: W of a region scales the terms of the scene's features (D, I^(k),
+// M) in every cell whose centre it holds, on every level; E, P, T and H stay as they are.
+TEST(FoveaSaliency, TheLowLevelWeightsScaleTheFeatureTermsOfTheirRegion) {
+    FoveaPipeline pipeline(goncalves_config());
+    const cv::Mat frame = scene_with_square({100, 300});  // regions x 2 … 4, y 10 … 12 (40 × 30 pixels)
+    FoveaInputs inputs;
+    inputs.centre = cv::Point2f(130, 330);
+    inputs.weights = TaskWeights{.D = 1, .I0 = 1, .I1 = 2, .I2 = 1, .M = 1, .E = 0.5f, .P = 1, .T = 2, .H = 3};
+    inputs.T = cv::Mat(16, 16, CV_32F, cv::Scalar(1));
+    inputs.T.at<float>(11, 3) = 0.25f;
+    inputs.H = cv::Mat::zeros(16, 16, CV_32F);
+    inputs.H.at<float>(10, 3) = 1;
+    const cv::Mat unweighted = pipeline.process(frame, inputs).S.clone();
+    inputs.W = cv::Mat(16, 16, CV_32F, cv::Scalar(1));
+    inputs.W.at<float>(10, 3) = 0;
+    inputs.W.at<float>(11, 3) = 0.5f;
+    const FoveaMaps& maps = pipeline.process(frame, inputs);
+    const TaskWeights& w = *inputs.weights;
+    const cv::Mat rest = w.E * maps.E + w.P * maps.P + w.T * maps.T + w.H * maps.H;
+    for (const cv::Point region : {cv::Point(3, 10), cv::Point(3, 11)})
+        ASSERT_GT(unweighted.at<float>(region) - rest.at<float>(region), 0.1f) << "the square's features in region " << region;
+    int scaled = 0;
+    for (int k = 0; k < 4; ++k)
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 16; ++x) {
+                const float W = inputs.W.at<float>(region_of(maps.windows, 16, k, {x, y}));
+                const int row = 16 * k + y;
+                EXPECT_EQ(maps.W.at<float>(row, x), W);
+                const float features = unweighted.at<float>(row, x) - rest.at<float>(row, x);
+                EXPECT_NEAR(maps.S.at<float>(row, x), rest.at<float>(row, x) + W * features, 1e-5f) << "level " << k << ", cell " << x << ", " << y;
+                scaled += W < 1;
+            }
+    EXPECT_GT(scaled, 2) << "the finer levels around the square take the weights too";
+}
+
 TEST(FoveaInputsCheck, BadInputsNameWhatIsWrong) {
     FoveaPipeline pipeline(goncalves_config());
     const cv::Mat frame = scene_with_square({10, 10});
@@ -218,6 +253,9 @@ TEST(FoveaInputsCheck, BadInputsNameWhatIsWrong) {
     inputs.T = cv::Mat(16, 16, CV_32F, 2.0f);
     EXPECT_NE(error_of([&] { pipeline.process(frame, inputs); }).find("fovea input T(0, 0) = 2"), std::string::npos);
     inputs.T = cv::Mat();
+    inputs.W = cv::Mat(16, 16, CV_32F, 1.5f);
+    EXPECT_NE(error_of([&] { pipeline.process(frame, inputs); }).find("fovea input W(0, 0) = 1.5"), std::string::npos);
+    inputs.W = cv::Mat();
     inputs.centre = cv::Point2f(640, 10);
     EXPECT_NE(error_of([&] { pipeline.process(frame, inputs); }).find("fovea centre (640"), std::string::npos);
     inputs.centre.reset();

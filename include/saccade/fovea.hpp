@@ -44,6 +44,10 @@ struct FoveaInputs {
     cv::Mat T;  // visited: 1 where a region has not been visited, 0 where it has (inhibition of return)
     cv::Mat E;  // interest
     cv::Mat H;  // haptic: a binary map, 1 where a contact sensor reports a touch
+    // Low-level weights (Sec. 5: "weights for each position in each attentional map"): per region,
+    // a factor on its terms of the scene's features, w_D·D + w_I0·I^(0) + … + w_M·M, as a top-down
+    // search sets them by the likelihood that its model appears there. Default 1.
+    cv::Mat W;
     std::optional<TaskWeights> weights;  // w of S; default the profile of config.goncalves.profile
     // The right camera's image of a rectified stereo pair whose left image is the frame (a point
     // at column x of the frame is at x − d in it, d >= 0): the same size and type as the frame.
@@ -64,8 +68,10 @@ struct FoveaMaps {
     // d·(window width of the level) / (disparity_range·image width), in [0, 1]; 0 without a right image.
     cv::Mat D;
     cv::Mat I2_right;  // I^(2) of the right image over the same windows; empty without one
-    cv::Mat P, T, E, H;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
-    cv::Mat S;   // saliency, eq. 7: I^(k) and M divided by their maxima over the fovea, D and the rest as they are
+    cv::Mat P, T, E, H, W;  // proximity 1 − distance/max distance to the fovea centre; the region maps per cell
+    // Saliency, eq. 7 with the low-level weights: W·(w_D·D + Σ w·I^(k) + w_M·M) + w_E·E + w_P·P +
+    // w_T·T + w_H·H, with I^(k) and M divided by their maxima over the fovea, the rest as they are.
+    cv::Mat S;
     int size = 0;
     cv::Size input_size;  // the frame these maps come from
     long frame_index = 0;  // counts from 0 since construction or reset()

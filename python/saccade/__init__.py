@@ -95,7 +95,7 @@ class FoveaMaps:
 
     def __init__(self, maps: dict):
         self.maps: dict[str, np.ndarray] = {k: maps[k] for k in ("S", "F", "difference", "I0", "I1", "I2", "M", "D",
-                                                                 "P", "T", "E", "H")}
+                                                                 "P", "T", "E", "H", "W")}
         self.S: np.ndarray = maps["S"]
         self.D: np.ndarray = maps["D"]
         self.windows: list[tuple[int, int, int, int]] = maps["windows"]  # per level: x, y, width, height
@@ -118,11 +118,12 @@ class FoveaPipeline(_Stream):
 
     def process(self, image: np.ndarray, *, centre: Optional[tuple[float, float]] = None,
                 T: Optional[np.ndarray] = None, E: Optional[np.ndarray] = None, H: Optional[np.ndarray] = None,
-                weights: Optional[Mapping[str, float]] = None, right: Optional[np.ndarray] = None) -> FoveaMaps:
+                W: Optional[np.ndarray] = None, weights: Optional[Mapping[str, float]] = None,
+                right: Optional[np.ndarray] = None) -> FoveaMaps:
         """The fovea's maps of the next frame: its centre in input pixels (default the image
-        centre), the region maps T, E, H (size x size float32 in [0, 1]), the weights (D, I0, I1,
-        I2, M, E, P, T, H) and the right image of a stereo pair."""
-        return FoveaMaps(self._pipeline.process(image, centre=centre, T=T, E=E, H=H,
+        centre), the region maps T, E, H and the low-level weights W (size x size float32 in
+        [0, 1]), the weights (D, I0, I1, I2, M, E, P, T, H) and the right image of a stereo pair."""
+        return FoveaMaps(self._pipeline.process(image, centre=centre, T=T, E=E, H=H, W=W,
                                                 weights=None if weights is None else dict(weights), right=right))
 
 

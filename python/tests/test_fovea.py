@@ -26,6 +26,10 @@ def test_inputs_change_the_saliency_and_bad_ones_are_named(frame):
     pipeline.reset()
     visited = np.zeros((16, 16), np.float32)
     assert not np.array_equal(pipeline.process(frame, T=visited).S, plain)
+    # Low-level weights of 0 leave only the terms of the visits and the fovea, here weighted 0.
+    unweighted = pipeline.process(frame, W=np.zeros((16, 16), np.float32), weights={"E": 0, "P": 0, "T": 0, "H": 0})
+    assert unweighted.maps["W"].shape == (64, 16) and not unweighted.maps["W"].any()
+    assert plain.any() and not unweighted.S.any()
     with pytest.raises(saccade.Error, match="fovea input H is 8×8"):
         pipeline.process(frame, H=np.zeros((8, 8), np.float32))
     with pytest.raises(KeyError, match="unknown weight W"):

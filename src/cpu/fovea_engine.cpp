@@ -42,7 +42,7 @@ public:
         });
         clock_.time(Pass::disparity, [&] { disparity(f); });
         clock_.time(Pass::fovea_saliency, [&] {
-            cpu::fovea_saliency(features_, f.D, f.E, f.P, f.T, f.H, inputs.weights.value_or(config_.profiles[config_.profile]), f.S);
+            cpu::fovea_saliency(features_, f.D, f.E, f.P, f.T, f.H, f.W, inputs.weights.value_or(config_.profiles[config_.profile]), f.S);
         });
         clock_.finish(f.pass_times);
         if (bgr.size() != maps_.input_size) frame_index_ = 0;

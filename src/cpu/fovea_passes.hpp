@@ -44,10 +44,11 @@ void gaussian_derivatives(const cv::Mat& F, const cv::Mat& difference, int size,
 void disparity(const cv::Mat& I2, const cv::Mat& I2_right, const std::vector<cv::Rect>& windows, const GoncalvesConfig& config,
                cv::Mat& shift, cv::Mat& D);
 
-// saliency, Gonçalves eq. 7: S = Σ w·map over I^(0), I^(1), I^(2), M (each divided by its
-// maximum over the whole fovea, so in [0, 1]; a map whose maximum is 0 adds 0), then D, E, P, T,
-// H as they are. Summed in this order, float.
+// saliency, Gonçalves eq. 7: S = W·(Σ w·map over I^(0), I^(1), I^(2), M (each divided by its
+// maximum over the whole fovea, so in [0, 1]; a map whose maximum is 0 adds 0), then w_D·D) +
+// w·map over E, P, T, H as they are; W is the low-level weight of each cell (Sec. 5), on the
+// terms of the scene's features. Summed in this order, float.
 void fovea_saliency(const DerivativeMaps& features, const cv::Mat& D, const cv::Mat& E, const cv::Mat& P, const cv::Mat& T,
-              const cv::Mat& H, const TaskWeights& w, cv::Mat& S);
+              const cv::Mat& H, const cv::Mat& W, const TaskWeights& w, cv::Mat& S);
 
 }  // namespace saccade::cpu

@@ -99,7 +99,7 @@ private:
             for (const int v : {w.x, w.y, w.width, w.height}) *window++ = static_cast<float>(v);
         const TaskWeights w = inputs.weights.value_or(config_.profiles[config_.profile]);
         std::ranges::copy(std::array{w.I0, w.I1, w.I2, w.M, w.D, w.E, w.P, w.T, w.H}, arena_->host_float(l.weights));
-        for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H})
+        for (int m = 0; const cv::Mat* map : {&f.E, &f.P, &f.T, &f.H, &f.W})
             map->copyTo(plane(l.maps + static_cast<uint32_t>(m++) * l.cells));
         arena_->write_bgrx8(l.frame, bgr);
         if (stereo_) arena_->write_bgrx8(l.right, inputs.right);

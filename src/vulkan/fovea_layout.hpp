@@ -28,7 +28,7 @@ struct FoveaLayout {
         windows = take(4 * config.levels);
         taps = take(3 * (2 * config.radius() + 1));
         weights = take(9);
-        maps = take(4 * cells);  // E, P, T, H
+        maps = take(5 * cells);  // E, P, T, H, W
         const auto frame_words = static_cast<uint32_t>(input.area());  // a word per pixel (shaders/frame.glsl)
         frame = take(frame_words);
         right = take(frame_words);
