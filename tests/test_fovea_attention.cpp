@@ -1,13 +1,14 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
 // Attention with the goncalves model: the monitor profile over a static scene visits every region
-// and none twice in a row; the search profile, given a target's model, attends the target first
-// among distractors that win without the model.
+// and none twice in a row; the search profile, given a target's colour model, attends the target
+// first among distractors that win without the model.
 #include <set>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
+#include "saccade/attention/colour_model.hpp"
 #include "saccade/attention/fovea_attention.hpp"
 #include "goncalves_test_support.hpp"
 #include "saccade/saccade.hpp"
@@ -50,29 +51,23 @@ TEST(FoveaMonitor, VisitsEveryRegionAndNoneTwiceInARow) {
     std::cout << "every one of the " << regions << " regions visited after " << first_round << " fixations\n";
 }
 
-// Two kinds of object: checkerboards of dark and mid grey, strong in I^(1) and I^(2), and soft
-// bright blobs, strong in I^(0).
-cv::Mat search_scene(const std::vector<cv::Point>& blobs, const std::vector<cv::Point>& checkerboards) {
+// Red and green squares on grey, and a larger white one that wins on intensity features alone.
+cv::Mat search_scene(const std::vector<cv::Point>& reds, const std::vector<cv::Point>& greens, cv::Point white) {
     cv::Mat scene(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
-    for (const cv::Point& d : checkerboards)
-        for (int j = 0; j < 2; ++j)
-            for (int i = 0; i < 2; ++i)
-                cv::rectangle(scene, {d.x - 80 + 80 * i, d.y - 60 + 60 * j, 80, 60}, cv::Scalar::all((i + j) % 2 ? 120 : 0), cv::FILLED);
-    cv::Mat blob(scene.size(), CV_8UC3, cv::Scalar(0, 0, 0));
-    for (const cv::Point& b : blobs) cv::circle(blob, b, 90, {165, 165, 165}, cv::FILLED);
-    cv::GaussianBlur(blob, blob, {0, 0}, 60);
-    return scene + blob;
+    for (const cv::Point& c : reds) cv::rectangle(scene, {c.x - 30, c.y - 30, 60, 60}, {0, 0, 220}, cv::FILLED);
+    for (const cv::Point& c : greens) cv::rectangle(scene, {c.x - 30, c.y - 30, 60, 60}, {0, 200, 0}, cv::FILLED);
+    cv::rectangle(scene, {white.x - 50, white.y - 50, 100, 100}, {255, 255, 255}, cv::FILLED);
+    return scene;
 }
 
-// The first fixation of the search profile with the model of the object at `example_box` in the
-// example scene.
-cv::Point2f first_fixation(const Config& config, const cv::Mat& example, const cv::Rect& example_box, const cv::Mat& scene) {
+// The first fixation of the search profile over `scene`, with the low-level weights W of a colour
+// model (none: W = 1).
+cv::Point2f first_fixation(const Config& config, const cv::Mat& scene, const ColourModel* model) {
     FoveaPipeline pipeline(config);
-    const FeatureModel model = feature_model(pipeline.process(example), example_box);
-    pipeline.reset();
     FoveaAttention attention(config.goncalves);
-    const TaskWeights weights = search_weights(config.goncalves.profiles.search, model);
-    return attention.attend(pipeline.process(scene, attention.inputs(weights))).position;
+    FoveaInputs inputs = attention.inputs(config.goncalves.profiles.search);
+    if (model) inputs.W = model->likelihood(scene, config.goncalves.size);
+    return attention.attend(pipeline.process(scene, inputs)).position;
 }
 
 double distance_to_nearest(cv::Point2f p, const std::vector<cv::Point>& objects) {
@@ -81,18 +76,51 @@ double distance_to_nearest(cv::Point2f p, const std::vector<cv::Point>& objects)
     return nearest;
 }
 
-// Either kind is found first when searched for, in the same scene: the model, not the
-// strength of the features, decides.
-TEST(FoveaSearch, TheObjectWithTheSearchedFeaturesIsAttendedFirst) {
+// Sec. 6's top-down search: the likelihood that the model appears in each region weights its
+// features. Either colour is found first when searched for, in the same scene, where without a
+// model the white square wins: the model, not the strength of the features, decides.
+TEST(FoveaSearch, TheObjectOfTheSearchedModelIsAttendedFirst) {
     const Config config = goncalves_config();
-    const cv::Mat example = search_scene({{480, 120}}, {{160, 340}});
-    const std::vector<cv::Point> blobs{{140, 120}, {520, 380}}, checkerboards{{480, 110}, {200, 360}};
-    const cv::Mat scene = search_scene(blobs, checkerboards);
-    const cv::Point2f blob = first_fixation(config, example, {420, 60, 120, 120}, scene);
-    EXPECT_LE(distance_to_nearest(blob, blobs), 90) << "searching a blob (radius 90), found " << blob;
-    const cv::Point2f checkerboard = first_fixation(config, example, {80, 280, 160, 120}, scene);
-    EXPECT_LE(distance_to_nearest(checkerboard, checkerboards), 100) << "searching a checkerboard (160 × 120), found "
-                                                                      << checkerboard;
+    const cv::Mat example = search_scene({{140, 120}}, {{500, 360}}, {460, 120});
+    const ColourModel red(example, {110, 90, 60, 60}), green(example, {470, 330, 60, 60});
+    const std::vector<cv::Point> reds{{100, 380}, {560, 240}}, greens{{300, 100}, {260, 330}};
+    const cv::Point white(460, 380);
+    const cv::Mat scene = search_scene(reds, greens, white);
+    EXPECT_LE(distance_to_nearest(first_fixation(config, scene, nullptr), {white}), 70) << "without a model, the white square";
+    const cv::Point2f found_red = first_fixation(config, scene, &red);
+    EXPECT_LE(distance_to_nearest(found_red, reds), 42) << "searching red, found " << found_red;
+    const cv::Point2f found_green = first_fixation(config, scene, &green);
+    EXPECT_LE(distance_to_nearest(found_green, greens), 42) << "searching green, found " << found_green;
+}
+
+// The likelihood per region: 1 where only the object's colour is, little where the colour is
+// common in the frame, and the refusals.
+TEST(ColourModel, ScoresTheObjectsColoursByHowRareTheyAreInTheFrame) {
+    const cv::Mat example = search_scene({{140, 120}}, {{500, 360}}, {460, 120});
+    const ColourModel red(example, {110, 90, 60, 60});
+    const cv::Mat L = red.likelihood(example, 16);  // regions of 40 × 30 pixels
+    ASSERT_EQ(L.size(), cv::Size(16, 16));
+    ASSERT_EQ(L.type(), CV_32F);
+    EXPECT_FLOAT_EQ(L.at<float>(4, 3), 1.0f) << "region (3, 4) lies inside the red square";
+    EXPECT_FLOAT_EQ(L.at<float>(12, 12), 0.0f) << "inside the green square";
+    EXPECT_FLOAT_EQ(L.at<float>(4, 11), 0.0f) << "inside the white square";
+    EXPECT_FLOAT_EQ(L.at<float>(15, 0), 0.0f) << "the grey of the background, of which the box holds none";
+
+    // A box half on the background holds half of the frame's red, and of its grey so little that
+    // the grey scores almost nothing.
+    const ColourModel half(example, {80, 90, 60, 60});
+    const cv::Mat H = half.likelihood(example, 16);
+    EXPECT_FLOAT_EQ(H.at<float>(4, 3), 0.5f);
+    EXPECT_GT(H.at<float>(15, 0), 0.0f);
+    EXPECT_LT(H.at<float>(15, 0), 0.01f);
+
+    EXPECT_THROW(ColourModel(example, {700, 10, 20, 20}), Error);
+    EXPECT_THROW(ColourModel(cv::Mat(), {0, 0, 2, 2}), Error);
+    cv::Mat grey;
+    cv::cvtColor(example, grey, cv::COLOR_BGR2GRAY);
+    EXPECT_THROW(ColourModel(grey, {0, 0, 2, 2}), Error);
+    EXPECT_THROW(red.likelihood(grey, 16), Error);
+    EXPECT_THROW(red.likelihood(cv::Mat(8, 8, CV_8UC3), 16), Error);
 }
 
 TEST(FoveaAttentionChecks, MapsOfAnotherFoveaAreAnError) {
@@ -102,7 +130,6 @@ TEST(FoveaAttentionChecks, MapsOfAnotherFoveaAreAnError) {
     small.goncalves.size = 8;
     FoveaPipeline pipeline(small);
     EXPECT_THROW(attention.attend(pipeline.process(monitored_scene())), Error);
-    EXPECT_THROW(feature_model(pipeline.process(monitored_scene()), {0, 0, 2, 2}), Error);
 }
 
 }  // namespace

@@ -3,9 +3,11 @@
 // The second paper's control loop in the simulated world (sim/fovea_demo.hpp): the visit memory in
 // world directions, the head that brings each region to the fovea centre, the difference fovea
 // only while the head is still, the stereo pair, and `saccade demo --model goncalves`.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -239,33 +241,35 @@ TEST(FoveaDemo, MonitorVisitsTheWholeSceneWithoutRepeatingItself) {
     }
 }
 
-// The first of the world's things (a sign, a bright spot, the person; not the room's surfaces)
-// that a run attends, and how many regions it attended until then; none in `max_frames`.
-std::optional<std::pair<std::string, int>> first_thing(const FoveaDemoConfig& config) {
+// What the first `count` regions a run attends lie on ("sign N", "spot", "person" or "room"),
+// fewer if `max_frames` runs out.
+std::vector<std::string> first_attended(const FoveaDemoConfig& config, std::size_t count) {
     FoveaDemo demo(config);
-    int attended = 0;
-    while (demo.step()) {
-        if (!demo.record().attended()) continue;
-        ++attended;
-        if (demo.record().fixated != "room") return std::pair{demo.record().fixated, attended};
-    }
-    return std::nullopt;
+    std::vector<std::string> attended;
+    while (attended.size() < count && demo.step())
+        if (demo.record().attended()) attended.push_back(demo.record().fixated);
+    return attended;
 }
 
+bool is_sign(const std::string& name) { return name.rfind("sign ", 0) == 0; }
+
 // Search (Sec. 6: "given a model, the system has to find a similar occurrence"): with the model of
-// sign 1, 2 or 3, the first of the world's things that the search attends is a sign, the named
-// sign's kind (the signs differ only in their markers, which level 0 does not resolve), where
-// monitor's first is the person. The room's surfaces come before it (docs/model-goncalves.md).
-TEST(FoveaDemo, SearchAttendsToASignBeforeTheWorldsOtherThings) {
+// sign 1, 2 or 3, the first region the search attends is a sign, the named sign's kind (the signs
+// differ only in their markers, which level 0 does not resolve), and so are most of its first
+// five. Monitor, without the model, attends something else first, and fewer signs in its first five.
+TEST(FoveaDemo, SearchAttendsToASignFirst) {
     for (unsigned seed : {1u, 2u}) {
         for (int sign : {1, 2, 3}) {
-            const auto found = first_thing({.behaviour = Profile::search, .seed = seed, .max_frames = 300, .target_sign = sign});
-            ASSERT_TRUE(found) << "seed " << seed << ", sign " << sign;
-            EXPECT_EQ(found->first.rfind("sign ", 0), 0u) << "seed " << seed << ", sign " << sign << ": " << found->first;
+            const std::vector<std::string> found =
+                first_attended({.behaviour = Profile::search, .seed = seed, .max_frames = 300, .target_sign = sign}, 5);
+            ASSERT_EQ(found.size(), 5u) << "seed " << seed << ", sign " << sign;
+            EXPECT_TRUE(is_sign(found.front())) << "seed " << seed << ", sign " << sign << ": " << found.front();
+            EXPECT_GE(std::ranges::count_if(found, is_sign), 3) << "seed " << seed << ", sign " << sign;
         }
-        const auto monitor_found = first_thing({.behaviour = Profile::monitor, .seed = seed, .max_frames = 300});
-        ASSERT_TRUE(monitor_found) << "seed " << seed;
-        EXPECT_EQ(monitor_found->first, "person") << "seed " << seed;
+        const std::vector<std::string> monitored = first_attended({.behaviour = Profile::monitor, .seed = seed, .max_frames = 300}, 5);
+        ASSERT_EQ(monitored.size(), 5u) << "seed " << seed;
+        EXPECT_FALSE(is_sign(monitored.front())) << "seed " << seed;
+        EXPECT_LT(std::ranges::count_if(monitored, is_sign), 3) << "seed " << seed;
     }
 }
 

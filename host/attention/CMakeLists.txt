@@ -12,6 +12,7 @@ add_library(saccade_attention STATIC
   state_machine.cpp
   foa.cpp
   fovea_attention.cpp
+  colour_model.cpp
   detector.cpp
   cascade_detector.cpp
   aruco_detector.cpp

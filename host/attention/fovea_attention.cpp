@@ -81,36 +81,4 @@ FoveaFixation FoveaAttention::attend(const FoveaMaps& maps) {
     return best;
 }
 
-FeatureModel feature_model(const FoveaMaps& maps, const cv::Rect& target) {
-    const std::array<const cv::Mat*, 4> features{&maps.I0, &maps.I1, &maps.I2, &maps.M};
-    FeatureModel model;
-    bool found = false;
-    for (std::size_t f = 0; f < features.size(); ++f) {
-        double hi = 0;
-        cv::minMaxLoc(*features[f], nullptr, &hi);
-        if (hi <= 0) continue;
-        const cv::Mat level0 = maps.level(*features[f], 0);
-        model.scene[f] = static_cast<float>(cv::mean(level0)[0] / hi);
-        for (int y = 0; y < maps.size; ++y)
-            for (int x = 0; x < maps.size; ++x) {
-                const cv::Point2f c = cell_centre(maps.windows, maps.size, 0, {x, y});
-                if (!target.contains(cv::Point(cvRound(c.x), cvRound(c.y)))) continue;
-                found = true;
-                model.target[f] = std::max(model.target[f], level0.at<float>(y, x) / static_cast<float>(hi));
-            }
-    }
-    if (!found) throw Error("feature_model: no level-0 cell centre lies in the target box");
-    return model;
-}
-
-TaskWeights search_weights(const TaskWeights& search, const FeatureModel& model) {
-    const auto stands_out = [&model](std::size_t f) { return std::max(0.0f, model.target[f] - model.scene[f]); };
-    TaskWeights w = search;
-    w.I0 *= stands_out(0);
-    w.I1 *= stands_out(1);
-    w.I2 *= stands_out(2);
-    w.M *= stands_out(3);
-    return w;
-}
-
 }  // namespace saccade

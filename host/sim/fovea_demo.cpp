@@ -68,7 +68,7 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       visits_(config_.goncalves.size, config_.visit_memory, visits_reset(config_.behaviour)),
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
-    if (config_.behaviour == Profile::search && !config_.weights) weights_ = search_weights_of_sign();
+    if (config_.behaviour == Profile::search) learn_search_model();
     if (config_.behaviour == Profile::reach) {
         const Sign& reached = sign(config_.reached_sign, "reached_sign");
         const auto [pan, tilt] = head_angles_along(robot_, reached.centre - robot_.camera().centre);
@@ -94,7 +94,7 @@ const Panel& FoveaDemo::panel_of(const Sign& sign, const Scene& scene) const {
     return scene.panels[static_cast<std::size_t>(&sign - world_.signs().data())];  // the signs' panels come first
 }
 
-TaskWeights FoveaDemo::search_weights_of_sign() {
+void FoveaDemo::learn_search_model() {
     const Sign& target = sign(config_.target_sign, "target_sign");
     RobotState looking = robot_;
     std::tie(looking.pan, looking.tilt) = head_angles_along(looking, target.centre - looking.camera().centre);
@@ -103,9 +103,7 @@ TaskWeights FoveaDemo::search_weights_of_sign() {
     const Panel& panel = panel_of(target, scene);
     cv::Mat view;
     render(scene, pose, camera_, view);
-    const FeatureModel model = feature_model(pipeline_.process(view, {.weights = weights_}), panel_box(panel, pose, camera_));
-    pipeline_.reset();
-    return search_weights(weights_, model);
+    searched_.emplace(view, panel_box(panel, pose, camera_));
 }
 
 cv::Mat FoveaDemo::touched_regions(const Scene& scene, const CameraPose& pose) const {
@@ -138,6 +136,7 @@ bool FoveaDemo::step() {
     inputs.weights = weights_;
     inputs.right = right_;
     if (config_.behaviour == Profile::reach) inputs.H = touched_regions(scene, left);
+    if (searched_) inputs.W = searched_->likelihood(frame_, config_.goncalves.size);
     maps_ = &pipeline_.process(frame_, inputs);
     if (keeps_environment_map(config_.behaviour)) environment_.observe(*maps_, weights_, robot_);
 

@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "saccade/attention/colour_model.hpp"
 #include "saccade/attention/fovea_attention.hpp"
 #include "saccade/fovea_pipeline.hpp"
 #include "sim/environment_map.hpp"
@@ -36,8 +37,10 @@ struct FoveaDemoConfig {
     // The fixations a visit is remembered for in T and E; 0: as many as there are regions of
     // level 0 (goncalves.size²), as FoveaAttention does.
     int visit_memory = 0;
-    // search: the sign (its marker id) whose view from the start gives the target's model
-    // (feature_model, search_weights): the search looks for a sign.
+    // search: the sign (its marker id) whose view from the start gives the target's model, its
+    // colours (ColourModel): the likelihood that it appears in each region of a frame is the
+    // low-level weights W of the features there (Sec. 6); the high-level weights stay the
+    // search profile's. The search looks for a sign.
     int target_sign = 1;
     // reach: the sign (its marker id) that the arm reaches (Sec. 6: the search has found it, then
     // the arm reaches it): the head starts centred on it, and the haptic map H is 1 on the
@@ -92,8 +95,8 @@ private:
     // The region chosen visited along `direction` (world, from the camera), named by what the
     // ray through `pixel` of `pose` meets; the head turns to centre it.
     void visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel);
-    // The search profile weighted by the target sign's model, from a view of it from the start.
-    TaskWeights search_weights_of_sign();
+    // The target sign's colour model, from a view of it from the start.
+    void learn_search_model();
     const Sign& sign(int marker_id, const char* key) const;  // throws saccade::Error for none
     const Panel& panel_of(const Sign& sign, const Scene& scene) const;
     // H of the reached sign in the view from `pose`: 1 on the regions its panel's box overlaps.
@@ -106,6 +109,7 @@ private:
     VisitedDirections visits_;
     EnvironmentMap environment_;
     TaskWeights weights_;
+    std::optional<ColourModel> searched_;  // search: the low-level weights W come from it
     RobotState robot_;
     HeadControl head_;
     cv::Mat frame_, right_;

@@ -5,7 +5,6 @@
 // the maximum of the saliency S on level 0, refined level by level inside it; each visit resets the visited map
 // T and the interest E of its region, so that the region loses to the ones not visited since,
 // and the fovea moves to the region of interest.
-#include <array>
 #include <optional>
 #include <vector>
 
@@ -56,21 +55,5 @@ private:
     long fixations_ = 0;
     std::optional<cv::Point2f> centre_;
 };
-
-// The searched target's model (Sec. 6: "given a model, the system has to find a similar
-// occurrence"), learnt from an example frame where the target's box is known: its I^(0), I^(1),
-// I^(2) and M (each divided by the map's maximum over the fovea; the strongest level-0 cell
-// whose centre lies in the box) and the same features' mean over the whole of level 0.
-struct FeatureModel {
-    std::array<float, 4> target{};  // I0, I1, I2, M
-    std::array<float, 4> scene{};
-};
-// Throws saccade::Error when no level-0 cell centre lies in `target`.
-FeatureModel feature_model(const FoveaMaps& maps, const cv::Rect& target);
-// The search profile with each feature weight scaled by how far the target stands out of the
-// scene in it, w_f · max(0, target_f − scene_f): the linear discriminant of the target against
-// the average of the scene, so that S ranks cells by how much they resemble the target rather
-// than by how strong they are.
-TaskWeights search_weights(const TaskWeights& search, const FeatureModel& model);
 
 }  // namespace saccade
