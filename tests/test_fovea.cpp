@@ -207,8 +207,10 @@ TEST(FoveaPipeline, ReportsTheWallTimeOfEveryPassAndTheFrame) {
 // M) in every cell whose centre it holds, on every level; E, P, T and H stay as they are.
 TEST(FoveaSaliency, TheLowLevelWeightsScaleTheFeatureTermsOfTheirRegion) {
     FoveaPipeline pipeline(goncalves_config());
-    const cv::Mat frame = scene_with_square({100, 300});  // regions x 2 … 4, y 10 … 12 (40 × 30 pixels)
+    const cv::Mat frame = scene_with_square({100, 300});  // regions x 2 … 4, y 10 … 11 (40 × 30 pixels)
     FoveaInputs inputs;
+    const cv::Mat shift = (cv::Mat_<double>(2, 3) << 1, 0, -4, 0, 1, 0);
+    cv::warpAffine(frame, inputs.right, shift, frame.size(), cv::INTER_NEAREST, cv::BORDER_REPLICATE);  // D > 0 on the square
     inputs.centre = cv::Point2f(130, 330);
     inputs.weights = TaskWeights{.D = 1, .I0 = 1, .I1 = 2, .I2 = 1, .M = 1, .E = 0.5f, .P = 1, .T = 2, .H = 3};
     inputs.T = cv::Mat(16, 16, CV_32F, cv::Scalar(1));
@@ -224,6 +226,7 @@ TEST(FoveaSaliency, TheLowLevelWeightsScaleTheFeatureTermsOfTheirRegion) {
     const cv::Mat rest = w.E * maps.E + w.P * maps.P + w.T * maps.T + w.H * maps.H;
     for (const cv::Point region : {cv::Point(3, 10), cv::Point(3, 11)})
         ASSERT_GT(unweighted.at<float>(region) - rest.at<float>(region), 0.1f) << "the square's features in region " << region;
+    ASSERT_GT(cv::norm(maps.D, cv::NORM_INF), 0) << "the stereo pair gives D";
     int scaled = 0;
     for (int k = 0; k < 4; ++k)
         for (int y = 0; y < 16; ++y)

@@ -256,7 +256,8 @@ bool is_sign(const std::string& name) { return name.rfind("sign ", 0) == 0; }
 // Search (Sec. 6: "given a model, the system has to find a similar occurrence"): with the model of
 // sign 1, 2 or 3, the first region the search attends is a sign, the named sign's kind (the signs
 // differ only in their markers, which level 0 does not resolve), and so are most of its first
-// five. Monitor, without the model, attends something else first, and fewer signs in its first five.
+// five. Without the model (W = 1, the search profile alone), and with monitor's profile, the first
+// region attended is no sign, and fewer than 3 of the first five are.
 TEST(FoveaDemo, SearchAttendsToASignFirst) {
     for (unsigned seed : {1u, 2u}) {
         for (int sign : {1, 2, 3}) {
@@ -266,10 +267,15 @@ TEST(FoveaDemo, SearchAttendsToASignFirst) {
             EXPECT_TRUE(is_sign(found.front())) << "seed " << seed << ", sign " << sign << ": " << found.front();
             EXPECT_GE(std::ranges::count_if(found, is_sign), 3) << "seed " << seed << ", sign " << sign;
         }
-        const std::vector<std::string> monitored = first_attended({.behaviour = Profile::monitor, .seed = seed, .max_frames = 300}, 5);
-        ASSERT_EQ(monitored.size(), 5u) << "seed " << seed;
-        EXPECT_FALSE(is_sign(monitored.front())) << "seed " << seed;
-        EXPECT_LT(std::ranges::count_if(monitored, is_sign), 3) << "seed " << seed;
+        for (const FoveaDemoConfig& without : {FoveaDemoConfig{.behaviour = Profile::search, .seed = seed, .search_by_model = false},
+                                               FoveaDemoConfig{.behaviour = Profile::monitor, .seed = seed}}) {
+            const std::vector<std::string> attended = first_attended(without, 5);
+            const std::string what = std::string(without.search_by_model ? "monitor" : "search without the model") + ", seed " +
+                                     std::to_string(seed);
+            ASSERT_EQ(attended.size(), 5u) << what;
+            EXPECT_FALSE(is_sign(attended.front())) << what << ": " << attended.front();
+            EXPECT_LT(std::ranges::count_if(attended, is_sign), 3) << what;
+        }
     }
 }
 

@@ -36,7 +36,8 @@ public:
     EnvironmentMap(const PinholeCamera& camera, int size, double pan_limit, double tilt_limit);
 
     // Each cell in view takes the feature salience of the level-0 region that holds its centre:
-    // S less its w_E·E + w_T·T + w_P·P + w_H·H (those of the visits and the fovea, not of the scene).
+    // S less its w_E·E + w_T·T + w_P·P + w_H·H (those of the visits and the fovea, not of the
+    // scene), which leaves the features' terms times the region's low-level weight W.
     void observe(const FoveaMaps& maps, const TaskWeights& w, const RobotState& robot);
     // The cell out of view (of `robot`'s camera) that beats the best level-0 region in view
     // (maps.S), with E and T of the cell's direction from `visits` (P = H = 0 there), if one does;

@@ -68,7 +68,7 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       visits_(config_.goncalves.size, config_.visit_memory, visits_reset(config_.behaviour)),
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
-    if (config_.behaviour == Profile::search) learn_search_model();
+    if (config_.behaviour == Profile::search && config_.search_by_model) learn_search_model();
     if (config_.behaviour == Profile::reach) {
         const Sign& reached = sign(config_.reached_sign, "reached_sign");
         const auto [pan, tilt] = head_angles_along(robot_, reached.centre - robot_.camera().centre);

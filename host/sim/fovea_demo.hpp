@@ -26,6 +26,7 @@ namespace saccade {
 struct FoveaDemoConfig {
     Profile behaviour = Profile::monitor;
     // The weights of S instead of the behaviour's profile (a learned policy's); none: the profile.
+    // They are the high-level weights: a search still takes its low-level weights W.
     std::optional<TaskWeights> weights;
     unsigned seed = 1;        // the world's
     int max_frames = 300;
@@ -42,6 +43,8 @@ struct FoveaDemoConfig {
     // low-level weights W of the features there (Sec. 6); the high-level weights stay the
     // search profile's. The search looks for a sign.
     int target_sign = 1;
+    // search: false leaves W = 1, the search profile alone, to compare with.
+    bool search_by_model = true;
     // reach: the sign (its marker id) that the arm reaches (Sec. 6: the search has found it, then
     // the arm reaches it): the head starts centred on it, and the haptic map H is 1 on the
     // regions of level 0 that its panel covers in view, where the hand touches it.

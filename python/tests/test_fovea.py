@@ -26,10 +26,14 @@ def test_inputs_change_the_saliency_and_bad_ones_are_named(frame):
     pipeline.reset()
     visited = np.zeros((16, 16), np.float32)
     assert not np.array_equal(pipeline.process(frame, T=visited).S, plain)
-    # Low-level weights of 0 leave only the terms of the visits and the fovea, here weighted 0.
-    unweighted = pipeline.process(frame, W=np.zeros((16, 16), np.float32), weights={"E": 0, "P": 0, "T": 0, "H": 0})
-    assert unweighted.maps["W"].shape == (64, 16) and not unweighted.maps["W"].any()
-    assert plain.any() and not unweighted.S.any()
+    # With only the scene's features weighted, low-level weights of 0 leave nothing, and 0.5 half.
+    features = {"D": 1, "I0": 1, "I1": 1, "I2": 1, "M": 1}
+    full = pipeline.process(frame, weights=features).S
+    half = pipeline.process(frame, W=np.full((16, 16), 0.5, np.float32), weights=features)
+    none = pipeline.process(frame, W=np.zeros((16, 16), np.float32), weights=features)
+    assert none.maps["W"].shape == (64, 16) and not none.maps["W"].any()
+    assert full.any() and not none.S.any()
+    assert half.S == pytest.approx(0.5 * full, abs=1e-6)
     with pytest.raises(saccade.Error, match="fovea input H is 8×8"):
         pipeline.process(frame, H=np.zeros((8, 8), np.float32))
     with pytest.raises(KeyError, match="unknown weight W"):

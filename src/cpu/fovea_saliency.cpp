@@ -14,7 +14,7 @@ void fovea_saliency(const DerivativeMaps& features, const cv::Mat& D, const cv::
         cv::minMaxLoc(*normalised[f].first, nullptr, &hi);
         scale[f] = hi > 0 ? normalised[f].second / static_cast<float>(hi) : 0.0f;
     }
-    const std::array<std::pair<const cv::Mat*, float>, 4> regions{{{&E, w.E}, {&P, w.P}, {&T, w.T}, {&H, w.H}}};
+    const std::array<std::pair<const cv::Mat*, float>, 4> unweighted{{{&E, w.E}, {&P, w.P}, {&T, w.T}, {&H, w.H}}};  // not the scene's: W leaves them
     S.create(features.I0.size(), CV_32F);
     for (int y = 0; y < S.rows; ++y)
         for (int x = 0; x < S.cols; ++x) {
@@ -22,7 +22,7 @@ void fovea_saliency(const DerivativeMaps& features, const cv::Mat& D, const cv::
             for (std::size_t f = 0; f < normalised.size(); ++f) s += normalised[f].first->at<float>(y, x) * scale[f];
             s += D.at<float>(y, x) * w.D;
             s *= W.at<float>(y, x);
-            for (const auto& [map, weight] : regions) s += map->at<float>(y, x) * weight;
+            for (const auto& [map, weight] : unweighted) s += map->at<float>(y, x) * weight;
             S.at<float>(y, x) = s;
         }
 }

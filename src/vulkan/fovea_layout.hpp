@@ -11,7 +11,7 @@
 namespace saccade::vulkan {
 
 // Where the planes live in the arena, in words. First what is uploaded every frame (the primed
-// flag, the windows, the kernel taps, the weights, E, P, T, H, the BGR8 frame and the right
+// flag, the windows, the kernel taps, the weights, E, P, T, H, W, the BGR8 frame and the right
 // one), then what stays on the device, last what is downloaded.
 // Numbers the shaders read are floats, read through ld().
 struct FoveaLayout {

@@ -19,10 +19,11 @@ public:
 
     // Per region of level 0 (size × size over the whole BGR8 frame, the regions of the fovea), the
     // likelihood that the object appears there, in [0, 1]: the mean over the region's pixels of
-    // the ratio histogram min(object / frame, 1), the share of the frame's pixels of each colour
-    // that the object could account for. Colours the object has but the rest of the frame
-    // lacks score 1; colours common in the frame score little, however much the object has of
-    // them. Throws saccade::Error for a frame that is not BGR8 or smaller than size × size.
+    // the ratio histogram min(object / frame, 1) of pixel counts, the share of the frame's pixels
+    // of each colour that one object of the example's size could account for: 1 where the frame
+    // has no more of the colour than the example's box had (a larger or second instance scores
+    // less, in proportion); colours common in the frame score little, however much the object
+    // has of them. Throws saccade::Error for a frame that is not BGR8 or smaller than size × size.
     cv::Mat likelihood(const cv::Mat& frame, int size) const;
 
 private:

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: 2026 The saccade authors
 // SPDX-License-Identifier: Apache-2.0
-// 4. fovea_saliency: Gonçalves' eq. 7, S = Σ w·map.
+// 4. fovea_saliency: Gonçalves' eq. 7 with the low-level weights, S = W·(Σ w·feature) + Σ w·map.
 #include <array>
 
 #include "vulkan/passes/fovea_passes.hpp"
