@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -279,6 +280,36 @@ TEST(FoveaDemo, SearchAttendsToASignFirst) {
     }
 }
 
+// Sec. 6's "confirm or else discard": each region the search visits is confirmed where the fovea
+// shows the named sign's marker, and the search ends there; another sign visited on the way is
+// discarded.
+TEST(FoveaDemo, SearchConfirmsTheNamedSignAndEndsThere) {
+    for (unsigned seed : {1u, 2u}) {
+        for (int sign : {1, 2, 3}) {
+            const std::string what = "seed " + std::to_string(seed) + ", sign " + std::to_string(sign);
+            FoveaDemo demo({.behaviour = Profile::search, .seed = seed, .max_frames = 300, .target_sign = sign});
+            std::vector<std::string> attended;
+            std::optional<long> found_at;
+            while (demo.step() && (!found_at || demo.record().frame < *found_at + 30)) {  // 30 frames more: still ended
+                const FoveaDemoRecord& r = demo.record();
+                if (r.attended()) {
+                    EXPECT_FALSE(found_at) << what << ": frame " << r.frame << " attends after the search ended";
+                    attended.push_back(r.fixated);
+                }
+                if (r.found) found_at = r.frame;
+            }
+            ASSERT_TRUE(found_at) << what;
+            ASSERT_TRUE(demo.found()) << what;
+            EXPECT_EQ(demo.found()->frame, *found_at) << what;
+            EXPECT_EQ(demo.found()->regions_attended, static_cast<int>(attended.size())) << what;
+            EXPECT_EQ(attended.back(), "sign " + std::to_string(sign)) << what;
+            if (sign != 1)
+                EXPECT_TRUE(std::ranges::any_of(attended, [&](const std::string& a) { return is_sign(a) && a != attended.back(); }))
+                    << what << ": another sign, discarded on the way";
+        }
+    }
+}
+
 // Reach (Sec. 6: attention kept on the object "while moving an arm to reach and grasp" it): the
 // head starts on sign 1, which the hand touches (H = 1 on the regions its panel covers). At least
 // 90 % of the fixations land on the sign, and 90 % lie within 60 pixels of the fovea centre (the
@@ -363,6 +394,31 @@ TEST_F(VulkanFoveaDemo, FixatesWhereTheCpuRunFixates) {
 }
 
 class FoveaDemoProgram : public test::ProgramFixture {};
+
+// A search's summary says where it confirmed the sign, as its timeline does; null before that.
+TEST_F(FoveaDemoProgram, SearchReportsWhereItConfirmedTheSign) {
+    test::ProgramResult result = run("demo --model goncalves --behaviour search --sign 3 --frames 40 --quiet --out " + test::quoted(out()));
+    ASSERT_EQ(result.status, 0) << result.err;
+    const std::vector<test::json> lines = test::json_lines(test::read_text(out() / "timeline.jsonl"));
+    int attended = 0;
+    std::optional<long> found_at;
+    for (const test::json& line : lines) {
+        if (!found_at && (!line["fixation"].is_null() || (line.contains("look") && !line["look"]["unseen"].get<bool>()))) ++attended;
+        if (line.contains("found")) {
+            EXPECT_FALSE(found_at) << "found twice";
+            found_at = line["frame"].get<long>();
+        }
+    }
+    ASSERT_TRUE(found_at);
+    const test::json summary = test::json::parse(test::read_text(out() / "summary.json"));
+    EXPECT_EQ(summary["found"]["sign"], 3);
+    EXPECT_EQ(summary["found"]["frame"], *found_at);
+    EXPECT_EQ(summary["found"]["regions_attended"], attended);
+
+    result = run("demo --model goncalves --behaviour search --sign 3 --frames 3 --quiet --out " + test::quoted(out()));
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_TRUE(test::json::parse(test::read_text(out() / "summary.json"))["found"].is_null()) << "not yet found";
+}
 
 TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {
     const test::ProgramResult result = run("demo --model goncalves --behaviour monitor --frames 100 --quiet --out " + test::quoted(out()));

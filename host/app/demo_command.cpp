@@ -41,6 +41,7 @@ FoveaFrameRecord frame_record(const FoveaDemoRecord& r) {
     record.extra["time"] = r.time;  // simulated seconds
     record.extra["head"] = {{"pan", r.pan}, {"tilt", r.tilt}, {"still", r.head_still}};
     if (r.attended()) record.fixated = r.fixated, record.direction = r.fixated_direction;
+    if (r.found) record.extra["found"] = true;
     record.visited_out_of_view = r.look && !r.look->unseen;
     if (r.look) {  // the environment map's choice out of view instead of a region in view
         nlohmann::ordered_json look{{"pan", r.look->pan}, {"tilt", r.look->tilt}, {"unseen", r.look->unseen}, {"saliency", r.look->saliency}};
@@ -69,6 +70,7 @@ void run_fovea_demo(const DemoOptions& options) {
                                  .person_stops_at = behaviour == Profile::avoid ? avoided_at : 0, .backend = options.backend.parsed(),
                                  .pipeline_options = options.backend.pipeline_options()};
     about["stereo_baseline_m"] = config.baseline;
+    if (behaviour == Profile::search) about["found"] = nullptr;  // until the search confirms its sign
     FoveaDemo demo(config);
     NoticeLine notice;
     notice.show(demo.pipeline_notice());
@@ -78,6 +80,8 @@ void run_fovea_demo(const DemoOptions& options) {
         while (demo.step()) {
             notice.show(demo.pipeline_notice());
             outputs.add(frame_record(demo.record()), demo.maps().windows, demo.frame());
+            if (demo.record().found)
+                outputs.note("found", {{"sign", options.sign}, {"frame", demo.found()->frame}, {"regions_attended", demo.found()->regions_attended}});
             progress.show(demo.record().frame + 1, demo.record().fixation ? demo.record().fixated : "");
         }
     });

@@ -53,6 +53,9 @@ public:
     // the run's own keys for summary.json (model, behaviour, the stereo baseline, …).
     FoveaRunOutputs(const std::filesystem::path& folder, double fps, nlohmann::ordered_json about);
     void add(const FoveaFrameRecord& record, const std::vector<cv::Rect>& windows, const cv::Mat& frame);
+    // A key of the run's own for summary.json that the run learns as it goes (it replaces one of
+    // `about` of that name).
+    void note(const std::string& key, nlohmann::ordered_json value) { about_[key] = std::move(value); }
     // Writes the summary, the timeline plot and the contact sheet, and closes the video.
     void finish();
     // Runs `frames` (which adds the frames) and then finish(), also when `frames` throws.

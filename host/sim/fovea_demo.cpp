@@ -68,7 +68,10 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       visits_(config_.goncalves.size, config_.visit_memory, visits_reset(config_.behaviour)),
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
-    if (config_.behaviour == Profile::search && config_.search_by_model) learn_search_model();
+    if (config_.behaviour == Profile::search) {
+        if (config_.search_by_model) learn_search_model();
+        confirmer_.emplace(ArucoDetectorConfig{.dictionary = world_.dictionary()});
+    }
     if (config_.behaviour == Profile::reach) {
         const Sign& reached = sign(config_.reached_sign, "reached_sign");
         const auto [pan, tilt] = head_angles_along(robot_, reached.centre - robot_.camera().centre);
@@ -148,7 +151,9 @@ bool FoveaDemo::step() {
                .head_still = !head_moved_,
                .fovea_centre = maps_->centre,
                .weights = weights_};
-    if (still_ >= config_.still_frames) fixate(*maps_, scene, left);
+    if (confirming_ && !head_moved_) confirm();
+    if (still_ >= config_.still_frames && !found_) fixate(*maps_, scene, left);  // a search ends where it confirms
+    attended_ += record_.attended();
     head_moved_ = head_.step(robot_, 1.0 / config_.fps, config_.limits);
     ++frame_index_;
     return true;
@@ -174,8 +179,19 @@ void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPo
     visit(direction_through(pose, camera_, fixation.position), scene, pose, fixation.position);
 }
 
+void FoveaDemo::confirm() {
+    confirming_ = false;
+    const std::vector<cv::Rect>& windows = maps_->windows;
+    const cv::Rect& fovea = windows[std::min<std::size_t>(1, windows.size() - 1)];
+    const std::vector<Detection> markers = confirmer_->detect(frame_, fovea);
+    if (std::ranges::none_of(markers, [this](const Detection& d) { return d.identity == config_.target_sign; })) return;  // discard
+    found_ = SearchFound{.frame = frame_index_, .regions_attended = attended_};
+    record_.found = true;
+}
+
 void FoveaDemo::visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel) {
     visits_.visit(direction);
+    confirming_ = confirmer_.has_value();
     const std::optional<std::size_t> panel = panel_at(scene, pose, camera_, pixel);
     record_.fixated = panel ? world_.panel_name(*panel) : "room";
     record_.fixated_direction = glm::normalize(direction);

@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "saccade/attention/aruco_detector.hpp"
 #include "saccade/attention/colour_model.hpp"
 #include "saccade/attention/fovea_attention.hpp"
 #include "saccade/fovea_pipeline.hpp"
@@ -77,6 +78,13 @@ struct FoveaDemoRecord {
     bool attended() const { return fixation || (look && !look->unseen); }
     std::string fixated;              // what the attended region's ray meets: "sign N", "spot", "person" or "room"
     glm::dvec3 fixated_direction{0};  // world, unit, from the camera
+    bool found = false;               // search: the searched sign confirmed at the fovea in this frame
+};
+
+// Where a search confirmed its sign.
+struct SearchFound {
+    long frame = 0;
+    int regions_attended = 0;  // until then, the confirmed one included
 };
 
 class FoveaDemo {
@@ -87,6 +95,8 @@ public:
     const cv::Mat& frame() const { return frame_; }  // the left camera's
     const FoveaMaps& maps() const { return *maps_; }
     const FoveaDemoRecord& record() const { return record_; }
+    // search: where the sign was confirmed; none yet (or another behaviour).
+    const std::optional<SearchFound>& found() const { return found_; }
     const RobotState& robot() const { return robot_; }
     const SimulatedWorld& world() const { return world_; }
     const PinholeCamera& camera() const { return camera_; }
@@ -100,6 +110,9 @@ private:
     void visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel);
     // The target sign's colour model, from a view of it from the start.
     void learn_search_model();
+    // Sec. 6's "confirm or else discard": whether the fovea's level-1 window around its centre,
+    // where the head brought the region just visited, shows the target sign's marker.
+    void confirm();
     const Sign& sign(int marker_id, const char* key) const;  // throws saccade::Error for none
     const Panel& panel_of(const Sign& sign, const Scene& scene) const;
     // H of the reached sign in the view from `pose`: 1 on the regions its panel's box overlaps.
@@ -113,6 +126,10 @@ private:
     EnvironmentMap environment_;
     TaskWeights weights_;
     std::optional<ColourModel> searched_;  // search: the low-level weights W come from it
+    std::optional<ArucoDetector> confirmer_;  // search: what confirms a visited region
+    bool confirming_ = false;                 // a visited region waits for the head to be still there
+    std::optional<SearchFound> found_;
+    int attended_ = 0;                        // regions so far
     RobotState robot_;
     HeadControl head_;
     cv::Mat frame_, right_;

@@ -33,6 +33,7 @@ public:
     explicit SimulatedWorld(const WorldConfig& config = {});
     const std::vector<Sign>& signs() const { return signs_; }
     double marker_length() const { return config_.sign_side * config_.marker_fraction; }
+    const std::string& dictionary() const { return config_.dictionary; }  // of the signs' markers
     glm::dvec3 person_position(double time) const;
     // From `start_time` on, the person walks from `from` to `via`, stands there for `pause`
     // seconds, walks on to `to` at person_speed and stays there, instead of walking back and
