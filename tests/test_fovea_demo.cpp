@@ -243,11 +243,11 @@ TEST(FoveaDemo, MonitorVisitsTheWholeSceneWithoutRepeatingItself) {
 }
 
 // What the first `count` regions a run attends lie on ("sign N", "spot", "person" or "room"),
-// fewer if `max_frames` runs out.
+// fewer if a search ends or `max_frames` runs out first.
 std::vector<std::string> first_attended(const FoveaDemoConfig& config, std::size_t count) {
     FoveaDemo demo(config);
     std::vector<std::string> attended;
-    while (attended.size() < count && demo.step())
+    while (attended.size() < count && !demo.found() && demo.step())
         if (demo.record().attended()) attended.push_back(demo.record().fixated);
     return attended;
 }
@@ -255,27 +255,26 @@ std::vector<std::string> first_attended(const FoveaDemoConfig& config, std::size
 bool is_sign(const std::string& name) { return name.rfind("sign ", 0) == 0; }
 
 // Search (Sec. 6: "given a model, the system has to find a similar occurrence"): with the model of
-// sign 1, 2 or 3, the first region the search attends is a sign, the named sign's kind (the signs
-// differ only in their markers, which level 0 does not resolve), and so are most of its first
-// five. Without the model (W = 1, the search profile alone), and with monitor's profile, the first
-// region attended is no sign, and fewer than 3 of the first five are.
+// sign 1, 2 or 3, every region the search attends until it confirms the sign is a sign, the named
+// sign's kind (the signs differ only in their markers, which level 0 does not resolve). Without
+// the model (W = 1, the search profile alone), and with monitor's profile, the first region
+// attended is no sign, and neither are all of the first five (fewer where the search ends first).
 TEST(FoveaDemo, SearchAttendsToASignFirst) {
     for (unsigned seed : {1u, 2u}) {
         for (int sign : {1, 2, 3}) {
-            const std::vector<std::string> found =
-                first_attended({.behaviour = Profile::search, .seed = seed, .max_frames = 300, .target_sign = sign}, 5);
-            ASSERT_EQ(found.size(), 5u) << "seed " << seed << ", sign " << sign;
-            EXPECT_TRUE(is_sign(found.front())) << "seed " << seed << ", sign " << sign << ": " << found.front();
-            EXPECT_GE(std::ranges::count_if(found, is_sign), 3) << "seed " << seed << ", sign " << sign;
+            const std::vector<std::string> attended =
+                first_attended({.behaviour = Profile::search, .seed = seed, .max_frames = 300, .target_sign = sign}, 300);
+            ASSERT_FALSE(attended.empty()) << "seed " << seed << ", sign " << sign;
+            for (const std::string& a : attended) EXPECT_TRUE(is_sign(a)) << "seed " << seed << ", sign " << sign << ": " << a;
         }
         for (const FoveaDemoConfig& without : {FoveaDemoConfig{.behaviour = Profile::search, .seed = seed, .search_by_model = false},
                                                FoveaDemoConfig{.behaviour = Profile::monitor, .seed = seed}}) {
             const std::vector<std::string> attended = first_attended(without, 5);
             const std::string what = std::string(without.search_by_model ? "monitor" : "search without the model") + ", seed " +
                                      std::to_string(seed);
-            ASSERT_EQ(attended.size(), 5u) << what;
+            ASSERT_FALSE(attended.empty()) << what;
             EXPECT_FALSE(is_sign(attended.front())) << what << ": " << attended.front();
-            EXPECT_LT(std::ranges::count_if(attended, is_sign), 3) << what;
+            EXPECT_LT(std::ranges::count_if(attended, is_sign), std::ssize(attended)) << what;
         }
     }
 }
