@@ -133,7 +133,7 @@ void add_demo_command(CLI::App& app) {
         ->check(CLI::IsMember({"monitor", "search", "reach", "avoid"}))
         ->capture_default_str();
     command->add_option("--sign", options->sign,
-                        "model goncalves, --behaviour search: the sign (1, 2 or 3) whose model the search uses; reach: the sign reached")
+                        "model goncalves, --behaviour search: the sign (1, 2 or 3) searched for, which ends the search where its marker is confirmed; reach: the sign reached")
         ->check(CLI::IsMember({1, 2, 3}))
         ->capture_default_str();
     command->add_option("--learn", options->learning.episodes,
