@@ -258,7 +258,7 @@ bool is_sign(const std::string& name) { return name.rfind("sign ", 0) == 0; }
 // sign 1, 2 or 3, every region the search attends until it confirms the sign is a sign, the named
 // sign's kind (the signs differ only in their markers, which level 0 does not resolve). Without
 // the model (W = 1, the search profile alone), and with monitor's profile, the first region
-// attended is no sign, and neither are all of the first five (fewer where the search ends first).
+// attended is no sign, and fewer than 3 of the first five are (of fewer, where the search ends first).
 TEST(FoveaDemo, SearchAttendsToASignFirst) {
     for (unsigned seed : {1u, 2u}) {
         for (int sign : {1, 2, 3}) {
@@ -272,9 +272,10 @@ TEST(FoveaDemo, SearchAttendsToASignFirst) {
             const std::vector<std::string> attended = first_attended(without, 5);
             const std::string what = std::string(without.search_by_model ? "monitor" : "search without the model") + ", seed " +
                                      std::to_string(seed);
+            if (without.behaviour == Profile::monitor) ASSERT_EQ(attended.size(), 5u) << what;  // it never ends
             ASSERT_FALSE(attended.empty()) << what;
             EXPECT_FALSE(is_sign(attended.front())) << what << ": " << attended.front();
-            EXPECT_LT(std::ranges::count_if(attended, is_sign), std::ssize(attended)) << what;
+            EXPECT_LT(std::ranges::count_if(attended, is_sign), 3) << what;
         }
     }
 }
@@ -291,13 +292,14 @@ TEST(FoveaDemo, SearchConfirmsTheNamedSignAndEndsThere) {
             std::optional<long> found_at;
             while (demo.step() && (!found_at || demo.record().frame < *found_at + 30)) {  // 30 frames more: still ended
                 const FoveaDemoRecord& r = demo.record();
+                if (r.found) found_at = r.frame;
                 if (r.attended()) {
-                    EXPECT_FALSE(found_at) << what << ": frame " << r.frame << " attends after the search ended";
+                    EXPECT_FALSE(found_at) << what << ": frame " << r.frame << " attends where or after the search ended";
                     attended.push_back(r.fixated);
                 }
-                if (r.found) found_at = r.frame;
             }
             ASSERT_TRUE(found_at) << what;
+            ASSERT_FALSE(attended.empty()) << what;
             ASSERT_TRUE(demo.found()) << what;
             EXPECT_EQ(demo.found()->frame, *found_at) << what;
             EXPECT_EQ(demo.found()->regions_attended, static_cast<int>(attended.size())) << what;
@@ -416,7 +418,9 @@ TEST_F(FoveaDemoProgram, SearchReportsWhereItConfirmedTheSign) {
 
     result = run("demo --model goncalves --behaviour search --sign 3 --frames 3 --quiet --out " + test::quoted(out()));
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_TRUE(test::json::parse(test::read_text(out() / "summary.json"))["found"].is_null()) << "not yet found";
+    const test::json not_yet = test::json::parse(test::read_text(out() / "summary.json"));
+    ASSERT_TRUE(not_yet.contains("found"));
+    EXPECT_TRUE(not_yet["found"].is_null()) << "not yet found";
 }
 
 TEST_F(FoveaDemoProgram, WritesTheTimelineTheVideoAndASummaryThatAgrees) {

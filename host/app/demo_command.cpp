@@ -79,9 +79,9 @@ void run_fovea_demo(const DemoOptions& options) {
     outputs.record([&] {
         while (demo.step()) {
             notice.show(demo.pipeline_notice());
-            outputs.add(frame_record(demo.record()), demo.maps().windows, demo.frame());
-            if (demo.record().found)
+            if (demo.record().found)  // before the frame's outputs, which may fail
                 outputs.note("found", {{"sign", options.sign}, {"frame", demo.found()->frame}, {"regions_attended", demo.found()->regions_attended}});
+            outputs.add(frame_record(demo.record()), demo.maps().windows, demo.frame());
             progress.show(demo.record().frame + 1, demo.record().fixation ? demo.record().fixated : "");
         }
     });
@@ -121,7 +121,7 @@ void add_demo_command(CLI::App& app) {
         "one's right) chooses a region of interest, the head turns to bring it to the fovea centre and stays still for "
         "two frames (the difference fovea M needs two frames of one view), and the next region is chosen; T and E are "
         "kept in world directions, and --behaviour's profile sets the weights (search: weighted by a model of sign "
-        "--sign, from a view of it). monitor and search keep an attentional map of the environment, so that a region "
+        "--sign, from a view of it, and ended where that sign's marker is confirmed at the fovea). monitor and search keep an attentional map of the environment, so that a region "
         "out of view competes with the view (the head looks over its reach first); reach starts on sign --sign, which "
         "the hand touches (H); with avoid, the person walks up to the robot and stops 1.5 m in front of it. Writes "
         "timeline.jsonl (frame, time, behaviour, head, fovea, fixation, weights), "

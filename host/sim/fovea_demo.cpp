@@ -69,6 +69,7 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
     if (config_.behaviour == Profile::search) {
+        sign(config_.target_sign, "target_sign");  // refused here also where no model is learnt
         if (config_.search_by_model) learn_search_model();
         confirmer_.emplace(ArucoDetectorConfig{.dictionary = world_.dictionary()});
     }
@@ -162,6 +163,7 @@ bool FoveaDemo::step() {
 // The region of interest in view, or the environment map's out of view where that beats it.
 void FoveaDemo::fixate(const FoveaMaps& maps, const Scene& scene, const CameraPose& pose) {
     still_ = 0;
+    confirming_ = false;  // a region not yet confirmed gives way to the new choice
     const std::optional<EnvironmentLook> look =
         keeps_environment_map(config_.behaviour) ? environment_.better_out_of_view(maps, weights_, robot_, visits_) : std::nullopt;
     if (look) {
@@ -183,8 +185,14 @@ void FoveaDemo::confirm() {
     confirming_ = false;
     const std::vector<cv::Rect>& windows = maps_->windows;
     const cv::Rect& fovea = windows[std::min<std::size_t>(1, windows.size() - 1)];
-    const std::vector<Detection> markers = confirmer_->detect(frame_, fovea);
-    if (std::ranges::none_of(markers, [this](const Detection& d) { return d.identity == config_.target_sign; })) return;  // discard
+    const cv::Point centre(cvRound(maps_->centre.x), cvRound(maps_->centre.y));
+    // On the sign: the fovea centre lies within the marker's box grown by its own size on every
+    // side, about the sign's panel (the marker is 0.4 of the sign's side).
+    const auto on_the_sign = [&](const Detection& d) {
+        const cv::Rect& m = d.box;
+        return d.identity == config_.target_sign && cv::Rect(m.x - m.width, m.y - m.height, 3 * m.width, 3 * m.height).contains(centre);
+    };
+    if (std::ranges::none_of(confirmer_->detect(frame_, fovea), on_the_sign)) return;  // discard
     found_ = SearchFound{.frame = frame_index_, .regions_attended = attended_};
     record_.found = true;
 }

@@ -44,7 +44,9 @@ struct FoveaDemoConfig {
     // low-level weights W of the features there (Sec. 6); the high-level weights stay the
     // search profile's. The search looks for a sign.
     int target_sign = 1;
-    // search: false leaves W = 1, the search profile alone, to compare with.
+    // search: false leaves W = 1, the search profile alone, to compare with. Either way the search
+    // confirms or discards each region it visits by the marker at the fovea, and ends on the
+    // target sign's.
     bool search_by_model = true;
     // reach: the sign (its marker id) that the arm reaches (Sec. 6: the search has found it, then
     // the arm reaches it): the head starts centred on it, and the haptic map H is 1 on the
@@ -110,8 +112,9 @@ private:
     void visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel);
     // The target sign's colour model, from a view of it from the start.
     void learn_search_model();
-    // Sec. 6's "confirm or else discard": whether the fovea's level-1 window around its centre,
-    // where the head brought the region just visited, shows the target sign's marker.
+    // Sec. 6's "confirm or else discard": confirms the search (found_) where the fovea's level-1
+    // window around its centre, where the head brought the region just visited, shows the target
+    // sign's marker on the sign the centre lies on; else discards the region.
     void confirm();
     const Sign& sign(int marker_id, const char* key) const;  // throws saccade::Error for none
     const Panel& panel_of(const Sign& sign, const Scene& scene) const;
@@ -129,7 +132,7 @@ private:
     std::optional<ArucoDetector> confirmer_;  // search: what confirms a visited region
     bool confirming_ = false;                 // a visited region waits for the head to be still there
     std::optional<SearchFound> found_;
-    int attended_ = 0;                        // regions so far
+    int attended_ = 0;                        // regions attended so far (FoveaDemoRecord::attended)
     RobotState robot_;
     HeadControl head_;
     cv::Mat frame_, right_;
