@@ -69,8 +69,8 @@ FoveaDemo::FoveaDemo(const FoveaDemoConfig& config)
       environment_(camera_, config_.goncalves.size, config_.pan_limit, config_.tilt_limit),
       weights_(config_.weights.value_or(config_.goncalves.profiles[config_.behaviour])) {
     if (config_.behaviour == Profile::search) {
-        sign(config_.target_sign, "target_sign");  // refused here also where no model is learnt
-        if (config_.search_by_model) learn_search_model();
+        const Sign& target = sign(config_.target_sign, "target_sign");
+        if (config_.search_by_model) learn_search_model(target);
         confirmer_.emplace(ArucoDetectorConfig{.dictionary = world_.dictionary()});
     }
     if (config_.behaviour == Profile::reach) {
@@ -98,8 +98,7 @@ const Panel& FoveaDemo::panel_of(const Sign& sign, const Scene& scene) const {
     return scene.panels[static_cast<std::size_t>(&sign - world_.signs().data())];  // the signs' panels come first
 }
 
-void FoveaDemo::learn_search_model() {
-    const Sign& target = sign(config_.target_sign, "target_sign");
+void FoveaDemo::learn_search_model(const Sign& target) {
     RobotState looking = robot_;
     std::tie(looking.pan, looking.tilt) = head_angles_along(looking, target.centre - looking.camera().centre);
     const CameraPose pose = looking.camera();

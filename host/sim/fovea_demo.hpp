@@ -111,7 +111,7 @@ private:
     // ray through `pixel` of `pose` meets; the head turns to centre it.
     void visit(const glm::dvec3& direction, const Scene& scene, const CameraPose& pose, cv::Point2d pixel);
     // The target sign's colour model, from a view of it from the start.
-    void learn_search_model();
+    void learn_search_model(const Sign& target);
     // Sec. 6's "confirm or else discard": confirms the search (found_) where the fovea's level-1
     // window around its centre, where the head brought the region just visited, shows the target
     // sign's marker on the sign the centre lies on; else discards the region.
