@@ -21,23 +21,37 @@ layout(push_constant) uniform Params {
     uint orientations;
 } pc;
 
-void store(uint channel, uint i, float v) { st(pc.first_map + channel * pc.feature_stride + i, v); }
+// A run of four pixels along the row per invocation: they share the surround's texels (common.glsl:
+// interpolate4), and a feature map's values at the four are stored together (st_run).
+const int run = SACCADE_CENTER_SURROUND_RUN;
+
+void store(uint channel, uint i, int pixels, vec4 v) { st_run(pc.first_map + channel * pc.feature_stride + i, pixels, v); }
 
 void main() {
-    const ivec2 p = ivec2(gl_GlobalInvocationID.xy), cs = ivec2(pc.center_size), ss = ivec2(pc.surround_size);
-    if (p.x >= int(pc.map_size.x) || p.y >= int(pc.map_size.y)) return;
-    const uint z = gl_GlobalInvocationID.z, i = uint(p.y) * pc.map_size.x + uint(p.x), at = uint(p.y * cs.x + p.x);
+    const ivec2 p = ivec2(run * int(gl_GlobalInvocationID.x), int(gl_GlobalInvocationID.y)), map = ivec2(pc.map_size),
+                cs = ivec2(pc.center_size), ss = ivec2(pc.surround_size);
+    if (p.x >= map.x || p.y >= map.y) return;
+    const int pixels = min(run, map.x - p.x);
+    const uint z = gl_GlobalInvocationID.z, i = uint(p.y * map.x + p.x), at = uint(p.y * cs.x + p.x);
     const bool colour = z == 0u;
     const uint group = z - 1u;
     const uint center = colour ? pc.center_colour : pc.center_orientation + 4u * group * uint(cs.x * cs.y);
     const uint surround = colour ? pc.surround_colour : pc.surround_orientation + 4u * group * uint(ss.x * ss.y);
-    const vec4 difference = ld4(center + 4u * at) - interpolate4(surround, ss, pc.scale, p);
+    // Past the row's end, the last pixel stands in: its values are not stored. Named, not an
+    // array: lavapipe keeps an array indexed in a loop in memory.
+    const int x1 = min(1, pixels - 1), x2 = min(2, pixels - 1), x3 = min(3, pixels - 1);
+    Texels t = no_texels();
+    const vec4 d0 = ld4(center + 4u * at) - interpolate4(t, surround, ss, pc.scale, p);
+    const vec4 d1 = ld4(center + 4u * (at + uint(x1))) - interpolate4(t, surround, ss, pc.scale, p + ivec2(x1, 0));
+    const vec4 d2 = ld4(center + 4u * (at + uint(x2))) - interpolate4(t, surround, ss, pc.scale, p + ivec2(x2, 0));
+    const vec4 d3 = ld4(center + 4u * (at + uint(x3))) - interpolate4(t, surround, ss, pc.scale, p + ivec2(x3, 0));
     if (colour) {
-        store(0u, i, abs(difference.x));
-        store(1u, i, max(difference.y, 0.0));
-        store(2u, i, max(-difference.y, 0.0));
-        store(3u, i, max(difference.z, 0.0));
-        store(4u, i, max(-difference.z, 0.0));
+        const vec4 RG = vec4(d0.y, d1.y, d2.y, d3.y), BY = vec4(d0.z, d1.z, d2.z, d3.z);
+        store(0u, i, pixels, abs(vec4(d0.x, d1.x, d2.x, d3.x)));
+        store(1u, i, pixels, max(RG, 0.0));
+        store(2u, i, pixels, max(-RG, 0.0));
+        store(3u, i, pixels, max(BY, 0.0));
+        store(4u, i, pixels, max(-BY, 0.0));
         return;
     }
     const uint channels = min(4u, pc.orientations - 4u * group);
@@ -45,6 +59,6 @@ void main() {
     // through memory, which took a fifth of this pass.
     for (int lane = 0; lane < 4; ++lane) {
         if (uint(lane) >= channels) break;
-        store(5u + 4u * group + uint(lane), i, max(difference[lane], 0.0));
+        store(5u + 4u * group + uint(lane), i, pixels, max(vec4(d0[lane], d1[lane], d2[lane], d3[lane]), 0.0));
     }
 }

@@ -24,7 +24,13 @@ float threshold;
 
 vec4 source(uint pixel) { return opponency(frame_pixel(pc.frame, pixel), threshold); }
 
-void store(ivec2 p, vec4 v) { st4(pc.dst + 4u * uint(p.y * int(pc.dst_size.x) + p.x), v); }
+void store(ivec2 p, int columns, vec4 v0, vec4 v1, vec4 v2, vec4 v3) {
+    const uint at = pc.dst + 4u * uint(p.y * int(pc.dst_size.x) + p.x);
+    st4(at, v0);
+    if (columns > 1) st4(at + 4u, v1);
+    if (columns > 2) st4(at + 8u, v2);
+    if (columns > 3) st4(at + 12u, v3);
+}
 
 void main() {
     const ivec2 p0 = ivec2(block_width, block_height) * ivec2(gl_GlobalInvocationID.xy);

@@ -61,6 +61,17 @@ uvec4 ldu4(uint i) { return texelFetch(arena_quads, int(i / 4u)); }
 vec4 ld4(uint i) { return uintBitsToFloat(ldu4(i)); }
 void st4(uint i, vec4 v) { quads[i / 4u] = floatBitsToUint(v); }
 
+// The first `count` of four consecutive words of one plane: one vec4 store where the four are a
+// whole vec4 (lavapipe stores a vec4 for little more than a word), else word by word.
+void st_run(uint i, int count, vec4 v) {
+    if (count == 4 && i % 4u == 0u) {
+        st4(i, v);
+        return;
+    }
+    for (int k = 0; k < 4; ++k)  // a constant count: v[k] unrolled
+        if (k < count) st(i + uint(k), v[k]);
+}
+
 // OpenCV's BORDER_REFLECT_101 (borderInterpolate), repeated for kernels wider than the level.
 int reflect101(int p, int n) {
     if (n == 1) return 0;
@@ -86,12 +97,23 @@ Bilinear bilinear(ivec2 size, float scale, ivec2 p) {
     return Bilinear(uint(y0 * size.x + x0), uint(y0 * size.x + x1), uint(y1 * size.x + x0), uint(y1 * size.x + x1), wx, wy);
 }
 
-// Of a plane of vec4s, the four channels at once.
-vec4 interpolate4(uint src, ivec2 size, float scale, ivec2 p) {
+// Of a plane of vec4s, the four channels at once, from the four texels of `t`: those of a pixel
+// before, fetched again only where this pixel's differ. Pixels next to each other interpolate
+// between the same texels wherever the source is coarser than them (scale ≤ 1/2 for a run of two,
+// ≤ 1/4 for four), and lavapipe pays a fetch per pixel as much as the arithmetic.
+struct Texels {
+    uvec4 at;  // i00, i01, i10, i11
+    vec4 v00, v01, v10, v11;
+};
+
+Texels no_texels() { return Texels(uvec4(0xffffffffu), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0)); }
+
+vec4 interpolate4(inout Texels t, uint src, ivec2 size, float scale, ivec2 p) {
     const Bilinear b = bilinear(size, scale, p);
-    const vec4 v00 = ld4(src + 4u * b.i00), v01 = ld4(src + 4u * b.i01), v10 = ld4(src + 4u * b.i10), v11 = ld4(src + 4u * b.i11);
-    precise vec4 top = v00 + b.wx * (v01 - v00);
-    precise vec4 bottom = v10 + b.wx * (v11 - v10);
+    const uvec4 at = uvec4(b.i00, b.i01, b.i10, b.i11);
+    if (any(notEqual(at, t.at))) t = Texels(at, ld4(src + 4u * b.i00), ld4(src + 4u * b.i01), ld4(src + 4u * b.i10), ld4(src + 4u * b.i11));
+    precise vec4 top = t.v00 + b.wx * (t.v01 - t.v00);
+    precise vec4 bottom = t.v10 + b.wx * (t.v11 - t.v10);
     precise vec4 v = top + b.wy * (bottom - top);
     return v;
 }

@@ -3,9 +3,10 @@
 // One level from the one above, [1 4 6 4 1]/16 separable, reflect-101, 2× decimation, in
 // cv::pyrDown's order of operations (rows first, then the column); four channels at once, as
 // vec4s. The including shader defines source(): pixel i (row-major) of the level above, wherever
-// it comes from, and store(): output pixel p, wherever it goes.
+// it comes from, and store(): the outputs v0 … v3 of pixels p to p + (3, 0), wherever they go,
+// of which the first `columns` are inside the level.
 vec4 source(uint pixel);
-void store(ivec2 p, vec4 v);
+void store(ivec2 p, int columns, vec4 v0, vec4 v1, vec4 v2, vec4 v3);
 
 // One invocation makes a block of block_width × block_height outputs (pyr_down_block_width and
 // pyr_down_block_height in src/vulkan/vulkan_engine.cpp), walking down it: each source row that
@@ -49,10 +50,9 @@ Row filter_row(int y, ivec2 ss, Columns c) {
                taps_1_4_6_4_1(v6, v7, v8, v9, v10));
 }
 
-void store_output(vec4 r0, vec4 r1, vec4 r2, vec4 r3, vec4 r4, ivec2 p, ivec2 ds) {
-    if (p.x >= ds.x) return;
+vec4 filter_column(vec4 r0, vec4 r1, vec4 r2, vec4 r3, vec4 r4) {
     precise vec4 v = taps_1_4_6_4_1(r0, r1, r2, r3, r4) * (1.0 / 256.0);
-    store(p, v);
+    return v;
 }
 
 // The block's outputs from p0 (coordinates inside ds): output row y filters source rows
@@ -64,10 +64,9 @@ void pyr_down_block(ivec2 p0, ivec2 ss, ivec2 ds) {
         r4 = filter_row(y + 4, ss, c);
     for (int oy = 0; oy < block_height; ++oy) {  // the caller and the loop's end keep p inside ds
         const ivec2 p = p0 + ivec2(0, oy);
-        store_output(r0.o0, r1.o0, r2.o0, r3.o0, r4.o0, p, ds);
-        store_output(r0.o1, r1.o1, r2.o1, r3.o1, r4.o1, p + ivec2(1, 0), ds);
-        store_output(r0.o2, r1.o2, r2.o2, r3.o2, r4.o2, p + ivec2(2, 0), ds);
-        store_output(r0.o3, r1.o3, r2.o3, r3.o3, r4.o3, p + ivec2(3, 0), ds);
+        store(p, min(block_width, ds.x - p.x), filter_column(r0.o0, r1.o0, r2.o0, r3.o0, r4.o0),
+              filter_column(r0.o1, r1.o1, r2.o1, r3.o1, r4.o1), filter_column(r0.o2, r1.o2, r2.o2, r3.o2, r4.o2),
+              filter_column(r0.o3, r1.o3, r2.o3, r3.o3, r4.o3));
         if (oy + 1 == block_height || p.y + 1 >= ds.y) return;
         y += 2;
         r0 = r2;

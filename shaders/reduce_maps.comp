@@ -30,10 +30,11 @@ ivec2 ds;
 
 vec4 source(uint pixel) { return vec4(ld(src[0] + pixel), ld(src[1] + pixel), ld(src[2] + pixel), ld(src[3] + pixel)); }
 
-void store(ivec2 p, vec4 v) {
+// The lanes are maps: each map's four pixels are stored together (st_run).
+void store(ivec2 p, int columns, vec4 v0, vec4 v1, vec4 v2, vec4 v3) {
     const uint i = uint(p.y * ds.x + p.x);
-    for (uint lane = 0u; lane < 4u; ++lane)
-        if (lane < lanes) st(dst[lane] + i, v[lane]);
+    for (int lane = 0; lane < 4; ++lane)  // a constant count: v0[lane] … unrolled
+        if (uint(lane) < lanes) st_run(dst[lane] + i, columns, vec4(v0[lane], v1[lane], v2[lane], v3[lane]));
 }
 
 // Feature map k's entry: its centre level and its chain's planes.

@@ -27,5 +27,7 @@
 #define SACCADE_GABOR_RUN 4
 
 // pyr_down, channels_pyr_down and reduce_maps: an invocation's block of outputs (shaders/pyr_down.glsl).
+#define SACCADE_CENTER_SURROUND_RUN 4
+
 #define SACCADE_PYR_DOWN_BLOCK_WIDTH 4
 #define SACCADE_PYR_DOWN_BLOCK_HEIGHT 32

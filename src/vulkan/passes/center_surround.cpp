@@ -26,7 +26,7 @@ void record(const IttiRecording& rec) {
                                           extent(l.sizes[s]), extent(l.map_sizes[c]), std::ldexp(1.0f, c - s), l.features[p],
                                           l.feature_stride, orientations};
         const LocalSize& group = r.local_size(Kernel::center_surround);
-        r.dispatch(Kernel::center_surround, params, groups(l.map_sizes[c].width, group.x), groups(l.map_sizes[c].height, group.y),
+        r.dispatch(Kernel::center_surround, params, groups(groups(l.map_sizes[c].width, center_surround_run), group.x), groups(l.map_sizes[c].height, group.y),
                    1 + theta_groups);
     }
     r.pass_barrier();
