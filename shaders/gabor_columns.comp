@@ -22,18 +22,26 @@ struct Sums {
     vec4 re, im, dc;
 };
 
-Sums start(Planes planes, uint i, vec4 cos0, vec4 dc0) {
-    precise vec4 re = cos0 * ld4(planes.a + 4u * i), im = cos0 * ld4(planes.b + 4u * i), dc = dc0 * ld(planes.d + i);
+// The row-filtered planes at one pixel.
+struct Texel {
+    vec4 a, b;
+    float d;
+};
+
+Texel texel(Planes planes, int x, int y, ivec2 size) {
+    const uint i = uint(reflect101(y, size.y) * size.x + x);
+    return Texel(ld4(planes.a + 4u * i), ld4(planes.b + 4u * i), ld(planes.d + i));
+}
+
+Sums start(Texel centre, vec4 cos0, vec4 dc0) {
+    precise vec4 re = cos0 * centre.a, im = cos0 * centre.b, dc = dc0 * centre.d;
     return Sums(re, im, dc);
 }
 
-void add(inout Sums t, Planes planes, int x, int y, int j, ivec2 size, vec4 c, vec4 s, vec4 e) {
-    const uint below = uint(reflect101(y + j, size.y) * size.x + x), above = uint(reflect101(y - j, size.y) * size.x + x);
-    const vec4 a_plus = ld4(planes.a + 4u * below), a_minus = ld4(planes.a + 4u * above);
-    const vec4 b_plus = ld4(planes.b + 4u * below), b_minus = ld4(planes.b + 4u * above);
-    precise vec4 re = t.re + c * (a_plus + a_minus) - s * (b_plus - b_minus);
-    precise vec4 im = t.im + c * (b_plus + b_minus) + s * (a_plus - a_minus);
-    precise vec4 dc = t.dc + e * (ld(planes.d + below) + ld(planes.d + above));
+void add(inout Sums t, Texel below, Texel above, vec4 c, vec4 s, vec4 e) {
+    precise vec4 re = t.re + c * (below.a + above.a) - s * (below.b - above.b);
+    precise vec4 im = t.im + c * (below.b + above.b) + s * (below.a - above.a);
+    precise vec4 dc = t.dc + e * (below.d + above.d);
     t = Sums(re, im, dc);
 }
 
@@ -51,23 +59,38 @@ void main() {
     if (p0.x >= size.x || p0.y >= size.y) return;
     const uint group = gl_GlobalInvocationID.z, n = uint(size.x * size.y);
     const Planes planes = Planes(rows_a(src, group, n), rows_b(src, group, pc.groups, n), rows_d(src, pc.groups, n));
-    // Past the column's end, the last pixel stands in: its outputs are not stored.
-    const int x = p0.x, y0 = p0.y, y1 = min(p0.y + 1, size.y - 1), y2 = min(p0.y + 2, size.y - 1), y3 = min(p0.y + 3, size.y - 1);
+    // Past the column's end, the outputs are made from reflected pixels and not stored.
+    const int x = p0.x, y = p0.y;
     const vec4 cos0 = gabor_tap(pc.taps, group, pc.radius, 0, tap_col_cos);
     const vec4 dc0 = gabor_tap(pc.taps, group, pc.radius, 0, tap_col_dc);
-    Sums t0 = start(planes, uint(y0 * size.x + x), cos0, dc0), t1 = start(planes, uint(y1 * size.x + x), cos0, dc0),
-         t2 = start(planes, uint(y2 * size.x + x), cos0, dc0), t3 = start(planes, uint(y3 * size.x + x), cos0, dc0);
+    const Texel c0 = texel(planes, x, y, size), c1 = texel(planes, x, y + 1, size), c2 = texel(planes, x, y + 2, size),
+                c3 = texel(planes, x, y + 3, size);
+    Sums t0 = start(c0, cos0, dc0), t1 = start(c1, cos0, dc0), t2 = start(c2, cos0, dc0), t3 = start(c3, cos0, dc0);
+    // At tap j output k reads y + k − j (above_k) and y + k + j (below_k): from one j to the next,
+    // three of each four are the last tap's, so that a pixel is fetched once, not 2·run times.
+    Texel above0 = texel(planes, x, y - 1, size), above1 = c0, above2 = c1, above3 = c2;
+    Texel below0 = c1, below1 = c2, below2 = c3, below3 = texel(planes, x, y + 4, size);
     for (int j = 1; j <= pc.radius; ++j) {
+        if (j > 1) {
+            above3 = above2;
+            above2 = above1;
+            above1 = above0;
+            above0 = texel(planes, x, y - j, size);
+            below0 = below1;
+            below1 = below2;
+            below2 = below3;
+            below3 = texel(planes, x, y + 3 + j, size);
+        }
         const vec4 c = gabor_tap(pc.taps, group, pc.radius, j, tap_col_cos);
         const vec4 s = gabor_tap(pc.taps, group, pc.radius, j, tap_col_sin);
         const vec4 e = gabor_tap(pc.taps, group, pc.radius, j, tap_col_dc);
-        add(t0, planes, x, y0, j, size, c, s, e);
-        add(t1, planes, x, y1, j, size, c, s, e);
-        add(t2, planes, x, y2, j, size, c, s, e);
-        add(t3, planes, x, y3, j, size, c, s, e);
+        add(t0, below0, above0, c, s, e);
+        add(t1, below1, above1, c, s, e);
+        add(t2, below2, above2, c, s, e);
+        add(t3, below3, above3, c, s, e);
     }
-    store(t0, dst, uint(y0 * size.x + x), group, n);
-    if (p0.y + 1 < size.y) store(t1, dst, uint(y1 * size.x + x), group, n);
-    if (p0.y + 2 < size.y) store(t2, dst, uint(y2 * size.x + x), group, n);
-    if (p0.y + 3 < size.y) store(t3, dst, uint(y3 * size.x + x), group, n);
+    store(t0, dst, uint(y * size.x + x), group, n);
+    if (y + 1 < size.y) store(t1, dst, uint((y + 1) * size.x + x), group, n);
+    if (y + 2 < size.y) store(t2, dst, uint((y + 2) * size.x + x), group, n);
+    if (y + 3 < size.y) store(t3, dst, uint((y + 3) * size.x + x), group, n);
 }

@@ -16,17 +16,15 @@ struct Sums {
     float dc;
 };
 
-float intensity(uint src, uint row, int x) { return ld(src + 4u * (row + uint(x))); }
+float intensity(uint src, uint row, int x, int width) { return ld(src + 4u * (row + uint(reflect101(x, width)))); }
 
-Sums start(uint src, uint row, int x, vec4 cos0, float envelope0) {
-    const float centre = intensity(src, row, x);
+Sums start(float centre, vec4 cos0, float envelope0) {
     precise vec4 re = cos0 * centre;
     precise float dc = envelope0 * centre;
     return Sums(re, vec4(0.0), dc);
 }
 
-void add(inout Sums t, uint src, uint row, int x, int j, int width, vec4 c, vec4 s, float e) {
-    const float right = intensity(src, row, reflect101(x + j, width)), left = intensity(src, row, reflect101(x - j, width));
+void add(inout Sums t, float right, float left, vec4 c, vec4 s, float e) {
     precise float sum = right + left;
     precise float difference = right - left;
     precise vec4 re = t.re + c * sum;
@@ -48,23 +46,39 @@ void main() {
     const ivec2 p0 = tile.origin + ivec2(run * int(gl_LocalInvocationID.x), int(gl_LocalInvocationID.y));
     if (p0.x >= size.x || p0.y >= size.y) return;
     const uint group = gl_GlobalInvocationID.z, n = uint(size.x * size.y), row = uint(p0.y * size.x);
-    // Past the row's end, the last pixel stands in: its outputs are not stored.
-    const int x0 = p0.x, x1 = min(p0.x + 1, size.x - 1), x2 = min(p0.x + 2, size.x - 1), x3 = min(p0.x + 3, size.x - 1);
+    // Past the row's end, the outputs are made from reflected pixels and not stored.
+    const int x = p0.x, w = size.x;
     const vec4 cos0 = gabor_tap(pc.taps, group, pc.radius, 0, tap_row_cos);
     const float envelope0 = gabor_tap(pc.taps, group, pc.radius, 0, tap_envelope).x;
-    Sums t0 = start(src, row, x0, cos0, envelope0), t1 = start(src, row, x1, cos0, envelope0),
-         t2 = start(src, row, x2, cos0, envelope0), t3 = start(src, row, x3, cos0, envelope0);
+    const float i0 = intensity(src, row, x, w), i1 = intensity(src, row, x + 1, w), i2 = intensity(src, row, x + 2, w),
+                i3 = intensity(src, row, x + 3, w);
+    Sums t0 = start(i0, cos0, envelope0), t1 = start(i1, cos0, envelope0), t2 = start(i2, cos0, envelope0),
+         t3 = start(i3, cos0, envelope0);
+    // At tap j output k reads x + k − j (left_k) and x + k + j (right_k): from one j to the next,
+    // three of each four are the last tap's, so that a pixel is fetched once, not 2·run times.
+    float left0 = intensity(src, row, x - 1, w), left1 = i0, left2 = i1, left3 = i2;
+    float right0 = i1, right1 = i2, right2 = i3, right3 = intensity(src, row, x + 4, w);
     for (int j = 1; j <= pc.radius; ++j) {
+        if (j > 1) {
+            left3 = left2;
+            left2 = left1;
+            left1 = left0;
+            left0 = intensity(src, row, x - j, w);
+            right0 = right1;
+            right1 = right2;
+            right2 = right3;
+            right3 = intensity(src, row, x + 3 + j, w);
+        }
         const vec4 c = gabor_tap(pc.taps, group, pc.radius, j, tap_row_cos);
         const vec4 s = gabor_tap(pc.taps, group, pc.radius, j, tap_row_sin);
         const float e = gabor_tap(pc.taps, group, pc.radius, j, tap_envelope).x;
-        add(t0, src, row, x0, j, size.x, c, s, e);
-        add(t1, src, row, x1, j, size.x, c, s, e);
-        add(t2, src, row, x2, j, size.x, c, s, e);
-        add(t3, src, row, x3, j, size.x, c, s, e);
+        add(t0, right0, left0, c, s, e);
+        add(t1, right1, left1, c, s, e);
+        add(t2, right2, left2, c, s, e);
+        add(t3, right3, left3, c, s, e);
     }
-    store(t0, dst, row + uint(x0), group, n);
-    if (p0.x + 1 < size.x) store(t1, dst, row + uint(x1), group, n);
-    if (p0.x + 2 < size.x) store(t2, dst, row + uint(x2), group, n);
-    if (p0.x + 3 < size.x) store(t3, dst, row + uint(x3), group, n);
+    store(t0, dst, row + uint(x), group, n);
+    if (x + 1 < w) store(t1, dst, row + uint(x + 1), group, n);
+    if (x + 2 < w) store(t2, dst, row + uint(x + 2), group, n);
+    if (x + 3 < w) store(t3, dst, row + uint(x + 3), group, n);
 }
