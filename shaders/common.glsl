@@ -47,11 +47,13 @@ struct Normalisation {
     float lo, scale, factor;
 };
 
-float apply(Normalisation N, float v) {
-    precise float value = (v - N.lo) * N.scale;
-    precise float result = value * N.factor;
+vec4 apply(Normalisation N, vec4 v) {
+    precise vec4 value = (v - N.lo) * N.scale;
+    precise vec4 result = value * N.factor;
     return result;
 }
+
+float apply(Normalisation N, float v) { return apply(N, vec4(v)).x; }
 
 uint ldu(uint i) { return texelFetch(arena_words, int(i)).x; }
 float ld(uint i) { return uintBitsToFloat(ldu(i)); }
@@ -60,6 +62,13 @@ void st(uint i, float v) { words[i] = floatBitsToUint(v); }
 uvec4 ldu4(uint i) { return texelFetch(arena_quads, int(i / 4u)); }
 vec4 ld4(uint i) { return uintBitsToFloat(ldu4(i)); }
 void st4(uint i, vec4 v) { quads[i / 4u] = floatBitsToUint(v); }
+
+// The first `count` of four consecutive words of one plane (the others 0): one vec4 fetch where
+// the four are a whole vec4, else word by word.
+vec4 ld_run(uint i, int count) {
+    if (count == 4 && i % 4u == 0u) return ld4(i);
+    return vec4(ld(i), count > 1 ? ld(i + 1u) : 0.0, count > 2 ? ld(i + 2u) : 0.0, count > 3 ? ld(i + 3u) : 0.0);
+}
 
 // The first `count` of four consecutive words of one plane: one vec4 store where the four are a
 // whole vec4 (lavapipe stores a vec4 for little more than a word), else word by word.

@@ -28,6 +28,7 @@
 
 // pyr_down, channels_pyr_down and reduce_maps: an invocation's block of outputs (shaders/pyr_down.glsl).
 #define SACCADE_CENTER_SURROUND_RUN 4
+#define SACCADE_ACROSS_SCALE_SUM_RUN 4
 
 #define SACCADE_PYR_DOWN_BLOCK_WIDTH 4
 #define SACCADE_PYR_DOWN_BLOCK_HEIGHT 32

@@ -49,6 +49,7 @@ static_assert(offsetof(ChannelsPyrDownParams, dst_size) == 16 && offsetof(Channe
 inline constexpr uint32_t gabor_levels_per_dispatch = SACCADE_GABOR_LEVELS_PER_DISPATCH;
 inline constexpr uint32_t gabor_run = SACCADE_GABOR_RUN;  // outputs per invocation along the filter's axis
 inline constexpr uint32_t center_surround_run = SACCADE_CENTER_SURROUND_RUN;  // pixels per invocation along the rows
+inline constexpr uint32_t across_scale_sum_run = SACCADE_ACROSS_SCALE_SUM_RUN;  // pixels per invocation along the rows
 inline constexpr uint32_t pyr_down_block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH, pyr_down_block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
 
 struct GaborParams {  // shaders/gabor.glsl: both stages of gabor, for up to gabor_levels_per_dispatch levels

@@ -19,7 +19,7 @@ void record(const IttiRecording& rec) {
     const cv::Size map = l.map_size();
     r.dispatch(Kernel::across_scale_sum,
                AcrossScaleSumParams{l.feature_table, pairs, l.map_level, extent(map), l.conspicuity, l.orientation_sums, extent(l.sizes[0])},
-               groups(map.width, r.local_size(Kernel::across_scale_sum).x), groups(map.height, r.local_size(Kernel::across_scale_sum).y),
+               groups(groups(map.width, across_scale_sum_run), r.local_size(Kernel::across_scale_sum).x), groups(map.height, r.local_size(Kernel::across_scale_sum).y),
                2 + orientations);
     r.pass_barrier();
     const auto map_words = static_cast<uint32_t>(l.map_words(l.map_level));
