@@ -9,6 +9,7 @@
 #include "common.glsl"
 #include "frame.glsl"
 #include "channels.glsl"
+const int block_height = SACCADE_CHANNELS_PYR_DOWN_BLOCK_HEIGHT;
 #include "pyr_down.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -5,6 +5,7 @@
 // outputs per invocation.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+const int block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
 #include "pyr_down.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -8,14 +8,15 @@
 vec4 source(uint pixel);
 void store(ivec2 p, int columns, vec4 v0, vec4 v1, vec4 v2, vec4 v3);
 
-// One invocation makes a block of block_width × block_height outputs (pyr_down_block_width and
-// pyr_down_block_height in src/vulkan/vulkan_engine.cpp), walking down it: each source row that
-// the block reads is filtered along x once, and the column filter slides over the last five, so
-// that a source pixel is read, or made by channels_pyr_down, 1.4 times instead of 1.9 with 4 × 4
-// blocks. On lavapipe, 4 × 32 took channels_pyr_down and pyr_down 0.4 ms less than 4 × 4 at
-// 640 × 480, and 4 × 64 no less than 4 × 32. The rows are named variables, not arrays, and so
-// block_width is 4 by the fields of Row and Columns.
-const int block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH, block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
+// One invocation makes a block of block_width × block_height outputs (src/vulkan/push_constants.hpp),
+// walking down it: each source row that the block reads is filtered along x once, and the column
+// filter slides over the last five, so that a source pixel is read, or made by channels_pyr_down,
+// 1.4 times instead of 1.9 with 4 × 4 blocks (1.6 with 4 × 8). The includer declares
+// block_height, the kernel's. On lavapipe at 640 × 480, 4 × 32 took pyr_down less time than
+// 4 × 4 or 4 × 8; channels_pyr_down took 1.06-1.12 ms with 4 × 8 or 4 × 4 and 1.36 with 4 × 32
+// (1.6-1.7 and 2.2 in the machine's slow state). The rows are named variables, not arrays, and
+// so block_width is 4 by the fields of Row and Columns.
+const int block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH;
 
 // A source row filtered along x, at the block's four output columns.
 struct Row {

@@ -10,6 +10,7 @@
 // workgroup a map (lavapipe pays for every workgroup, and these maps are small).
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+const int block_height = SACCADE_REDUCE_MAPS_BLOCK_HEIGHT;
 #include "pyr_down.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;

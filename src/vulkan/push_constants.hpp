@@ -50,7 +50,11 @@ inline constexpr uint32_t gabor_levels_per_dispatch = SACCADE_GABOR_LEVELS_PER_D
 inline constexpr uint32_t gabor_run = SACCADE_GABOR_RUN;  // outputs per invocation along the filter's axis
 inline constexpr uint32_t center_surround_run = SACCADE_CENTER_SURROUND_RUN;  // pixels per invocation along the rows
 inline constexpr uint32_t across_scale_sum_run = SACCADE_ACROSS_SCALE_SUM_RUN;  // pixels per invocation along the rows
-inline constexpr uint32_t pyr_down_block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH, pyr_down_block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
+inline constexpr uint32_t pyr_down_block_width = SACCADE_PYR_DOWN_BLOCK_WIDTH;
+// The block heights of the three kernels that include shaders/pyr_down.glsl.
+inline constexpr uint32_t pyr_down_block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT,
+                          channels_pyr_down_block_height = SACCADE_CHANNELS_PYR_DOWN_BLOCK_HEIGHT,
+                          reduce_maps_block_height = SACCADE_REDUCE_MAPS_BLOCK_HEIGHT;
 
 struct GaborParams {  // shaders/gabor.glsl: both stages of gabor, for up to gabor_levels_per_dispatch levels
     uint32_t taps;

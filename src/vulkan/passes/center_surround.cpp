@@ -36,7 +36,7 @@ void record(const IttiRecording& rec) {
     const auto channels = static_cast<uint32_t>(feature_channels(l.orientations));
     for (int step = l.first_gabor_level; step < l.map_level; ++step) {
         const auto at_step = static_cast<uint32_t>(std::ranges::count_if(l.pairs, [&](const auto& p) { return p.center <= step; }));
-        const glm::uvec2 grid = pyr_down_grid(l.map_sizes[step + 1], r.local_size(Kernel::reduce_maps));
+        const glm::uvec2 grid = pyr_down_grid(l.map_sizes[step + 1], r.local_size(Kernel::reduce_maps), reduce_maps_block_height);
         r.dispatch(Kernel::reduce_maps, ReduceMapsParams{l.feature_table, step, l.map_level, pairs, frame, at_step, channels},
                    grid.x, grid.y, groups(channels * at_step, 4));
         r.pass_barrier();

@@ -31,7 +31,7 @@ void record(const IttiRecording& rec) {
                    groups(groups(pixels, 4), r.local_size(Kernel::channels).x));  // a quad of pixels per invocation
     } else {
         const cv::Size size = l.sizes[1];
-        const glm::uvec2 grid = pyr_down_grid(size, r.local_size(Kernel::channels_pyr_down));
+        const glm::uvec2 grid = pyr_down_grid(size, r.local_size(Kernel::channels_pyr_down), channels_pyr_down_block_height);
         r.dispatch(Kernel::channels_pyr_down, ChannelsPyrDownParams{l.frame, l.pyramid[1], extent(input), extent(size), threshold},
                    grid.x, grid.y);
     }

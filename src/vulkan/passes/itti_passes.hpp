@@ -28,11 +28,11 @@ extern const IttiPass channels_pass, pyr_down_pass, gabor_pass, center_surround_
 
 inline glm::uvec2 extent(cv::Size size) { return {static_cast<uint32_t>(size.width), static_cast<uint32_t>(size.height)}; }
 
-// The workgroups of pyr_down, channels_pyr_down and reduce_maps, of this local size, for a level
-// of this size.
-inline glm::uvec2 pyr_down_grid(cv::Size size, const LocalSize& group) {
+// The workgroups of pyr_down, channels_pyr_down and reduce_maps, of this local size and the
+// kernel's block height, for a level of this size.
+inline glm::uvec2 pyr_down_grid(cv::Size size, const LocalSize& group, uint32_t block_height) {
     return {groups(groups(static_cast<uint32_t>(size.width), pyr_down_block_width), group.x),
-            groups(groups(static_cast<uint32_t>(size.height), pyr_down_block_height), group.y)};
+            groups(groups(static_cast<uint32_t>(size.height), block_height), group.y)};
 }
 
 // N(·)'s parameters, for normalize and for the passes that normalise again (Ō, S).

@@ -17,7 +17,7 @@ void record(const IttiRecording& rec) {
     const int levels = static_cast<int>(l.sizes.size());
     for (int level = l.level0_on_device ? 1 : 2; level < levels; ++level) {
         const cv::Size size = l.sizes[level];
-        const glm::uvec2 grid = pyr_down_grid(size, r.local_size(Kernel::pyr_down));
+        const glm::uvec2 grid = pyr_down_grid(size, r.local_size(Kernel::pyr_down), pyr_down_block_height);
         r.dispatch(Kernel::pyr_down, PyrDownParams{l.pyramid[level - 1], l.pyramid[level], extent(l.sizes[level - 1]), extent(size)},
                    grid.x, grid.y);
         r.pass_barrier();
