@@ -6,7 +6,7 @@
 #include "common.glsl"
 #include "normalize.glsl"
 
-layout(local_size_x = normalize_group_size) in;
+reduction_group_layout;
 layout(push_constant) uniform Params {
     uint orientation_sums;  // one plane per θ, normalised in place
     uint orientations;

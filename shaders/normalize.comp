@@ -11,7 +11,7 @@
 #include "common.glsl"
 #include "normalize.glsl"
 
-layout(local_size_x = normalize_group_size) in;
+reduction_group_layout;
 layout(push_constant) uniform Params {
     uint feature_table;
     NormalizeParams normalize;

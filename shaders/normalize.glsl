@@ -2,10 +2,13 @@
 // SPDX-License-Identifier: Apache-2.0
 // N(·) of src/cpu/normalize.cpp by one workgroup of normalize_group_size invocations, with the
 // reductions (min, max, the sum, count and largest of the local maxima) in shared memory.
-// Include after common.glsl; the including shader declares local_size_x = normalize_group_size.
-// 64, not 256: lavapipe runs a barrier by switching between all of the group's SIMD batches, and
-// with 256 the reductions' barriers took half of normalize (1.7 ms → 0.8 at 640 × 480).
-const uint normalize_group_size = 64u;
+// Include after common.glsl; the including shader declares reduction_group_layout below.
+// The size is a specialization constant, 64 unless the host sets it: it does for normalize
+// (src/vulkan/kernels.cpp: two SIMD batches on a CPU device). lavapipe runs a barrier by
+// switching between all of the group's SIMD batches: the reductions' barriers took half of
+// normalize with 256 (1.7 ms → 0.8 at 640 × 480 with 64, and 0.69–0.71 with 16).
+layout(constant_id = SACCADE_REDUCTION_GROUP_SIZE_ID) const uint normalize_group_size = SACCADE_REDUCTION_GROUP_SIZE;
+#define reduction_group_layout layout(local_size_x = SACCADE_REDUCTION_GROUP_SIZE, local_size_x_id = SACCADE_REDUCTION_GROUP_SIZE_ID) in
 
 // NormalizeConfig (src/vulkan/push_constants.hpp mirrors it).
 struct NormalizeParams {

@@ -22,6 +22,12 @@
 
 // gabor: the levels one dispatch filters, the words of taps per offset j, and the outputs one
 // invocation makes along the filter's axis (shaders/gabor.glsl).
+// The workgroup size of the kernels that reduce a whole map in one workgroup
+// (shaders/normalize.glsl): a specialization constant, this its default (src/vulkan/kernels.cpp
+// sets normalize's per device).
+#define SACCADE_REDUCTION_GROUP_SIZE_ID 0
+#define SACCADE_REDUCTION_GROUP_SIZE 64
+
 #define SACCADE_GABOR_LEVELS_PER_DISPATCH 7u
 #define SACCADE_GABOR_TAP_WORDS 24u
 #define SACCADE_GABOR_RUN 4

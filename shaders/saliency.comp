@@ -8,7 +8,7 @@
 #include "common.glsl"
 #include "normalize.glsl"
 
-layout(local_size_x = normalize_group_size) in;
+reduction_group_layout;
 layout(push_constant) uniform Params {
     uint conspicuity;  // Ī, C̄, Ō planes
     uint scratch;      // N(·) of each, then the blur's rows

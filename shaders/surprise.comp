@@ -9,7 +9,7 @@
 #include "normalize.glsl"
 #include "special_functions.glsl"
 
-layout(local_size_x = normalize_group_size) in;
+reduction_group_layout;
 layout(push_constant) uniform Params {
     uint saliency, out_plane;
     uint n_previous, alpha, beta;  // the beliefs

@@ -2,10 +2,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "vulkan/kernels.hpp"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <string>
 
 #include "saccade/error.hpp"
+#include "saccade_layout.h"
 
 // Generated at build time (src/CMakeLists.txt): glslangValidator's uint32_t array spirv_<name>
 // for every shader.
@@ -14,8 +17,29 @@
 namespace saccade::vulkan {
 
 namespace {
+
 constexpr uint32_t push_constant_range_bytes = 128;  // the minimum every device guarantees
+
+// The workgroup size of normalize, which reduces each feature map in a workgroup of its own
+// (shaders/normalize.glsl). A CPU device runs a workgroup's invocations one SIMD batch (a
+// subgroup) after another on one thread, and each barrier of the reductions switches between the
+// batches, so there the group is two subgroups (lavapipe at 640 × 480: normalize 0.90–0.94 ms
+// with 64, 0.69–0.71 with 16); on a GPU, SACCADE_REDUCTION_GROUP_SIZE. With one subgroup (8) the
+// iterative N(·) differed from the CPU's on lavapipe, for a reason not found; so did that of the
+// kernels that reduce in a single workgroup (saliency, surprise, across_scale_sum_orientation)
+// with 16, and they keep the default.
+uint32_t normalize_group_size(const Context& context) {
+    constexpr uint32_t gpu_size = SACCADE_REDUCTION_GROUP_SIZE;
+    if (context.properties().deviceType != VK_PHYSICAL_DEVICE_TYPE_CPU) return gpu_size;
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties.pNext = &subgroup;
+    vk.vkGetPhysicalDeviceProperties2(context.physical_device(), &properties);
+    // The tree reductions halve the group: a power of two.
+    return std::clamp(2 * std::bit_floor(subgroup.subgroupSize), 2u, gpu_size);
 }
+
+}  // namespace
 
 std::span<const uint32_t> spirv(Kernel kernel) {
 #define SACCADE_KERNEL_SPIRV(name) std::span<const uint32_t>(spirv_##name),
@@ -24,7 +48,7 @@ std::span<const uint32_t> spirv(Kernel kernel) {
     return table[static_cast<std::size_t>(kernel)];
 }
 
-Kernels::Kernels(const Context& context) : device_(context.device()) {
+Kernels::Kernels(const Context& context) : device_(context.device()), normalize_group_size_(normalize_group_size(context)) {
     // The arena four times (shaders/common.glsl): storage buffers of words and of vec4s for
     // writing, texel buffers of words and of vec4s for reading.
     std::array<VkDescriptorSetLayoutBinding, arena_bindings.size()> arena{};
@@ -60,8 +84,10 @@ std::vector<Kernel> Kernels::create(std::span<const Kernel> kernels) {
         VkShaderModule module = VK_NULL_HANDLE;
         check(vk.vkCreateShaderModule(device_, &module_info, nullptr, &module), "creating a shader module");
         VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        const VkSpecializationMapEntry entry{SACCADE_REDUCTION_GROUP_SIZE_ID, 0, sizeof(uint32_t)};
+        const VkSpecializationInfo specialization{1, &entry, sizeof(uint32_t), &normalize_group_size_};
         info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-                      "main", nullptr};
+                      "main", kernel == Kernel::normalize ? &specialization : nullptr};
         info.layout = layout_;
         const VkResult result =
             vk.vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &pipelines_[static_cast<std::size_t>(kernel)]);

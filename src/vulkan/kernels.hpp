@@ -55,7 +55,8 @@ public:
     bool created(Kernel kernel) const { return pipelines_[static_cast<std::size_t>(kernel)] != VK_NULL_HANDLE; }
     // Throws saccade::Error for a kernel whose pipeline was not created: its engine does not list it.
     VkPipeline pipeline(Kernel kernel) const;
-    // The kernel's workgroup size, as its SPIR-V declares it.
+    // The kernel's workgroup size, as its SPIR-V declares it (normalize's default: see
+    // normalize_group_size() in kernels.cpp).
     const LocalSize& local_size(Kernel kernel) const { return local_sizes_[static_cast<std::size_t>(kernel)]; }
     // The bytes of the kernel's push-constant block, as its SPIR-V declares it.
     uint32_t push_constant_bytes(Kernel kernel) const { return push_bytes_[static_cast<std::size_t>(kernel)]; }
@@ -64,6 +65,7 @@ public:
 
 private:
     VkDevice device_;
+    uint32_t normalize_group_size_;  // normalize's workgroup size on this device
     VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     std::array<VkPipeline, kernel_count> pipelines_{};
