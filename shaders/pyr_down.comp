@@ -8,7 +8,7 @@
 const int block_height = SACCADE_PYR_DOWN_BLOCK_HEIGHT;
 #include "pyr_down.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 8, local_size_y = 2) in;
 layout(push_constant) uniform Params {
     uint src;  // vec4s (I, RG, BY, 0) of src_size
     uint dst;  // vec4s of dst_size

@@ -13,7 +13,7 @@
 const int block_height = SACCADE_REDUCE_MAPS_BLOCK_HEIGHT;
 #include "pyr_down.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 8, local_size_y = 2) in;
 layout(push_constant) uniform Params {
     uint feature_table;
     int step;
@@ -49,7 +49,7 @@ void interpolate_to_map_level() {
     const uint from = ldu(entry + entry_raw);
     const uint to = chain_plane(ldu(entry + entry_chain), center, pc.map_level, pc.map_level, pc.frame);
     const ivec2 ss = ivec2(ldu(entry + entry_width), ldu(entry + entry_height));
-    for (uint i = gl_LocalInvocationIndex; i < uint(size.x * size.y); i += 64u) {
+    for (uint i = gl_LocalInvocationIndex; i < uint(size.x * size.y); i += gl_WorkGroupSize.x * gl_WorkGroupSize.y) {
         const ivec2 p = ivec2(int(i) % size.x, int(i) / size.x);
         if (center == pc.map_level) {
             st(to + i, ld(from + i));
