@@ -12,7 +12,7 @@
 const int block_height = SACCADE_CHANNELS_PYR_DOWN_BLOCK_HEIGHT;
 #include "pyr_down.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = 8, local_size_y = 2) in;
 layout(push_constant) uniform Params {
     uint frame;  // word offset of the frame (shaders/frame.glsl), of src_size
     uint dst;    // vec4s (I, RG, BY, 0) of level 1, of dst_size
