@@ -281,8 +281,8 @@ TEST(ShaderBlobs, GiveTheWorkgroupSizeAndPushConstantBlockTheShaderDeclares) {
     EXPECT_EQ(std::tuple(tile.x, tile.y, tile.z), std::tuple(16u, 16u, 1u));
     const vulkan::LocalSize row = size_of(vulkan::Kernel::channels);  // local_size_x = 256
     EXPECT_EQ(std::tuple(row.x, row.y, row.z), std::tuple(256u, 1u, 1u));
-    const vulkan::LocalSize block = size_of(vulkan::Kernel::pyr_down);  // local_size_x = 8, local_size_y = 8
-    EXPECT_EQ(std::tuple(block.x, block.y, block.z), std::tuple(8u, 8u, 1u));
+    const vulkan::LocalSize block = size_of(vulkan::Kernel::pyr_down);  // local_size_x = 8, local_size_y = 2
+    EXPECT_EQ(std::tuple(block.x, block.y, block.z), std::tuple(8u, 2u, 1u));
     // The push-constant blocks as the C++ structs lay them out (src/vulkan/push_constants.hpp).
     EXPECT_EQ(vulkan::push_constant_bytes(vulkan::spirv(vulkan::Kernel::across_scale_sum), "across_scale_sum"),
               sizeof(vulkan::AcrossScaleSumParams));
