@@ -19,11 +19,7 @@ layout(push_constant) uniform Params {
 vec4 source(uint pixel) { return ld4(pc.src + 4u * pixel); }
 
 void store(ivec2 p, int columns, vec4 v0, vec4 v1, vec4 v2, vec4 v3) {
-    const uint at = pc.dst + 4u * uint(p.y * int(pc.dst_size.x) + p.x);
-    st4(at, v0);
-    if (columns > 1) st4(at + 4u, v1);
-    if (columns > 2) st4(at + 8u, v2);
-    if (columns > 3) st4(at + 12u, v3);
+    store_vec4s(pc.dst, int(pc.dst_size.x), p, columns, v0, v1, v2, v3);
 }
 
 void main() {

@@ -51,6 +51,15 @@ Row filter_row(int y, ivec2 ss, Columns c) {
                taps_1_4_6_4_1(v6, v7, v8, v9, v10));
 }
 
+// store() for a plane of vec4s `width` pixels wide: the block's outputs at p … p + (columns − 1, 0).
+void store_vec4s(uint plane, int width, ivec2 p, int columns, vec4 v0, vec4 v1, vec4 v2, vec4 v3) {
+    const uint at = plane + 4u * uint(p.y * width + p.x);
+    st4(at, v0);
+    if (columns > 1) st4(at + 4u, v1);
+    if (columns > 2) st4(at + 8u, v2);
+    if (columns > 3) st4(at + 12u, v3);
+}
+
 vec4 filter_column(vec4 r0, vec4 r1, vec4 r2, vec4 r3, vec4 r4) {
     precise vec4 v = taps_1_4_6_4_1(r0, r1, r2, r3, r4) * (1.0 / 256.0);
     return v;

@@ -20,24 +20,25 @@
 #define SACCADE_ENTRY_FACTOR 6u
 #define SACCADE_ENTRY_CHAIN 7u
 
-// gabor: the levels one dispatch filters, the words of taps per offset j, and the outputs one
-// invocation makes along the filter's axis (shaders/gabor.glsl).
 // The workgroup size of the kernels that reduce a whole map in one workgroup
 // (shaders/normalize.glsl): a specialization constant, this its default (src/vulkan/kernels.cpp
 // sets normalize's per device).
 #define SACCADE_REDUCTION_GROUP_SIZE_ID 0
 #define SACCADE_REDUCTION_GROUP_SIZE 64
 
+// gabor: the levels one dispatch filters, the words of taps per offset j, and the outputs one
+// invocation makes along the filter's axis (shaders/gabor.glsl).
 #define SACCADE_GABOR_LEVELS_PER_DISPATCH 7u
 #define SACCADE_GABOR_TAP_WORDS 24u
 #define SACCADE_GABOR_RUN 4
 
-// pyr_down, channels_pyr_down and reduce_maps: an invocation's block of outputs (shaders/pyr_down.glsl).
+// center_surround and across_scale_sum: the pixels one invocation makes along the row.
 #define SACCADE_CENTER_SURROUND_RUN 4
 #define SACCADE_ACROSS_SCALE_SUM_RUN 4
 
+// pyr_down, channels_pyr_down and reduce_maps: an invocation's block of outputs
+// (shaders/pyr_down.glsl), its height per kernel.
 #define SACCADE_PYR_DOWN_BLOCK_WIDTH 4
-// Per kernel (shaders/pyr_down.glsl):
 #define SACCADE_PYR_DOWN_BLOCK_HEIGHT 32
 #define SACCADE_CHANNELS_PYR_DOWN_BLOCK_HEIGHT 8
 #define SACCADE_REDUCE_MAPS_BLOCK_HEIGHT 32
